@@ -1,0 +1,44 @@
+cmake_minimum_required(VERSION 3.25)
+project(dasr VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Monte Carlo robustness and verification harness for a dual-arm free-floating space robot")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(DASR_BUILD_TESTS "Build the GoogleTest suite and its oracles (MuJoCo, Orocos KDL)" ON)
+option(DASR_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(DasrHelpers)
+
+# Dependencies: Debian 12 packages only (scripts/install-deps, ../shared/DEPENDENCIES.md).
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED)
+find_package(TBB REQUIRED)
+find_package(fmt REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3.11 REQUIRED)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+add_subdirectory(engine)
+add_subdirectory(cli)
+
+if(DASR_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  find_package(rapidcheck REQUIRED)
+  find_package(mujoco REQUIRED)
+  find_package(orocos_kdl REQUIRED)
+  add_subdirectory(tests)
+endif()
+
+if(DASR_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

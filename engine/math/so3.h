@@ -1,0 +1,31 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+namespace dasr {
+
+/// [v]x: the matrix with Skew(v) * u == v.cross(u).
+inline Eigen::Matrix3d Skew(const Eigen::Vector3d& v) {
+  Eigen::Matrix3d S;
+  S << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;
+  return S;
+}
+
+/// Inverse of Skew applied to the skew-symmetric part of S.
+inline Eigen::Vector3d Vee(const Eigen::Matrix3d& S) {
+  return 0.5 * Eigen::Vector3d(S(2, 1) - S(1, 2), S(0, 2) - S(2, 0), S(1, 0) - S(0, 1));
+}
+
+/// Rotation by `angle` [rad] about the unit vector `axis`.
+inline Eigen::Matrix3d RotationAboutAxis(const Eigen::Vector3d& axis, double angle) {
+  return Eigen::AngleAxisd(angle, axis).toRotationMatrix();
+}
+
+/// R = Rz(phi3) Ry(phi2) Rx(phi1) for phi = [phi1, phi2, phi3] in rad (REFERENCE.md, ERRATA G2).
+Eigen::Matrix3d RotationFromEuler(const Eigen::Vector3d& phi);
+
+/// Inverse of RotationFromEuler with phi2 in [-pi/2, pi/2] and phi1, phi3 in (-pi, pi].
+Eigen::Vector3d EulerFromRotation(const Eigen::Matrix3d& R);
+
+}  // namespace dasr

@@ -1,0 +1,46 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/LU>
+#include <vector>
+
+#include "robot/robot.h"
+#include "robot/state.h"
+
+namespace dasr {
+
+/// Everything computed at one state: body poses, the end-effector pose and Jacobians (eq. 1) and
+/// the momentum map (eqs. 2-5 with ERRATA E4, built body by body from its definition, E7).
+/// One per thread: ComputeKinematics overwrites it in place and allocates nothing once it is
+/// constructed for a robot. Not thread-safe to share.
+struct Kinematics {
+  explicit Kinematics(const Robot& robot);
+
+  // Per body b (0 = base, then mission links, then balance links; Robot::body_index).
+  std::vector<Eigen::Matrix3d> R_NL;   ///< body frame orientation (base: R_NB)
+  std::vector<Eigen::Vector3d> p_NCm;  ///< body centre of mass, in N [m]
+  std::vector<Eigen::Vector3d> p_NJ;   ///< the body's joint J_i, in N [m] (base: C0)
+  std::vector<Eigen::Vector3d> z_N;    ///< the body's joint axis, in N (base: zero)
+
+  Eigen::Matrix3d R_NB;
+  Eigen::Vector3d p_NC0;
+  Eigen::Vector3d p_NE;    ///< end-effector origin (point after the last mission link's b) [m]
+  Eigen::Matrix3d R_NE;    ///< end-effector frame = last mission link frame
+  Eigen::Vector3d p_NScm;  ///< system centre of mass [m]
+
+  /// eq. (1): V_e = J0 V0 + Jm theta_dot_a, V_e = [v of p_NE; w of E], all in N.
+  Matrix6d J0;
+  Matrix6Xd Jm;  ///< 6 x n_a
+  /// eq. (4): F = H0 V0 + Ha theta_dot_a + Hb theta_dot_b + Hw w_c, F = [P; L about N's origin] in N.
+  Matrix6d H0;
+  Matrix6Xd Ha;  ///< 6 x n_a
+  Matrix6Xd Hb;  ///< 6 x n_b
+  Matrix6Xd Hw;  ///< 6 x n_w
+  Eigen::PartialPivLU<Matrix6d> H0_lu;  ///< factorisation of H0, for eq. (6)
+};
+
+/// Fills `kin` for `state`. `kin` must have been constructed for `robot`; `state`'s joint vectors
+/// must match the arms. Allocation-free. Returns *kin.
+const Kinematics& ComputeKinematics(const Robot& robot, const RobotState& state, Kinematics* kin);
+
+}  // namespace dasr

@@ -1,0 +1,61 @@
+#include "robot/momentum.h"
+
+namespace dasr {
+
+Vector6d MomentumFromMap(const Kinematics& kin, const RobotVelocity& velocity) {
+  return kin.H0 * velocity.V0 + kin.Ha * velocity.theta_dot_a + kin.Hb * velocity.theta_dot_b +
+         kin.Hw * velocity.wheel_speeds;
+}
+
+namespace {
+
+// Adds one arm's bodies: velocities propagate outwards, w_i = w_(i-1) + z_i theta_dot_i and the
+// joint point moves with the parent, so v_Ci = v_Ji + w_i x (c_i - p_Ji).
+void AddArm(const Robot& robot, ArmId id, const Kinematics& kin, const RobotVelocity& velocity,
+            const Eigen::VectorXd& theta_dot, Vector6d* F) {
+  const Eigen::Vector3d v0 = velocity.V0.head<3>();
+  Eigen::Vector3d w = velocity.V0.tail<3>();
+  const ArmParams& arm = robot.arm(id);
+  // Velocity of J1, a point fixed in the base.
+  Eigen::Vector3d p_prev = kin.p_NC0;
+  Eigen::Vector3d v_prev = v0;
+  for (int i = 0; i < static_cast<int>(arm.links.size()); ++i) {
+    const int body = robot.body_index(id, i);
+    const Eigen::Vector3d v_J = v_prev + w.cross(kin.p_NJ[body] - p_prev);
+    w += kin.z_N[body] * theta_dot[i];
+    const Eigen::Vector3d& c = kin.p_NCm[body];
+    const Eigen::Vector3d v_c = v_J + w.cross(c - kin.p_NJ[body]);
+    const double m = robot.body_mass(body);
+    const Eigen::Matrix3d I_N = kin.R_NL[body] * robot.body_inertia(body) * kin.R_NL[body].transpose();
+    F->head<3>() += m * v_c;
+    F->tail<3>() += I_N * w + m * c.cross(v_c);
+    p_prev = kin.p_NJ[body];
+    v_prev = v_J;
+  }
+}
+
+}  // namespace
+
+Vector6d MomentumBodyByBody(const Robot& robot, const Kinematics& kin, const RobotVelocity& velocity) {
+  Vector6d F = Vector6d::Zero();
+  const Eigen::Vector3d v0 = velocity.V0.head<3>();
+  const Eigen::Vector3d w0 = velocity.V0.tail<3>();
+  const Eigen::Matrix3d I0_N = kin.R_NB * robot.body_inertia(0) * kin.R_NB.transpose();
+  F.head<3>() += robot.body_mass(0) * v0;
+  F.tail<3>() += I0_N * w0 + robot.body_mass(0) * kin.p_NC0.cross(v0);
+  AddArm(robot, ArmId::kMission, kin, velocity, velocity.theta_dot_a, &F);
+  AddArm(robot, ArmId::kBalance, kin, velocity, velocity.theta_dot_b, &F);
+  for (int k = 0; k < robot.num_wheels(); ++k) {
+    const WheelParams& wheel = robot.params().wheels[k];
+    F.tail<3>() += wheel.spin_inertia * velocity.wheel_speeds[k] * (kin.R_NB * wheel.axis);
+  }
+  return F;
+}
+
+Vector6d BaseVelocity(const Kinematics& kin, const Vector6d& F, const RobotVelocity& velocity) {
+  const Vector6d rhs = F - kin.Ha * velocity.theta_dot_a - kin.Hb * velocity.theta_dot_b -
+                       kin.Hw * velocity.wheel_speeds;
+  return kin.H0_lu.solve(rhs);
+}
+
+}  // namespace dasr

@@ -1,0 +1,19 @@
+include(GoogleTest)
+
+# Test fixtures and independent oracles (finite differences, MuJoCo, Orocos KDL).
+add_library(dasr_test_support STATIC
+  support/random_state.cc
+  support/finite_difference.cc
+  support/mujoco_model.cc
+  support/kdl_chain.cc)
+target_include_directories(dasr_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${orocos_kdl_INCLUDE_DIRS})
+target_link_libraries(dasr_test_support PUBLIC dasr::engine ${orocos_kdl_LIBRARIES} PRIVATE fmt::fmt)
+
+dasr_add_test(kinematics_test SOURCES engine/kinematics_test.cc DEPS dasr_test_support)
+dasr_add_test(robot_file_test SOURCES engine/robot_file_test.cc DEPS dasr::engine)
+dasr_add_test(mujoco_oracle_test SOURCES engine/mujoco_oracle_test.cc DEPS dasr_test_support mujoco::mujoco)
+dasr_add_test(kdl_oracle_test SOURCES engine/kdl_oracle_test.cc DEPS dasr_test_support)
+dasr_add_test(allocation_test SOURCES engine/allocation_test.cc DEPS dasr::engine)
+dasr_add_test(cli_test SOURCES cli/cli_test.cc)
+target_compile_definitions(cli_test PRIVATE DASR_BINARY="$<TARGET_FILE:dasr>" DASR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(cli_test dasr)

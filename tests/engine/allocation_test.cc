@@ -1,0 +1,58 @@
+// The per-state computation allocates nothing once its workspace exists: every global operator new
+// in this executable is counted.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+#include <vector>
+
+#include "robot/kinematics.h"
+#include "robot/momentum.h"
+#include "robot/robot_file.h"
+
+namespace {
+std::atomic<long> g_allocations{0};
+}
+
+void* operator new(std::size_t size) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+namespace dasr {
+namespace {
+
+TEST(Allocation, CountingWorks) {
+  const long before = g_allocations.load();
+  std::vector<double> v(100, 1.0);  // a real allocation that the compiler may not elide
+  const long after = g_allocations.load();
+  EXPECT_EQ(v.size(), 100u);
+  EXPECT_EQ(after - before, 1);
+}
+
+TEST(Allocation, KinematicsMomentumAndBaseVelocityAllocateNothing) {
+  const Robot robot = DefaultRobot();
+  RobotState state = RobotState::Initial(robot);
+  Kinematics kin(robot);
+  RobotVelocity velocity = RobotVelocity::Zero(robot);
+  velocity.theta_dot_a.setConstant(0.2);
+  velocity.theta_dot_b.setConstant(-0.1);
+  velocity.wheel_speeds.setConstant(0.3);
+  Vector6d sink = Vector6d::Zero();
+  const long before = g_allocations.load();
+  for (int i = 0; i < 100; ++i) {
+    state.theta_a[1] += 1e-3;
+    ComputeKinematics(robot, state, &kin);
+    const Vector6d F = MomentumBodyByBody(robot, kin, velocity);
+    sink += BaseVelocity(kin, F, velocity) + MomentumFromMap(kin, velocity);
+  }
+  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_TRUE(sink.allFinite());
+}
+
+}  // namespace
+}  // namespace dasr

@@ -1,0 +1,143 @@
+// Kinematics and momentum map against computations that share none of their code: the paper's
+// printed initial pose, central differences of forward kinematics, and momentum summed body by body.
+#include "robot/kinematics.h"
+
+#include <gtest/gtest.h>
+
+#include <numbers>
+#include <random>
+
+#include "math/so3.h"
+#include "robot/momentum.h"
+#include "robot/robot_file.h"
+#include "support/agreement.h"
+#include "support/finite_difference.h"
+#include "support/random_state.h"
+
+namespace dasr {
+namespace {
+
+using testing::Regime;
+
+constexpr double kTolPaperPose = 1e-5;  // REFERENCE.md: theta_a0 reproduces eqs. 32-33 to about 1e-6
+constexpr double kTolJacobian = 1e-7;   // relative, central differences with h = 1e-5
+constexpr double kFdStep = 1e-5;
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+
+double RelativeError(const Eigen::MatrixXd& actual, const Eigen::MatrixXd& expected) {
+  return (actual - expected).norm() / expected.norm();
+}
+
+TEST(PaperRobot, InitialEndEffectorPoseMatchesEquations32And33) {
+  const Robot robot = DefaultRobot();
+  Kinematics kin(robot);
+  ComputeKinematics(robot, RobotState::Initial(robot), &kin);
+  const Eigen::Vector3d P_e0(0.7864, 0.3012, 0.4807);
+  EXPECT_LT((kin.p_NE - P_e0).cwiseAbs().maxCoeff(), kTolPaperPose) << kin.p_NE.transpose();
+  // Compare rotations, not angle triples, so that wrapping cannot hide or fake a difference.
+  const Eigen::Matrix3d R_paper = RotationFromEuler(Eigen::Vector3d(0.0, -23.75, 179.0) * kDegToRad);
+  const double angle = Eigen::AngleAxisd(R_paper.transpose() * kin.R_NE).angle();
+  EXPECT_LT(angle, kTolPaperPose) << "rotation between ours and the paper's: " << angle << " rad";
+}
+
+TEST(PaperRobot, TotalMassAndSystemCentreOfMass) {
+  const Robot robot = DefaultRobot();
+  EXPECT_DOUBLE_EQ(robot.total_mass(), 438.0);
+  std::mt19937_64 rng(7);
+  const RobotState state = testing::RandomState(robot, Regime::kRandom, rng);
+  Kinematics kin(robot);
+  ComputeKinematics(robot, state, &kin);
+  // H0's linear block is M [I, -[r_0g]x] with r_0g from C0 to the system centre of mass (ERRATA E7).
+  const Eigen::Matrix3d expected = -robot.total_mass() * Skew(kin.p_NScm - kin.p_NC0);
+  EXPECT_LT((kin.H0.topRightCorner<3, 3>() - expected).norm(), 1e-12 * expected.norm());
+}
+
+class KinematicsRegimeTest : public ::testing::TestWithParam<Regime> {};
+
+// Each column k of [J0 Jm] and of H is the end-effector twist / momentum that the unit velocity e_k
+// produces; both are recovered by differencing poses along e_k.
+TEST_P(KinematicsRegimeTest, JacobiansAndMomentumMapMatchCentralDifferences) {
+  const Robot robot = DefaultRobot();
+  const int n = robot.num_velocities();
+  const int na = robot.num_joints(ArmId::kMission);
+  std::mt19937_64 rng(2024 + static_cast<int>(GetParam()));
+  testing::Agreement jm("J_m vs central differences (relative)", kTolJacobian);
+  testing::Agreement j0("J_0 vs central differences (relative)", kTolJacobian);
+  testing::Agreement h("H vs differenced body-by-body momentum (relative)", kTolJacobian);
+  for (int trial = 0; trial < 10; ++trial) {
+    const RobotState state = testing::RandomState(robot, GetParam(), rng);
+    Kinematics kin(robot);
+    ComputeKinematics(robot, state, &kin);
+    Eigen::MatrixXd J_fd(6, 6 + na), H_fd(6, n), H(6, n);
+    H << kin.H0, kin.Ha, kin.Hb, kin.Hw;
+    for (int k = 0; k < n; ++k) {
+      const RobotVelocity e_k = RobotVelocity::FromStacked(robot, Eigen::VectorXd::Unit(n, k));
+      const testing::DifferencedVelocities d = testing::DifferenceVelocities(robot, state, e_k, kFdStep);
+      if (k < 6 + na) J_fd.col(k) << d.v_E, d.w_E;
+      H_fd.col(k) = testing::DifferencedMomentum(robot, state, e_k, kFdStep);
+    }
+    EXPECT_LT(jm(RelativeError(kin.Jm, J_fd.rightCols(na))), kTolJacobian)
+        << "trial " << trial << "\nours\n" << kin.Jm << "\ndifferenced\n" << J_fd.rightCols(na);
+    EXPECT_LT(j0(RelativeError(kin.J0, J_fd.leftCols(6))), kTolJacobian)
+        << "trial " << trial << "\nours\n" << kin.J0 << "\ndifferenced\n" << J_fd.leftCols(6);
+    EXPECT_LT(h(RelativeError(H, H_fd)), kTolJacobian) << "trial " << trial << "\nours\n" << H << "\ndifferenced\n" << H_fd;
+  }
+}
+
+TEST_P(KinematicsRegimeTest, MomentumThroughHEqualsMomentumSummedBodyByBody) {
+  const Robot robot = DefaultRobot();
+  std::mt19937_64 rng(99 + static_cast<int>(GetParam()));
+  for (int trial = 0; trial < 20; ++trial) {
+    const RobotState state = testing::RandomState(robot, GetParam(), rng);
+    const RobotVelocity velocity = testing::RandomVelocity(robot, rng);
+    Kinematics kin(robot);
+    ComputeKinematics(robot, state, &kin);
+    const Vector6d via_H = MomentumFromMap(kin, velocity);
+    const Vector6d summed = MomentumBodyByBody(robot, kin, velocity);
+    EXPECT_LT((via_H - summed).norm(), 1e-12 * summed.norm()) << via_H.transpose() << "\n" << summed.transpose();
+  }
+}
+
+// eq. (6) inverts eq. (4): the base velocity that it returns reproduces the momentum it was given.
+TEST_P(KinematicsRegimeTest, BaseVelocityOfEquation6InvertsEquation4) {
+  const Robot robot = DefaultRobot();
+  std::mt19937_64 rng(5 + static_cast<int>(GetParam()));
+  for (int trial = 0; trial < 20; ++trial) {
+    const RobotState state = testing::RandomState(robot, GetParam(), rng);
+    RobotVelocity velocity = testing::RandomVelocity(robot, rng);
+    Kinematics kin(robot);
+    ComputeKinematics(robot, state, &kin);
+    const Vector6d F = MomentumBodyByBody(robot, kin, velocity);
+    const Vector6d V0_true = velocity.V0;
+    velocity.V0.setConstant(1e3);  // must be ignored
+    const Vector6d V0 = BaseVelocity(kin, F, velocity);
+    EXPECT_LT((V0 - V0_true).norm(), 1e-11 * V0_true.norm()) << V0.transpose() << "\n" << V0_true.transpose();
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Regimes, KinematicsRegimeTest,
+                         ::testing::Values(Regime::kZero, Regime::kNearSingular, Regime::kRandom),
+                         [](const ::testing::TestParamInfo<Regime>& info) {
+                           switch (info.param) {
+                             case Regime::kZero: return std::string("Zero");
+                             case Regime::kNearSingular: return std::string("NearSingular");
+                             default: return std::string("Random");
+                           }
+                         });
+
+TEST(Kinematics, WristSingularityAtTheta5Zero) {
+  // REFERENCE.md: the Z-Y-Z wrist is singular when theta5 = 0 (axes 4 and 6 line up).
+  const Robot robot = DefaultRobot();
+  RobotState state = RobotState::Initial(robot);
+  state.theta_a[4] = 0.0;
+  Kinematics kin(robot);
+  ComputeKinematics(robot, state, &kin);
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(kin.Jm);
+  EXPECT_LT(svd.singularValues().minCoeff(), 1e-12);
+  state.theta_a[4] = 0.5;
+  ComputeKinematics(robot, state, &kin);
+  EXPECT_GT(Eigen::JacobiSVD<Eigen::MatrixXd>(kin.Jm).singularValues().minCoeff(), 1e-2);
+}
+
+}  // namespace
+}  // namespace dasr
