@@ -27,6 +27,7 @@ find_package(nlohmann_json 3.11 REQUIRED)
 add_compile_options(-Wall -Wextra -Wpedantic)
 
 add_subdirectory(engine)
+add_subdirectory(reports)
 add_subdirectory(cli)
 
 if(DASR_BUILD_TESTS)

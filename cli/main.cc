@@ -5,7 +5,11 @@
 #include <exception>
 #include <string>
 
+#include "cli/scenario_json.h"
 #include "common/input_error.h"
+#include "reports/series_csv.h"
+#include "scenario/run_scenario.h"
+#include "scenario/scenario_file.h"
 #include "robot/robot_file.h"
 #include "robot/summary.h"
 
@@ -24,6 +28,22 @@ int PrintRobot(const std::string& path) {
   return 0;
 }
 
+int RunOneScenario(const std::string& path_or_name, const std::string& planner, bool json,
+                   const std::string& series_path) {
+  dasr::Scenario scenario = dasr::LoadScenario(path_or_name);
+  if (!planner.empty()) scenario.planner = dasr::PlannerOptions::ForName(planner, scenario.planner);
+  dasr::RunOptions options;
+  options.record_series = !series_path.empty();
+  const dasr::ScenarioResult result = dasr::RunScenario(scenario, options);
+  if (!series_path.empty()) dasr::WriteSeriesCsv(series_path, result.series);
+  if (json) {
+    std::printf("%s\n", dasr::ScenarioResultJson(scenario.name, result).c_str());
+  } else {
+    std::printf("%s: %s\n", scenario.name.c_str(), result.Brief().c_str());
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -36,6 +56,15 @@ int main(int argc, char** argv) {
   CLI::App* robot = app.add_subcommand("robot", "Load and validate a robot file and print its summary");
   robot->add_option("FILE", robot_path, "robot file (TOML); default: the built-in paper robot");
 
+  std::string scenario_arg, planner_name, series_path;
+  bool json = false;
+  CLI::App* scenario = app.add_subcommand("scenario", "Run one scenario and print its metrics");
+  scenario->add_option("SCENARIO", scenario_arg, "scenario file (TOML) or shipped name (S1, S2)")->required();
+  scenario->add_flag("--json", json, "print one JSON object");
+  scenario->add_option("--planner", planner_name, "override the scenario's planner")
+      ->check(CLI::IsMember(dasr::PlannerOptions::Names()));
+  scenario->add_option("--series", series_path, "also write the time series (one row per control period) as CSV");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -46,6 +75,7 @@ int main(int argc, char** argv) {
   try {
     if (run->parsed()) return PrintRobot("");
     if (robot->parsed()) return PrintRobot(robot_path);
+    if (scenario->parsed()) return RunOneScenario(scenario_arg, planner_name, json, series_path);
   } catch (const dasr::InputError& e) {
     std::fprintf(stderr, "dasr: error: %s\n", e.what());
     return kExitInputError;

@@ -1,17 +1,32 @@
-# dasr::engine — the robot model, kinematics and momentum (later: planners, plant, scenarios, campaigns).
-dasr_embed_text(${CMAKE_CURRENT_BINARY_DIR}/paper_robot_toml.cc paper_robot_toml
-                ${PROJECT_SOURCE_DIR}/campaigns/robots/paper.toml)
+# dasr::engine — robot model, kinematics and momentum, planners, plant, scenarios.
+set(DASR_BUILTIN_FILES
+  campaigns/robots/paper.toml
+  campaigns/scenarios/S1.toml
+  campaigns/scenarios/S2.toml)
+dasr_embed_files(${CMAKE_CURRENT_BINARY_DIR}/builtin_files_data.cc ${PROJECT_SOURCE_DIR} ${DASR_BUILTIN_FILES})
 
 add_library(dasr_engine STATIC
+  common/builtin_files.cc
+  common/counter_rng.cc
   common/toml_reader.cc
+  math/damped_inverse.cc
+  math/mrp.cc
   math/so3.cc
-  robot/robot.cc
-  robot/state.cc
+  path/line_slerp_path.cc
+  path/pose.cc
+  planner/planner.cc
+  planner/sdls.cc
+  plant/plant.cc
   robot/kinematics.cc
   robot/momentum.cc
+  robot/robot.cc
   robot/robot_file.cc
+  robot/state.cc
   robot/summary.cc
-  ${CMAKE_CURRENT_BINARY_DIR}/paper_robot_toml.cc)
+  scenario/run_scenario.cc
+  scenario/scenario.cc
+  scenario/scenario_file.cc
+  ${CMAKE_CURRENT_BINARY_DIR}/builtin_files_data.cc)
 add_library(dasr::engine ALIAS dasr_engine)
 target_include_directories(dasr_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dasr_engine PUBLIC Eigen3::Eigen PRIVATE tomlplusplus::tomlplusplus fmt::fmt)

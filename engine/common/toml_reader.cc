@@ -162,6 +162,23 @@ Eigen::VectorXd TomlReader::Vector(const std::string& key, int size) {
   return out;
 }
 
+Eigen::VectorXd TomlReader::NumberOrVector(const std::string& key, int size) {
+  const toml::node& node = Require(key);
+  if (node.is_number()) return Eigen::VectorXd::Constant(size, Number(key));
+  if (!node.is_array()) FailAt(&node, key, "expected a number or an array of " + std::to_string(size) + " numbers");
+  return Vector(key, size);
+}
+
+std::string TomlReader::Choice(const std::string& key, const std::vector<std::string>& choices) {
+  const std::string value = String(key);
+  std::string known;
+  for (const std::string& c : choices) {
+    if (c == value) return value;
+    known += (known.empty() ? "" : ", ") + c;
+  }
+  FailAt(table_->get(key), key, "expected one of: " + known);
+}
+
 Eigen::Vector3d TomlReader::Direction(const std::string& key) {
   const Eigen::Vector3d v = Vector3(key);
   if (!(v.norm() > 1e-9)) FailAt(table_->get(key), key, "must have non-zero length");

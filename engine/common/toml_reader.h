@@ -43,6 +43,10 @@ class TomlReader {
   /// An array of finite numbers; `size` >= 0 demands that length.
   Eigen::VectorXd Vector(const std::string& key, int size = -1);
   Eigen::Vector3d Vector3(const std::string& key) { return Vector(key, 3); }
+  /// A number (every entry equal) or an array of `size` numbers.
+  Eigen::VectorXd NumberOrVector(const std::string& key, int size);
+  /// One of `choices`.
+  std::string Choice(const std::string& key, const std::vector<std::string>& choices);
   /// A 3-vector of non-zero length, returned normalised.
   Eigen::Vector3d Direction(const std::string& key);
   /// An inertia tensor [kg m^2], either { xx, yy, zz, xy, xz, yz } or a 3x3 array; demanded

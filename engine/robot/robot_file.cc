@@ -3,15 +3,13 @@
 #include <cmath>
 #include <numbers>
 
+#include "common/builtin_files.h"
 #include "common/input_error.h"
+#include "math/small_matrix.h"
 #include "common/toml_reader.h"
 #include "math/so3.h"
 
 namespace dasr {
-namespace embedded {
-extern const std::string_view paper_robot_toml;
-}
-
 namespace {
 
 constexpr double kDegToRad = std::numbers::pi / 180.0;
@@ -33,6 +31,9 @@ ArmParams ReadArm(TomlReader& t) {
   arm.b0 = t.Vector3("b0_m");
   std::vector<TomlReader> links = t.TableArray("links");
   if (links.empty()) t.Fail("links", "an arm needs at least one link");
+  if (links.size() > kMaxArmJoints) {
+    t.Fail("links", "at most " + std::to_string(kMaxArmJoints) + " links per arm, found " + std::to_string(links.size()));
+  }
   for (TomlReader& link : links) arm.links.push_back(ReadLink(link));
   t.Finish();
   return arm;
@@ -46,6 +47,8 @@ WheelParams ReadWheel(TomlReader& t) {
   return wheel;
 }
 
+}  // namespace
+
 InitialStateParams ReadInitialState(TomlReader& t, const RobotParams& robot) {
   InitialStateParams s;
   s.p_NC0 = t.Vector3("base_position_m");
@@ -55,8 +58,6 @@ InitialStateParams ReadInitialState(TomlReader& t, const RobotParams& robot) {
   t.Finish();
   return s;
 }
-
-}  // namespace
 
 Robot ParseRobot(std::string_view text, const std::string& source) {
   TomlReader root = TomlReader::Parse(text, source);
@@ -77,6 +78,7 @@ Robot ParseRobot(std::string_view text, const std::string& source) {
     p.balance_arm = ReadArm(arm);
   }
   for (TomlReader& wheel : root.TableArray("wheels")) p.wheels.push_back(ReadWheel(wheel));
+  if (p.wheels.size() > kMaxArmJoints) root.Fail("wheels", "at most " + std::to_string(kMaxArmJoints) + " wheels");
   {
     TomlReader init = root.Table("initial_state");
     p.initial_state = ReadInitialState(init, p);
@@ -85,10 +87,10 @@ Robot ParseRobot(std::string_view text, const std::string& source) {
   return Robot(std::move(p));
 }
 
-Robot LoadRobotFile(const std::string& path) { return ParseRobot(TomlReader::ReadFile(path), path); }
+Robot LoadRobotFile(const std::string& source) { return ParseRobot(ReadSource(source), source); }
 
-std::string_view DefaultRobotText() { return embedded::paper_robot_toml; }
+std::string DefaultRobotText() { return ReadSource(kDefaultRobotSource); }
 
-Robot DefaultRobot() { return ParseRobot(DefaultRobotText(), kDefaultRobotSource); }
+Robot DefaultRobot() { return LoadRobotFile(kDefaultRobotSource); }
 
 }  // namespace dasr

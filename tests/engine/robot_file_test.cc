@@ -24,7 +24,7 @@ struct BadFileCase {
 void PrintTo(const BadFileCase& c, std::ostream* os) { *os << c.name; }
 
 std::string Edit(const BadFileCase& c) {
-  std::string text(DefaultRobotText());
+  std::string text = DefaultRobotText();
   const std::size_t at = text.find(c.from);
   EXPECT_NE(at, std::string::npos) << c.from;
   EXPECT_EQ(text.find(c.from, at + 1), std::string::npos) << "not unique: " << c.from;
@@ -65,7 +65,7 @@ TEST(RobotFile, FileOnDiskEqualsBuiltIn) {
 
 TEST(RobotFile, AnyNumberOfLinksAndAxes) {
   // A 2-link balance arm about skew axes; non-unit axes are normalised.
-  std::string text(DefaultRobotText());
+  std::string text = DefaultRobotText();
   const std::string third = "[[balance_arm.links]]  # B3b";
   text.erase(text.find(third), text.find("# Reaction wheels") - text.find(third));
   text.replace(text.find("balance_arm_joints_rad = [0.0, 0.8, -1.6]"), 41, "balance_arm_joints_rad = [0.1, 0.7]");

@@ -1,0 +1,41 @@
+#include "common/builtin_files.h"
+
+#include <filesystem>
+
+#include "common/input_error.h"
+#include "common/toml_reader.h"
+
+namespace dasr {
+namespace {
+
+bool IsBuiltin(std::string_view source) { return source.substr(0, kBuiltinPrefix.size()) == kBuiltinPrefix; }
+
+}  // namespace
+
+std::string ReadSource(const std::string& source) {
+  if (!IsBuiltin(source)) return TomlReader::ReadFile(source);
+  const std::string_view path = std::string_view(source).substr(kBuiltinPrefix.size());
+  for (const embedded::EmbeddedFile& file : embedded::Files()) {
+    if (file.path == path) return std::string(file.text);
+  }
+  throw InputError(source + ": no such built-in file");
+}
+
+std::string ResolveSource(const std::string& base_source, const std::string& relative) {
+  if (IsBuiltin(relative) || std::filesystem::path(relative).is_absolute()) return relative;
+  if (IsBuiltin(base_source)) {
+    const std::filesystem::path base(base_source.substr(kBuiltinPrefix.size()));
+    return std::string(kBuiltinPrefix) + (base.parent_path() / relative).lexically_normal().generic_string();
+  }
+  return (std::filesystem::path(base_source).parent_path() / relative).lexically_normal().string();
+}
+
+std::string BuiltinSourceByName(std::string_view folder, std::string_view name) {
+  const std::string path = std::string(folder) + "/" + std::string(name) + ".toml";
+  for (const embedded::EmbeddedFile& file : embedded::Files()) {
+    if (file.path == path) return std::string(kBuiltinPrefix) + path;
+  }
+  return "";
+}
+
+}  // namespace dasr

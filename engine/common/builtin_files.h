@@ -1,0 +1,30 @@
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace dasr {
+namespace embedded {
+struct EmbeddedFile {
+  std::string_view path;  ///< relative to the source tree, e.g. "campaigns/robots/paper.toml"
+  std::string_view text;
+};
+/// The files compiled into the program (engine/CMakeLists.txt lists them).
+const std::vector<EmbeddedFile>& Files();
+}  // namespace embedded
+
+/// Sources name either a file on disk or a built-in file: "builtin:campaigns/scenarios/S1.toml".
+inline constexpr std::string_view kBuiltinPrefix = "builtin:";
+
+/// The text of `source`; throws InputError naming it if it cannot be read.
+std::string ReadSource(const std::string& source);
+
+/// `relative` resolved against the folder of `base_source` (disk or built-in); an absolute path or
+/// a "builtin:" source is returned as it is.
+std::string ResolveSource(const std::string& base_source, const std::string& relative);
+
+/// "builtin:campaigns/scenarios/<name>.toml" if that built-in file exists, else empty.
+std::string BuiltinSourceByName(std::string_view folder, std::string_view name);
+
+}  // namespace dasr

@@ -1,0 +1,116 @@
+#include "planner/planner.h"
+
+#include <cassert>
+#include <cmath>
+
+#include "common/input_error.h"
+#include "planner/sdls.h"
+
+namespace dasr {
+
+bool PlannerOptions::IsValid(std::string* why) const {
+  auto fail = [why](const std::string& message) {
+    if (why != nullptr) *why = message;
+    return false;
+  };
+  if (!k_e.allFinite() || (k_e.array() < 0.0).any()) return fail("k_e must be finite and >= 0");
+  if (!k_0.allFinite() || (k_0.array() < 0.0).any()) return fail("k_0 must be finite and >= 0");
+  if (!(xi > 0.0) || !std::isfinite(xi)) return fail("xi must be > 0");
+  if (!(lambda_m >= 0.0) || !std::isfinite(lambda_m)) return fail("lambda_m must be >= 0");
+  if (!(sdls_gamma_max > 0.0) || !std::isfinite(sdls_gamma_max)) return fail("sdls_gamma_max must be > 0");
+  return true;
+}
+
+const std::vector<std::string>& PlannerOptions::Names() {
+  static const std::vector<std::string> names = {"pose_feedback", "open_loop", "dls", "chiaverini", "sdls"};
+  return names;
+}
+
+PlannerOptions PlannerOptions::ForName(const std::string& name, const PlannerOptions& base) {
+  PlannerOptions out = base;
+  out.name = name;
+  if (name == "pose_feedback") {
+    out.mission_inverse = MissionInverse::kPaperCosine;
+  } else if (name == "open_loop") {  // the stand-in for Xu et al. (ERRATA P3)
+    out.mission_inverse = MissionInverse::kPaperCosine;
+    out.k_e.setZero();
+    out.k_0.setZero();
+  } else if (name == "dls") {
+    out.mission_inverse = MissionInverse::kConstantDamping;
+  } else if (name == "chiaverini") {
+    out.mission_inverse = MissionInverse::kSmallestOnly;
+  } else if (name == "sdls") {
+    out.mission_inverse = MissionInverse::kSdls;
+  } else {
+    std::string known;
+    for (const std::string& n : Names()) known += (known.empty() ? "" : ", ") + n;
+    throw InputError("unknown planner '" + name + "' (known: " + known + ")");
+  }
+  return out;
+}
+
+PlannerWorkspace::PlannerWorkspace(const Robot& robot) : kin(robot) {
+  command.theta_dot_a = Eigen::VectorXd::Zero(robot.num_joints(ArmId::kMission));
+  command.theta_dot_b = Eigen::VectorXd::Zero(robot.num_joints(ArmId::kBalance));
+  command.wheel_speeds = Eigen::VectorXd::Zero(robot.num_wheels());
+}
+
+Planner::Planner(const Robot& robot, PlannerOptions options) : robot_(robot), options_(std::move(options)) {
+  std::string why;
+  if (!options_.IsValid(&why)) throw InputError("planner " + options_.name + ": " + why);
+}
+
+const Kinematics& Planner::Observe(const RobotState& measured, PlannerWorkspace* ws) const {
+  return ComputeKinematics(robot_, measured, &ws->kin);
+}
+
+const PlannerCommand& Planner::Plan(const PlannerInput& in, PlannerWorkspace* ws) const {
+  const Kinematics& kin = ws->kin;
+  assert(kin.p_NC0 == in.measured->p_NC0);
+  PlannerCommand& cmd = ws->command;
+  const DampingOptions paper{DampingSchedule::kPaperCosine, options_.xi, options_.lambda_m};
+
+  // Base: e_0 -> 0 at k_0 (eq. 24); V0_cmd = V0_d - J_e^-1 k_0 e_0 (E1, E5).
+  cmd.e_base = PoseError(kin.p_NC0, in.measured->q_NB, in.desired_base);
+  Vector6d V0_desired;
+  V0_desired << in.desired_base.v_NX, in.desired_base.w_NX;
+  cmd.V0_cmd = V0_desired - ErrorFeedbackTwist(kin.R_NB, cmd.e_base, options_.k_0);
+
+  // Mission arm, eq. (21)/(22): J_m theta_dot_a = V_ed - J_e^-1 k_e e_e - J_0 V0_cmd (E5: J_e^-1 J_ed V_ed = V_ed).
+  cmd.e_ee = PoseError(in.p_NE, in.q_NE, in.desired_ee);
+  Vector6d V_ed;
+  V_ed << in.desired_ee.v_NX, in.desired_ee.w_NX;
+  const Vector6d x = V_ed - ErrorFeedbackTwist(in.q_NE.toRotationMatrix(), cmd.e_ee, options_.k_e) - kin.J0 * cmd.V0_cmd;
+  const SmallMatrix Jm = kin.Jm;
+  SmallVector theta_dot_a;
+  if (options_.mission_inverse == MissionInverse::kSdls) {
+    theta_dot_a = ApplySdls(Jm, x, in.period, options_.sdls_gamma_max, &cmd.mission);
+  } else {
+    DampingOptions mission = paper;
+    if (options_.mission_inverse == MissionInverse::kConstantDamping) mission.schedule = DampingSchedule::kConstant;
+    if (options_.mission_inverse == MissionInverse::kSmallestOnly) mission.schedule = DampingSchedule::kSmallestOnly;
+    cmd.mission = ApplyDampedInverse(Jm, x, mission, &theta_dot_a);
+  }
+  cmd.theta_dot_a = theta_dot_a;
+
+  // Balance arm, eq. (28) with ERRATA E1: theta_dot_b = (J_Tw^b)^# (P - H_0v V0_cmd - J_Tw^a theta_dot_a).
+  const double sign28 = options_.printed_sign_eq28 ? -1.0 : 1.0;
+  const SmallVector rhs_b = in.F.head<3>() - sign28 * (kin.H0.topRows<3>() * cmd.V0_cmd) -
+                            kin.Ha.topRows<3>() * cmd.theta_dot_a;
+  SmallVector theta_dot_b;
+  cmd.balance = ApplyDampedInverse(kin.Hb.topRows<3>(), rhs_b, paper, &theta_dot_b);
+  cmd.theta_dot_b = theta_dot_b;
+
+  // Wheels, eq. (29) with ERRATA E2: w_c = (H_w^w)^# (L - H_0w V0_cmd - H_wphi^a theta_dot_a - H_wphi^b theta_dot_b).
+  if (robot_.num_wheels() > 0) {
+    const double sign29 = options_.printed_sign_eq29 ? -1.0 : 1.0;
+    const SmallVector rhs_w = in.F.tail<3>() - sign29 * (kin.H0.bottomRows<3>() * cmd.V0_cmd) -
+                              kin.Ha.bottomRows<3>() * cmd.theta_dot_a - kin.Hb.bottomRows<3>() * cmd.theta_dot_b;
+    SmallVector wheel_speeds;
+    ApplyDampedInverse(kin.Hw.bottomRows<3>(), rhs_w, paper, &wheel_speeds);
+    cmd.wheel_speeds = wheel_speeds;
+  }
+  return cmd;
+}
+
+}  // namespace dasr

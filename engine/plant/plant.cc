@@ -1,0 +1,177 @@
+#include "plant/plant.h"
+
+#include <cmath>
+
+#include "common/input_error.h"
+#include "robot/momentum.h"
+
+namespace dasr {
+
+bool PlantOptions::IsValid(std::string* why) const {
+  auto fail = [why](const std::string& message) {
+    if (why != nullptr) *why = message;
+    return false;
+  };
+  for (double x : {joint_rate_limit, wheel_speed_limit, actuator_time_constant, base_position_noise,
+                   base_attitude_noise, ee_position_noise, ee_attitude_noise}) {
+    if (!(x >= 0.0) || !std::isfinite(x)) return fail("limits, time constants and noise levels must be finite and >= 0");
+  }
+  for (const Disturbance& d : disturbances) {
+    if (!(d.duration > 0.0) || !std::isfinite(d.start) || !d.linear_impulse.allFinite() ||
+        !d.angular_impulse.allFinite()) {
+      return fail("a disturbance needs a finite start, a duration > 0 and finite impulses");
+    }
+  }
+  return true;
+}
+
+Plant::Plant(const Robot& robot, PlantOptions options, const RobotState& initial, const Vector6d& F0)
+    : robot_(robot),
+      options_(std::move(options)),
+      state_(initial),
+      stage_(initial),
+      period_start_(initial),
+      F_(F0),
+      velocity_(RobotVelocity::Zero(robot)),
+      kin_(robot),
+      stage_kin_(robot),
+      noise_(options_.noise_seed, "plant.noise") {
+  std::string why;
+  if (!options_.IsValid(&why)) throw InputError("plant: " + why);
+  state_.q_NB.normalize();
+  ComputeKinematics(robot_, state_, &kin_);
+  UpdateBaseVelocity();
+}
+
+void Plant::UpdateBaseVelocity() { velocity_.V0 = BaseVelocity(kin_, F_, velocity_); }
+
+Vector6d Plant::WrenchAt(double t) const {
+  Vector6d w = Vector6d::Zero();  // [force; torque about C0], in N
+  for (const Disturbance& d : options_.disturbances) {
+    if (t >= d.start && t < d.start + d.duration) {
+      w.head<3>() += d.linear_impulse / d.duration;
+      w.tail<3>() += d.angular_impulse / d.duration;
+    }
+  }
+  return w;
+}
+
+Plant::Derivative Plant::Evaluate(double t_offset, const Eigen::Vector3d& p, const Eigen::Quaterniond& q,
+                                  const Vector6d& F, const Vector6d& wrench, bool reuse_current) {
+  const Kinematics* kin = &kin_;
+  if (!reuse_current) {
+    stage_.p_NC0 = p;
+    stage_.q_NB = q;
+    stage_.theta_a = period_start_.theta_a + t_offset * velocity_.theta_dot_a;
+    stage_.theta_b = period_start_.theta_b + t_offset * velocity_.theta_dot_b;
+    kin = &ComputeKinematics(robot_, stage_, &stage_kin_);
+  }
+  const Vector6d V0 = BaseVelocity(*kin, F, velocity_);  // eq. (6), the plant's own robot
+  Derivative d;
+  d.p_dot = V0.head<3>();
+  const Eigen::Vector3d w = V0.tail<3>();  // in N: q_dot = 1/2 [0, w] (x) q
+  d.q_dot = 0.5 * (Eigen::Quaterniond(0.0, w.x(), w.y(), w.z()) * q).coeffs();
+  d.F_dot.head<3>() = wrench.head<3>();
+  d.F_dot.tail<3>() = wrench.tail<3>() + p.cross(wrench.head<3>());  // torque about N's origin
+  return d;
+}
+
+void Plant::Integrate(double t0, double t1, double t_period_start) {
+  const double h = t1 - t0;
+  const Vector6d wrench = WrenchAt(0.5 * (t0 + t1));
+  const Eigen::Vector3d p = state_.p_NC0;
+  const Eigen::Quaterniond q = state_.q_NB;
+  const Vector6d F = F_;
+  auto advance = [&q](const Eigen::Vector4d& dq, double dt) {
+    Eigen::Quaterniond out;
+    out.coeffs() = q.coeffs() + dt * dq;
+    return out.normalized();
+  };
+  const double s0 = t0 - t_period_start;
+  const Derivative k1 = Evaluate(s0, p, q, F, wrench, /*reuse_current=*/t0 == t_period_start);
+  const Derivative k2 = Evaluate(s0 + h / 2, p + h / 2 * k1.p_dot, advance(k1.q_dot, h / 2), F + h / 2 * k1.F_dot,
+                                 wrench, false);
+  const Derivative k3 = Evaluate(s0 + h / 2, p + h / 2 * k2.p_dot, advance(k2.q_dot, h / 2), F + h / 2 * k2.F_dot,
+                                 wrench, false);
+  const Derivative k4 = Evaluate(s0 + h, p + h * k3.p_dot, advance(k3.q_dot, h), F + h * k3.F_dot, wrench, false);
+  state_.p_NC0 = p + h / 6 * (k1.p_dot + 2 * k2.p_dot + 2 * k3.p_dot + k4.p_dot);
+  state_.q_NB = advance(k1.q_dot + 2 * k2.q_dot + 2 * k3.q_dot + k4.q_dot, h / 6);
+  F_ = F + h / 6 * (k1.F_dot + 2 * k2.F_dot + 2 * k3.F_dot + k4.F_dot);
+  state_.theta_a = period_start_.theta_a + (t1 - t_period_start) * velocity_.theta_dot_a;
+  state_.theta_b = period_start_.theta_b + (t1 - t_period_start) * velocity_.theta_dot_b;
+}
+
+namespace {
+
+// Saturates each entry at +-limit (0: no limit); returns whether any entry was cut.
+bool Saturate(double limit, Eigen::VectorXd* x) {
+  if (limit <= 0.0) return false;
+  bool cut = false;
+  for (Eigen::Index i = 0; i < x->size(); ++i) {
+    if (std::abs((*x)[i]) > limit) {
+      (*x)[i] = std::copysign(limit, (*x)[i]);
+      cut = true;
+    }
+  }
+  return cut;
+}
+
+}  // namespace
+
+void Plant::Step(const Eigen::VectorXd& theta_dot_a, const Eigen::VectorXd& theta_dot_b,
+                 const Eigen::VectorXd& wheel_speeds, double h) {
+  // Actuators: first-order lag towards the command (exact over a held period), then limits.
+  const double blend = options_.actuator_time_constant > 0.0 ? 1.0 - std::exp(-h / options_.actuator_time_constant) : 1.0;
+  velocity_.theta_dot_a += blend * (theta_dot_a - velocity_.theta_dot_a);
+  velocity_.theta_dot_b += blend * (theta_dot_b - velocity_.theta_dot_b);
+  velocity_.wheel_speeds += blend * (wheel_speeds - velocity_.wheel_speeds);
+  joint_rate_limited_ = Saturate(options_.joint_rate_limit, &velocity_.theta_dot_a);
+  joint_rate_limited_ = Saturate(options_.joint_rate_limit, &velocity_.theta_dot_b) || joint_rate_limited_;
+  wheel_speed_limited_ = Saturate(options_.wheel_speed_limit, &velocity_.wheel_speeds);
+
+  period_start_ = state_;
+  const double t_start = time_;
+  const double t_end = static_cast<double>(steps_ + 1) * h;
+  double t = t_start;
+  while (t < t_end) {
+    double t_next = t_end;  // split the period where a pulse starts or ends
+    for (const Disturbance& d : options_.disturbances) {
+      for (double edge : {d.start, d.start + d.duration}) {
+        if (edge > t + 1e-12 && edge < t_next - 1e-12) t_next = edge;
+      }
+    }
+    Integrate(t, t_next, t_start);
+    t = t_next;
+  }
+  ++steps_;
+  time_ = t_end;
+  ComputeKinematics(robot_, state_, &kin_);
+  UpdateBaseVelocity();
+}
+
+void Plant::Measure(PlantMeasurement* out) const {
+  out->state = state_;
+  out->p_NE = kin_.p_NE;
+  out->q_NE = Eigen::Quaterniond(kin_.R_NE);
+  out->V0 = velocity_.V0;
+  const std::uint64_t c = static_cast<std::uint64_t>(steps_) * 12;
+  auto noise3 = [this](std::uint64_t counter, double sigma) {
+    return Eigen::Vector3d(sigma * noise_.Normal(counter), sigma * noise_.Normal(counter + 1),
+                           sigma * noise_.Normal(counter + 2));
+  };
+  auto turn = [](const Eigen::Vector3d& rotation_vector, const Eigen::Quaterniond& q) {
+    const double angle = rotation_vector.norm();
+    if (angle == 0.0) return q;
+    return (Eigen::Quaterniond(Eigen::AngleAxisd(angle, rotation_vector / angle)) * q).normalized();
+  };
+  if (options_.base_position_noise > 0.0) out->state.p_NC0 += noise3(c, options_.base_position_noise);
+  if (options_.base_attitude_noise > 0.0) out->state.q_NB = turn(noise3(c + 3, options_.base_attitude_noise), out->state.q_NB);
+  if (options_.ee_position_noise > 0.0) out->p_NE += noise3(c + 6, options_.ee_position_noise);
+  if (options_.ee_attitude_noise > 0.0) out->q_NE = turn(noise3(c + 9, options_.ee_attitude_noise), out->q_NE);
+}
+
+double Plant::MomentumResidual() const { return (MomentumBodyByBody(robot_, kin_, velocity_) - F_).norm(); }
+
+bool Plant::H0_singular() const { return !(kin_.H0_lu.rcond() > 1e-14); }
+
+}  // namespace dasr

@@ -1,0 +1,105 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "common/counter_rng.h"
+#include "robot/kinematics.h"
+#include "robot/robot.h"
+#include "robot/state.h"
+
+namespace dasr {
+
+/// A rectangular force/torque pulse on the base centre of mass (paper Sec. 4.2, ERRATA G5).
+/// Impulses are in N; the angular one is about C0, so about N's origin L changes by dL + p_NC0 x dP.
+struct Disturbance {
+  double start = 0.0;     ///< [s]
+  double duration = 0.0;  ///< [s], > 0
+  Eigen::Vector3d linear_impulse = Eigen::Vector3d::Zero();   ///< [N s]
+  Eigen::Vector3d angular_impulse = Eigen::Vector3d::Zero();  ///< [N m s]
+};
+
+/// The plant's options; every effect is off at its default (as in S1 and S2).
+struct PlantOptions {
+  double joint_rate_limit = 0.0;         ///< |theta_dot| bound [rad/s]; 0: none
+  double wheel_speed_limit = 0.0;        ///< |w_c| bound [rad/s]; 0: none
+  double actuator_time_constant = 0.0;   ///< first-order lag of every rate [s]; 0: none
+  double base_position_noise = 0.0;      ///< std. dev. of the measured base position [m]
+  double base_attitude_noise = 0.0;      ///< std. dev. per axis of the measured base attitude [rad]
+  double ee_position_noise = 0.0;        ///< end-effector position [m]
+  double ee_attitude_noise = 0.0;        ///< end-effector attitude [rad]
+  std::uint64_t noise_seed = 0;
+  std::vector<Disturbance> disturbances;
+
+  bool IsValid(std::string* why) const;
+};
+
+/// What the planner's sensors report at the start of a period.
+struct PlantMeasurement {
+  RobotState state;                    ///< base pose (with noise) and joints (exact encoders)
+  Eigen::Vector3d p_NE = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond q_NE = Eigen::Quaterniond::Identity();
+  Vector6d V0 = Vector6d::Zero();      ///< base twist at this instant under the last period's rates
+};
+
+/// The free-floating robot. Each Step holds the rates over one control period; the base moves by
+/// eq. (6) with the plant's own robot, integrated by RK4 on (p_NC0, q_NB, F) with stage
+/// quaternions normalised, joints at theta_k + theta_dot (t - t_k), and the period split where a
+/// disturbance starts or ends. Allocation-free after construction. One instance per thread.
+class Plant {
+ public:
+  Plant(const Robot& robot, PlantOptions options, const RobotState& initial, const Vector6d& F0);
+
+  /// Applies limits and lag to the commanded rates and advances by `h` seconds.
+  void Step(const Eigen::VectorXd& theta_dot_a, const Eigen::VectorXd& theta_dot_b,
+            const Eigen::VectorXd& wheel_speeds, double h);
+  /// Fills `out` with the measurement at the current time (noise drawn by step count).
+  void Measure(PlantMeasurement* out) const;
+
+  double time() const { return time_; }
+  std::int64_t steps() const { return steps_; }
+  const RobotState& state() const { return state_; }
+  /// Momentum [P; L about N's origin]: the initial one plus every impulse applied so far.
+  const Vector6d& momentum() const { return F_; }
+  /// Kinematics at the current state (plant robot).
+  const Kinematics& kinematics() const { return kin_; }
+  /// The rates applied over the last period, with the base twist now (eq. 6).
+  const RobotVelocity& velocity() const { return velocity_; }
+  /// |momentum summed body by body from the motion now - momentum()| [N s, N m s].
+  double MomentumResidual() const;
+  /// Whether the last step's rates hit the joint-rate or wheel-speed limit.
+  bool joint_rate_limited() const { return joint_rate_limited_; }
+  bool wheel_speed_limited() const { return wheel_speed_limited_; }
+  /// H0 numerically singular at the current state (reciprocal condition number < 1e-14).
+  bool H0_singular() const;
+
+ private:
+  struct Derivative {
+    Eigen::Vector3d p_dot;
+    Eigen::Vector4d q_dot;  // (x, y, z, w) of q_NB
+    Vector6d F_dot;
+  };
+  Derivative Evaluate(double t_offset, const Eigen::Vector3d& p, const Eigen::Quaterniond& q, const Vector6d& F,
+                      const Vector6d& wrench, bool reuse_current);
+  void Integrate(double t0, double t1, double t_period_start);
+  Vector6d WrenchAt(double t) const;
+  void UpdateBaseVelocity();
+
+  const Robot& robot_;
+  PlantOptions options_;
+  RobotState state_;
+  RobotState stage_;       // scratch for RK4 stages
+  RobotState period_start_;
+  Vector6d F_;
+  RobotVelocity velocity_;
+  Kinematics kin_;         // at state_
+  Kinematics stage_kin_;
+  double time_ = 0.0;
+  std::int64_t steps_ = 0;
+  bool joint_rate_limited_ = false;
+  bool wheel_speed_limited_ = false;
+  CounterRng noise_;
+};
+
+}  // namespace dasr

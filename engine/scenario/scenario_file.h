@@ -1,0 +1,18 @@
+#pragma once
+
+#include <string>
+#include <string_view>
+
+#include "scenario/scenario.h"
+
+namespace dasr {
+
+/// Parses and validates a scenario file (format: campaigns/scenarios/S1.toml, README "Scenario
+/// files"); robot paths inside it are relative to `source`. Throws InputError naming the file, the
+/// key and the value.
+Scenario ParseScenario(std::string_view text, const std::string& source);
+
+/// Loads a scenario by file path, or by the name of a shipped one ("S1", "S2").
+Scenario LoadScenario(const std::string& path_or_name);
+
+}  // namespace dasr

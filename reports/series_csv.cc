@@ -1,0 +1,47 @@
+#include "reports/series_csv.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <fmt/format.h>
+#include <fstream>
+
+#include "common/input_error.h"
+
+namespace dasr {
+
+void WriteFileAtomically(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw InputError(path + ": cannot write file");
+    out << text;
+    out.flush();
+    if (!out) throw InputError(path + ": cannot write file");
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) throw InputError(path + ": cannot write file (" + ec.message() + ")");
+}
+
+void WriteSeriesCsv(const std::string& path, const std::vector<SeriesRow>& series) {
+  std::string text =
+      "t_s,ee_ex_m,ee_ey_m,ee_ez_m,ee_position_error_m,ee_rx_deg,ee_ry_deg,ee_rz_deg,ee_attitude_error_deg,"
+      "base_vx_m_s,base_vy_m_s,base_vz_m_s,base_wx_rad_s,base_wy_rad_s,base_wz_rad_s,"
+      "base_ex_m,base_ey_m,base_ez_m,base_position_error_m,base_rx_deg,base_ry_deg,base_rz_deg,"
+      "base_attitude_error_deg,sigma_min_Jm,momentum_residual\n";
+  text.reserve(series.size() * 400);
+  for (const SeriesRow& r : series) {
+    const auto& e = r.ee_position_error;
+    const auto& a = r.ee_rotation_error_deg;
+    const auto& b = r.base_position_error;
+    const auto& c = r.base_rotation_error_deg;
+    text += fmt::format("{:.6f},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},", r.t, e.x(), e.y(), e.z(),
+                        e.norm(), a.x(), a.y(), a.z(), a.norm());
+    text += fmt::format("{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},", r.V0[0], r.V0[1], r.V0[2], r.V0[3], r.V0[4], r.V0[5]);
+    text += fmt::format("{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.3e}\n", b.x(), b.y(), b.z(),
+                        b.norm(), c.x(), c.y(), c.z(), c.norm(), r.sigma_min_Jm, r.momentum_residual);
+  }
+  WriteFileAtomically(path, text);
+}
+
+}  // namespace dasr

@@ -1,0 +1,17 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "scenario/run_scenario.h"
+
+namespace dasr {
+
+/// Writes a scenario's time series as CSV (header row; SI units and degrees as the column names
+/// say) to `path`, through a temporary file renamed into place. Throws InputError if it cannot.
+void WriteSeriesCsv(const std::string& path, const std::vector<SeriesRow>& series);
+
+/// Writes `text` to `path` atomically (temporary file + rename). Throws InputError if it cannot.
+void WriteFileAtomically(const std::string& path, const std::string& text);
+
+}  // namespace dasr
