@@ -7,6 +7,7 @@
 
 #include "cli/scenario_json.h"
 #include "common/input_error.h"
+#include "reports/paper_report.h"
 #include "reports/series_csv.h"
 #include "scenario/run_scenario.h"
 #include "scenario/scenario_file.h"
@@ -44,6 +45,13 @@ int RunOneScenario(const std::string& path_or_name, const std::string& planner, 
   return 0;
 }
 
+int WritePaper(const std::string& outdir) {
+  const dasr::PaperReport report = dasr::WritePaperReport(outdir);
+  std::printf("%s\n", report.table_markdown.c_str());
+  for (const std::string& file : report.files) std::printf("wrote %s\n", file.c_str());
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -65,6 +73,10 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember(dasr::PlannerOptions::Names()));
   scenario->add_option("--series", series_path, "also write the time series (one row per control period) as CSV");
 
+  std::string paper_dir;
+  CLI::App* paper = app.add_subcommand("paper", "Run S1 and S2 with both planners; write CSVs, SVG figures and comparison.md");
+  paper->add_option("OUTDIR", paper_dir, "output folder (created if missing)")->required();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -76,9 +88,13 @@ int main(int argc, char** argv) {
     if (run->parsed()) return PrintRobot("");
     if (robot->parsed()) return PrintRobot(robot_path);
     if (scenario->parsed()) return RunOneScenario(scenario_arg, planner_name, json, series_path);
+    if (paper->parsed()) return WritePaper(paper_dir);
   } catch (const dasr::InputError& e) {
     std::fprintf(stderr, "dasr: error: %s\n", e.what());
     return kExitInputError;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "dasr: failed: %s\n", e.what());
+    return 1;
   }
   return 0;
 }

@@ -25,6 +25,7 @@ std::string ScenarioResultJson(const std::string& scenario_name, const ScenarioR
   j["max_base_position_error_m"] = m.max_base_position_error_m;
   j["max_base_attitude_error_deg"] = m.max_base_attitude_error_deg;
   j["momentum_residual"] = m.momentum_residual;
+  j["max_body_momentum_Ns"] = m.max_body_momentum;
   j["peak_joint_rate_rad_s"] = m.peak_joint_rate_rad_s;
   j["peak_wheel_speed_rad_s"] = m.peak_wheel_speed_rad_s;
   j["min_sigma_Jm"] = m.min_sigma_Jm;

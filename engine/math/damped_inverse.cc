@@ -4,6 +4,7 @@
 #include <Eigen/SVD>
 #include <cassert>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace dasr {
@@ -22,19 +23,43 @@ double DampingSquared(double sigma, bool smallest, const DampingOptions& options
   return 0.0;
 }
 
+namespace {
+
+// y = A^-1 x if 1 / |A^-1|_F > xi, a lower bound on sigma_min (sigma_min = 1 / |A^-1|_2 >= 1 / |A^-1|_F),
+// so that no singular value would be damped. Fixed sizes for the common 3x3 and 6x6 blocks.
+template <int N>
+bool FixedInverse(const SmallMatrix& A, const SmallVector& x, double xi, SmallVector* y, double* bound) {
+  using Matrix = Eigen::Matrix<double, N, N>;
+  const Matrix A_inv = Matrix(A).inverse();
+  *bound = 1.0 / A_inv.norm();
+  if (!(std::isfinite(*bound) && *bound > xi)) return false;
+  *y = A_inv * Eigen::Matrix<double, N, 1>(x);
+  return true;
+}
+
+bool InverseIfFarFromSingular(const SmallMatrix& A, const SmallVector& x, double xi, SmallVector* y, double* bound) {
+  if (A.rows() == 3) return FixedInverse<3>(A, x, xi, y, bound);
+  if (A.rows() == 6) return FixedInverse<6>(A, x, xi, y, bound);
+  const SmallMatrix A_inv = Eigen::PartialPivLU<SmallMatrix>(A).inverse();
+  *bound = 1.0 / A_inv.norm();
+  if (!(std::isfinite(*bound) && *bound > xi)) return false;
+  *y = A_inv * x;
+  return true;
+}
+
+}  // namespace
+
 DampedInverseInfo ApplyDampedInverse(const SmallMatrix& A, const SmallVector& x, const DampingOptions& options,
                                      SmallVector* y) {
   assert(A.rows() == x.size());
   DampedInverseInfo info;
+  if (!A.allFinite() || !x.allFinite()) {  // an SVD of NaNs may never converge: report, do not hang
+    *y = SmallVector::Constant(A.cols(), std::numeric_limits<double>::quiet_NaN());
+    info.sigma_min = std::numeric_limits<double>::quiet_NaN();
+    return info;
+  }
   if (A.rows() == A.cols() && options.schedule != DampingSchedule::kConstant) {
-    const Eigen::PartialPivLU<SmallMatrix> lu(A);
-    const SmallMatrix A_inv = lu.inverse();
-    const double bound = 1.0 / A_inv.norm();  // sigma_min >= 1 / |A^-1|_2 >= 1 / |A^-1|_F
-    if (std::isfinite(bound) && bound > options.xi) {
-      *y = A_inv * x;
-      info.sigma_min = bound;
-      return info;
-    }
+    if (InverseIfFarFromSingular(A, x, options.xi, y, &info.sigma_min)) return info;
   }
   const Eigen::JacobiSVD<SmallMatrix> svd(A, Eigen::ComputeThinU | Eigen::ComputeThinV);
   const auto& s = svd.singularValues();

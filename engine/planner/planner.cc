@@ -64,9 +64,16 @@ const Kinematics& Planner::Observe(const RobotState& measured, PlannerWorkspace*
   return ComputeKinematics(robot_, measured, &ws->kin);
 }
 
+const Kinematics& Planner::Observe(const RobotState& measured, const Kinematics& kin, PlannerWorkspace* ws) const {
+  assert(kin.p_NC0 == measured.p_NC0 || !measured.p_NC0.allFinite());
+  (void)measured;
+  ws->kin = kin;  // same sizes: no allocation
+  return ws->kin;
+}
+
 const PlannerCommand& Planner::Plan(const PlannerInput& in, PlannerWorkspace* ws) const {
   const Kinematics& kin = ws->kin;
-  assert(kin.p_NC0 == in.measured->p_NC0);
+  assert(kin.p_NC0 == in.measured->p_NC0 || !in.measured->p_NC0.allFinite());  // Observe() came first
   PlannerCommand& cmd = ws->command;
   const DampingOptions paper{DampingSchedule::kPaperCosine, options_.xi, options_.lambda_m};
 

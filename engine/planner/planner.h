@@ -78,6 +78,9 @@ class Planner {
   /// Computes the planner's kinematics at the measured state into `ws->kin` (for a momentum
   /// estimate, say). Plan() requires it to have been called for `*input.measured`.
   const Kinematics& Observe(const RobotState& measured, PlannerWorkspace* ws) const;
+  /// The same as Observe(measured, ws) when `kin` was computed by ComputeKinematics for the planner's
+  /// own robot at `measured`: copies it instead of recomputing (bit-identical, and cheaper).
+  const Kinematics& Observe(const RobotState& measured, const Kinematics& kin, PlannerWorkspace* ws) const;
   /// The rates for one period, eqs. (19)-(29) with ERRATA E1-E5.
   const PlannerCommand& Plan(const PlannerInput& input, PlannerWorkspace* ws) const;
   const PlannerOptions& options() const { return options_; }

@@ -2,6 +2,7 @@
 
 #include <Eigen/SVD>
 #include <cassert>
+#include <limits>
 
 namespace dasr {
 namespace {
@@ -19,6 +20,10 @@ SmallVector ClampMaxAbs(const SmallVector& w, double d, bool* clamped) {
 SmallVector ApplySdls(const SmallMatrix& J, const SmallVector& x, double h, double gamma_max,
                       DampedInverseInfo* info) {
   assert(J.rows() == 6);
+  if (!J.allFinite() || !x.allFinite()) {  // an SVD of NaNs may never converge
+    info->sigma_min = std::numeric_limits<double>::quiet_NaN();
+    return SmallVector::Constant(J.cols(), std::numeric_limits<double>::quiet_NaN());
+  }
   const Eigen::JacobiSVD<SmallMatrix> svd(J, Eigen::ComputeThinU | Eigen::ComputeThinV);
   const auto& s = svd.singularValues();
   info->sigma_min = s[s.size() - 1];

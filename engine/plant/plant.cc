@@ -170,7 +170,9 @@ void Plant::Measure(PlantMeasurement* out) const {
   if (options_.ee_attitude_noise > 0.0) out->q_NE = turn(noise3(c + 9, options_.ee_attitude_noise), out->q_NE);
 }
 
-double Plant::MomentumResidual() const { return (MomentumBodyByBody(robot_, kin_, velocity_) - F_).norm(); }
+double Plant::MomentumResidual(double* largest_body_momentum) const {
+  return (MomentumBodyByBody(robot_, kin_, velocity_, largest_body_momentum) - F_).norm();
+}
 
 bool Plant::H0_singular() const { return !(kin_.H0_lu.rcond() > 1e-14); }
 

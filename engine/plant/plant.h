@@ -67,7 +67,8 @@ class Plant {
   /// The rates applied over the last period, with the base twist now (eq. 6).
   const RobotVelocity& velocity() const { return velocity_; }
   /// |momentum summed body by body from the motion now - momentum()| [N s, N m s].
-  double MomentumResidual() const;
+  /// `largest_body_momentum`, if given, receives max_i |m_i v_i| now.
+  double MomentumResidual(double* largest_body_momentum = nullptr) const;
   /// Whether the last step's rates hit the joint-rate or wheel-speed limit.
   bool joint_rate_limited() const { return joint_rate_limited_; }
   bool wheel_speed_limited() const { return wheel_speed_limited_; }

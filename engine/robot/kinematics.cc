@@ -11,6 +11,7 @@ Kinematics::Kinematics(const Robot& robot)
       p_NCm(robot.num_bodies()),
       p_NJ(robot.num_bodies()),
       z_N(robot.num_bodies(), Eigen::Vector3d::Zero()),
+      I_N(robot.num_bodies()),
       Jm(6, robot.num_joints(ArmId::kMission)),
       Ha(6, robot.num_joints(ArmId::kMission)),
       Hb(6, robot.num_joints(ArmId::kBalance)),
@@ -23,7 +24,7 @@ namespace {
 // p_J(i+1) = c_i + R_N,Li b_i (REFERENCE.md, Geometry). Returns the point after the last b.
 Eigen::Vector3d ArmPoses(const Robot& robot, ArmId id, const Eigen::VectorXd& theta, Kinematics* kin) {
   const ArmParams& arm = robot.arm(id);
-  Eigen::Matrix3d R_NL = kin->R_NB * RotationAboutAxis(Eigen::Vector3d::UnitZ(), arm.mount_angle);
+  Eigen::Matrix3d R_NL = kin->R_NB * robot.R_BM(id);
   Eigen::Vector3d p_NJ = kin->p_NC0 + R_NL * arm.b0;
   for (int i = 0; i < static_cast<int>(arm.links.size()); ++i) {
     const LinkParams& link = arm.links[i];
@@ -46,7 +47,7 @@ void ArmMomentumColumns(const Robot& robot, ArmId id, const Kinematics& kin, Mat
   for (int i = 0; i < n; ++i) {
     const int body = robot.body_index(id, i);
     const double m = robot.body_mass(body);
-    const Eigen::Matrix3d I_N = kin.R_NL[body] * robot.body_inertia(body) * kin.R_NL[body].transpose();
+    const Eigen::Matrix3d& I_N = kin.I_N[body];
     const Eigen::Vector3d& c = kin.p_NCm[body];
     for (int j = 0; j <= i; ++j) {
       const int joint_body = robot.body_index(id, j);
@@ -93,13 +94,15 @@ const Kinematics& ComputeKinematics(const Robot& robot, const RobotState& state,
   for (int b = 0; b < robot.num_bodies(); ++b) {
     const double m = robot.body_mass(b);
     const Eigen::Vector3d& c = kin->p_NCm[b];
-    const Eigen::Matrix3d I_N = kin->R_NL[b] * robot.body_inertia(b) * kin->R_NL[b].transpose();
-    const Eigen::Matrix3d r_cross = Skew(c - kin->p_NC0);
-    const Eigen::Matrix3d c_cross = Skew(c);
+    kin->I_N[b] = kin->R_NL[b] * robot.body_inertia(b) * kin->R_NL[b].transpose();
+    const Eigen::Matrix3d& I_N = kin->I_N[b];
+    const Eigen::Vector3d r = c - kin->p_NC0;
     kin->H0.topLeftCorner<3, 3>().diagonal().array() += m;
-    kin->H0.topRightCorner<3, 3>() -= m * r_cross;
-    kin->H0.bottomLeftCorner<3, 3>() += m * c_cross;
-    kin->H0.bottomRightCorner<3, 3>() += I_N - m * c_cross * r_cross;
+    kin->H0.topRightCorner<3, 3>() -= m * Skew(r);
+    kin->H0.bottomLeftCorner<3, 3>() += m * Skew(c);
+    // I_N - m [c]x [r]x, with [c]x [r]x = r c^T - (c . r) I.
+    kin->H0.bottomRightCorner<3, 3>() += I_N - m * (r * c.transpose());
+    kin->H0.bottomRightCorner<3, 3>().diagonal().array() += m * c.dot(r);
   }
   ArmMomentumColumns(robot, ArmId::kMission, *kin, &kin->Ha);
   ArmMomentumColumns(robot, ArmId::kBalance, *kin, &kin->Hb);

@@ -21,6 +21,7 @@ struct Kinematics {
   std::vector<Eigen::Vector3d> p_NCm;  ///< body centre of mass, in N [m]
   std::vector<Eigen::Vector3d> p_NJ;   ///< the body's joint J_i, in N [m] (base: C0)
   std::vector<Eigen::Vector3d> z_N;    ///< the body's joint axis, in N (base: zero)
+  std::vector<Eigen::Matrix3d> I_N;    ///< inertia about the body's centre of mass, in N [kg m^2]
 
   Eigen::Matrix3d R_NB;
   Eigen::Vector3d p_NC0;

@@ -1,5 +1,7 @@
 #include "robot/momentum.h"
 
+#include <algorithm>
+
 namespace dasr {
 
 Vector6d MomentumFromMap(const Kinematics& kin, const RobotVelocity& velocity) {
@@ -12,7 +14,7 @@ namespace {
 // Adds one arm's bodies: velocities propagate outwards, w_i = w_(i-1) + z_i theta_dot_i and the
 // joint point moves with the parent, so v_Ci = v_Ji + w_i x (c_i - p_Ji).
 void AddArm(const Robot& robot, ArmId id, const Kinematics& kin, const RobotVelocity& velocity,
-            const Eigen::VectorXd& theta_dot, Vector6d* F) {
+            const Eigen::VectorXd& theta_dot, Vector6d* F, double* largest) {
   const Eigen::Vector3d v0 = velocity.V0.head<3>();
   Eigen::Vector3d w = velocity.V0.tail<3>();
   const ArmParams& arm = robot.arm(id);
@@ -29,6 +31,7 @@ void AddArm(const Robot& robot, ArmId id, const Kinematics& kin, const RobotVelo
     const Eigen::Matrix3d I_N = kin.R_NL[body] * robot.body_inertia(body) * kin.R_NL[body].transpose();
     F->head<3>() += m * v_c;
     F->tail<3>() += I_N * w + m * c.cross(v_c);
+    *largest = std::max(*largest, m * v_c.norm());
     p_prev = kin.p_NJ[body];
     v_prev = v_J;
   }
@@ -36,15 +39,18 @@ void AddArm(const Robot& robot, ArmId id, const Kinematics& kin, const RobotVelo
 
 }  // namespace
 
-Vector6d MomentumBodyByBody(const Robot& robot, const Kinematics& kin, const RobotVelocity& velocity) {
+Vector6d MomentumBodyByBody(const Robot& robot, const Kinematics& kin, const RobotVelocity& velocity,
+                            double* largest_body_momentum) {
   Vector6d F = Vector6d::Zero();
+  double largest = robot.body_mass(0) * velocity.V0.head<3>().norm();
   const Eigen::Vector3d v0 = velocity.V0.head<3>();
   const Eigen::Vector3d w0 = velocity.V0.tail<3>();
   const Eigen::Matrix3d I0_N = kin.R_NB * robot.body_inertia(0) * kin.R_NB.transpose();
   F.head<3>() += robot.body_mass(0) * v0;
   F.tail<3>() += I0_N * w0 + robot.body_mass(0) * kin.p_NC0.cross(v0);
-  AddArm(robot, ArmId::kMission, kin, velocity, velocity.theta_dot_a, &F);
-  AddArm(robot, ArmId::kBalance, kin, velocity, velocity.theta_dot_b, &F);
+  AddArm(robot, ArmId::kMission, kin, velocity, velocity.theta_dot_a, &F, &largest);
+  AddArm(robot, ArmId::kBalance, kin, velocity, velocity.theta_dot_b, &F, &largest);
+  if (largest_body_momentum != nullptr) *largest_body_momentum = largest;
   for (int k = 0; k < robot.num_wheels(); ++k) {
     const WheelParams& wheel = robot.params().wheels[k];
     F.tail<3>() += wheel.spin_inertia * velocity.wheel_speeds[k] * (kin.R_NB * wheel.axis);

@@ -37,19 +37,16 @@ Robot::Robot(RobotParams params) : params_(std::move(params)) {
     Demand(std::abs(wheel.axis.norm() - 1.0) < 1e-12, "wheel axis is unit length");
   }
   params_.initial_state.q_NB.normalize();
-}
-
-double Robot::body_mass(int body) const {
-  if (body == 0) return params_.base_mass;
-  const int na = num_joints(ArmId::kMission);
-  return body <= na ? params_.mission_arm.links[body - 1].mass : params_.balance_arm.links[body - 1 - na].mass;
-}
-
-const Eigen::Matrix3d& Robot::body_inertia(int body) const {
-  if (body == 0) return params_.base_inertia;
-  const int na = num_joints(ArmId::kMission);
-  return body <= na ? params_.mission_arm.links[body - 1].inertia
-                    : params_.balance_arm.links[body - 1 - na].inertia;
+  body_mass_.push_back(params_.base_mass);
+  body_inertia_.push_back(params_.base_inertia);
+  for (const ArmParams* arm : {&params_.mission_arm, &params_.balance_arm}) {
+    for (const LinkParams& link : arm->links) {
+      body_mass_.push_back(link.mass);
+      body_inertia_.push_back(link.inertia);
+    }
+  }
+  R_BM_[0] = Eigen::AngleAxisd(params_.mission_arm.mount_angle, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  R_BM_[1] = Eigen::AngleAxisd(params_.balance_arm.mount_angle, Eigen::Vector3d::UnitZ()).toRotationMatrix();
 }
 
 }  // namespace dasr

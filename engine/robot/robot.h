@@ -76,9 +76,11 @@ class Robot {
   int wheel_velocity_offset() const { return 6 + num_joints(ArmId::kMission) + num_joints(ArmId::kBalance); }
   /// Body index of link i (0-based) of arm `id`.
   int body_index(ArmId id, int link) const { return 1 + velocity_offset(id) - 6 + link; }
-  double body_mass(int body) const;
+  double body_mass(int body) const { return body_mass_[body]; }
   /// Inertia about the body's centre of mass, in its own frame [kg m^2].
-  const Eigen::Matrix3d& body_inertia(int body) const;
+  const Eigen::Matrix3d& body_inertia(int body) const { return body_inertia_[body]; }
+  /// R_BM: the mount frame of arm `id` in the base frame (a turn about z_B).
+  const Eigen::Matrix3d& R_BM(ArmId id) const { return R_BM_[static_cast<int>(id)]; }
   double total_mass() const { return total_mass_; }
 
  private:
@@ -86,6 +88,9 @@ class Robot {
   int num_bodies_;
   int num_velocities_;
   double total_mass_;
+  std::vector<double> body_mass_;
+  std::vector<Eigen::Matrix3d> body_inertia_;
+  Eigen::Matrix3d R_BM_[2];
 };
 
 }  // namespace dasr

@@ -117,6 +117,8 @@ ScenarioResult RunScenario(const Scenario& scenario, const RunOptions& options) 
   const double filter_gain = 1.0 - std::exp(-h / scenario.momentum_filter_time_constant);
   RobotVelocity commanded = RobotVelocity::Zero(model);
 
+  const bool shared_kinematics = scenario.robot == scenario.plant_robot && scenario.plant.base_position_noise == 0.0 &&
+                                 scenario.plant.base_attitude_noise == 0.0;
   double last_pulse_end = 0.0;
   for (const Disturbance& d : scenario.plant.disturbances) last_pulse_end = std::max(last_pulse_end, d.start + d.duration);
   HoldTracker hold;
@@ -135,7 +137,10 @@ ScenarioResult RunScenario(const Scenario& scenario, const RunOptions& options) 
   for (long long k = 0; k < steps; ++k) {
     const double t = static_cast<double>(k) * h;
     plant.Measure(&measured);
-    const Kinematics& kin = planner.Observe(measured.state, &ws);
+    // With the planner's model equal to the plant's robot and an exact base measurement, the planner's
+    // kinematics are the plant's: reuse them rather than compute them twice.
+    const Kinematics& kin = shared_kinematics ? planner.Observe(measured.state, plant.kinematics(), &ws)
+                                              : planner.Observe(measured.state, &ws);
     if (scenario.momentum == MomentumKnowledge::kExact) {
       input.F = plant.momentum();
     } else {
@@ -178,7 +183,8 @@ ScenarioResult RunScenario(const Scenario& scenario, const RunOptions& options) 
     const Vector6d e_base = PoseError(truth.p_NC0, plant.state().q_NB, desired_base);
     const double pos = e_ee.head<3>().norm(), att = AttitudeErrorAngle(e_ee) * kRadToDeg;
     const double base_pos = e_base.head<3>().norm(), base_att = AttitudeErrorAngle(e_base) * kRadToDeg;
-    const double residual = plant.MomentumResidual();
+    double body_momentum = 0.0;
+    const double residual = plant.MomentumResidual(&body_momentum);
     if (!std::isfinite(pos + att + base_pos + base_att + residual) || !plant.velocity().V0.allFinite()) {
       fail(RunOutcome::kNumericalFailure, fmt::format("non-finite state at t = {:.3f} s", t1));
       break;
@@ -198,6 +204,7 @@ ScenarioResult RunScenario(const Scenario& scenario, const RunOptions& options) 
     m.max_base_position_error_m = std::max(m.max_base_position_error_m, base_pos);
     m.max_base_attitude_error_deg = std::max(m.max_base_attitude_error_deg, base_att);
     m.momentum_residual = std::max(m.momentum_residual, residual);
+    m.max_body_momentum = std::max(m.max_body_momentum, body_momentum);
     const RobotVelocity& applied = plant.velocity();
     m.peak_joint_rate_rad_s = std::max({m.peak_joint_rate_rad_s, applied.theta_dot_a.cwiseAbs().maxCoeff(),
                                         applied.theta_dot_b.cwiseAbs().maxCoeff()});

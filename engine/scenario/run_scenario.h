@@ -40,6 +40,7 @@ struct ScenarioMetrics {
   double max_base_position_error_m = 0.0;
   double max_base_attitude_error_deg = 0.0;
   double momentum_residual = 0.0;       ///< largest |F body by body - (F0 + impulses)| [N s]
+  double max_body_momentum = 0.0;       ///< largest |m_i v_i| of any body [N s]: the residual's scale
   double peak_joint_rate_rad_s = 0.0;   ///< over both arms, as applied
   double peak_wheel_speed_rad_s = 0.0;
   double min_sigma_Jm = 0.0;            ///< smallest met (exact whenever it is below xi)

@@ -18,7 +18,7 @@ std::shared_ptr<const Robot> ReadRobot(TomlReader& root, const std::string& key,
   try {
     return std::make_shared<const Robot>(LoadRobotFile(robot_source));
   } catch (const InputError& e) {
-    throw InputError(std::string(e.what()) + " (robot of " + root.PathOf(key) + " in " + source + ")");
+    throw InputError(std::string(e.what()) + " (the robot file named by " + root.PathOf(key) + " in " + source + ")");
   }
 }
 

@@ -8,6 +8,8 @@
 #include <fstream>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 namespace {
 
 struct Result {
@@ -59,6 +61,68 @@ TEST(Cli, MissingFileAndBadArgumentsExitWithCode2) {
   EXPECT_EQ(Dasr("no-such-command").exit_code, 2);
   EXPECT_EQ(Dasr("").exit_code, 2);
   EXPECT_EQ(Dasr("--help").exit_code, 0);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(Cli, ScenarioJsonHasEveryKeyOfTheIssue) {
+  const Result run = Dasr("scenario S1 --json");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const nlohmann::json j = nlohmann::json::parse(run.output);
+  for (const char* key : {"max_position_error_m", "max_attitude_error_deg", "final_position_error_m",
+                          "final_attitude_error_deg", "singular_interval_s", "max_base_position_error_m",
+                          "max_base_attitude_error_deg", "momentum_residual", "planner", "steps"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  EXPECT_EQ(j["planner"], "pose_feedback");
+  EXPECT_EQ(j["steps"], 20000);
+  ASSERT_TRUE(j["singular_interval_s"].is_array());
+  EXPECT_LT(j["singular_interval_s"][0].get<double>(), j["singular_interval_s"][1].get<double>());
+  EXPECT_LT(j["final_position_error_m"].get<double>(), 1e-9);
+}
+
+TEST(Cli, ScenarioPlannerOverrideAndSeries) {
+  const std::filesystem::path csv = std::filesystem::temp_directory_path() / "dasr_cli_series.csv";
+  const Result run = Dasr("scenario S1 --json --planner open_loop --series " + csv.string());
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const nlohmann::json j = nlohmann::json::parse(run.output);
+  EXPECT_EQ(j["planner"], "open_loop");
+  EXPECT_GT(j["final_position_error_m"].get<double>(), 1e-4);  // the error stays
+  std::ifstream in(csv);
+  std::string header;
+  std::getline(in, header);
+  EXPECT_EQ(header.rfind("t_s,ee_ex_m", 0), 0u) << header;
+  int rows = 0;
+  for (std::string line; std::getline(in, line);) ++rows;
+  EXPECT_EQ(rows, 20000);
+  std::filesystem::remove(csv);
+  EXPECT_EQ(Dasr("scenario S1 --planner magic").exit_code, 2);
+  EXPECT_EQ(Dasr("scenario /nonexistent.toml").exit_code, 2);
+}
+
+TEST(Cli, PaperWritesSeriesFiguresAndTheComparisonTable) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "dasr_cli_paper";
+  std::filesystem::remove_all(dir);
+  const Result run = Dasr("paper " + dir.string());
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  for (const char* f : {"S1_pose_feedback.csv", "S1_open_loop.csv", "S2_pose_feedback.csv", "S2_open_loop.csv",
+                        "fig3_S1_end_effector_position_error.svg", "fig4_S1_end_effector_attitude_error.svg",
+                        "fig5_S1_base_velocity.svg", "fig6_S2_base_velocity.svg", "fig7_S2_base_position_error.svg",
+                        "fig8_S2_base_attitude_error.svg", "comparison.md"}) {
+    ASSERT_TRUE(std::filesystem::exists(dir / f)) << f;
+    EXPECT_GT(std::filesystem::file_size(dir / f), 1000u) << f;
+  }
+  std::ifstream svg(dir / "fig3_S1_end_effector_position_error.svg");
+  const std::string text((std::istreambuf_iterator<char>(svg)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("<svg"), std::string::npos);
+  EXPECT_NE(text.find("<path"), std::string::npos);  // curves were drawn
+  std::ifstream md(dir / "comparison.md");
+  const std::string table((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
+  EXPECT_NE(table.find("4.521e-4 m"), std::string::npos);
+  EXPECT_NE(table.find("G3"), std::string::npos);
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

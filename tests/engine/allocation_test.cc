@@ -7,6 +7,8 @@
 #include <new>
 #include <vector>
 
+#include "planner/planner.h"
+#include "plant/plant.h"
 #include "robot/kinematics.h"
 #include "robot/momentum.h"
 #include "robot/robot_file.h"
@@ -55,6 +57,54 @@ TEST(Allocation, KinematicsMomentumAndBaseVelocityAllocateNothing) {
   }
   EXPECT_EQ(g_allocations.load() - before, 0);
   EXPECT_TRUE(sink.allFinite());
+}
+
+TEST(Allocation, AControlStepPlanAndPlantAllocatesNothing) {
+  const Robot robot = DefaultRobot();
+  const RobotState initial = RobotState::Initial(robot);
+  const Planner planner(robot, PlannerOptions{});
+  PlannerWorkspace ws(robot);
+  PlantOptions options;
+  options.disturbances.push_back(Disturbance{0.01, 0.02, Eigen::Vector3d(0.5, 0, 0), Eigen::Vector3d(0, 0, 0.1)});
+  Plant plant(robot, options, initial, Vector6d::Zero());
+  PlantMeasurement measured;
+  plant.Measure(&measured);  // sizes the measurement's vectors once
+  PlannerInput input;
+  Kinematics kin(robot);
+  ComputeKinematics(robot, initial, &kin);
+  input.desired_ee.p_NX = kin.p_NE + Eigen::Vector3d(1e-3, 0, 0);
+  input.desired_ee.q_NX = Eigen::Quaterniond(kin.R_NE);
+  input.desired_base.p_NX = initial.p_NC0;
+  const long before = g_allocations.load();
+  for (int k = 0; k < 50; ++k) {
+    plant.Measure(&measured);
+    planner.Observe(measured.state, &ws);
+    input.measured = &measured.state;
+    input.p_NE = measured.p_NE;
+    input.q_NE = measured.q_NE;
+    input.F = plant.momentum();
+    const PlannerCommand& cmd = planner.Plan(input, &ws);
+    plant.Step(cmd.theta_dot_a, cmd.theta_dot_b, cmd.wheel_speeds, 1e-3);
+  }
+  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_TRUE(plant.state().p_NC0.allFinite());
+}
+
+TEST(Allocation, TheDampedInverseNearASingularityAllocatesNothing) {
+  // Near the wrist singularity the SVD runs instead of the LU shortcut.
+  const Robot robot = DefaultRobot();
+  RobotState state = RobotState::Initial(robot);
+  state.theta_a[4] = 1e-3;
+  Kinematics kin(robot);
+  ComputeKinematics(robot, state, &kin);
+  const SmallMatrix Jm = kin.Jm;
+  const SmallVector x = SmallVector::Constant(6, 0.1);
+  SmallVector y;
+  const long before = g_allocations.load();
+  const DampedInverseInfo info = ApplyDampedInverse(Jm, x, DampingOptions{}, &y);
+  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_TRUE(info.sigma_min_exact);
+  EXPECT_TRUE(info.damped);
 }
 
 }  // namespace

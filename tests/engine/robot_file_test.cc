@@ -56,9 +56,7 @@ TEST(RobotFile, ShippedFileLoadsWithTable1Values) {
 }
 
 TEST(RobotFile, FileOnDiskEqualsBuiltIn) {
-  const char* source_dir = std::getenv("DASR_SOURCE_DIR");
-  ASSERT_NE(source_dir, nullptr) << "ctest sets DASR_SOURCE_DIR";
-  const Robot on_disk = LoadRobotFile(std::string(source_dir) + "/campaigns/robots/paper.toml");
+  const Robot on_disk = LoadRobotFile(std::string(DASR_SOURCE_DIR) + "/campaigns/robots/paper.toml");
   EXPECT_EQ(on_disk.params().base_inertia, DefaultRobot().params().base_inertia);
   EXPECT_EQ(on_disk.params().initial_state.theta_a, DefaultRobot().params().initial_state.theta_a);
 }

@@ -1,0 +1,203 @@
+#include "reports/paper_report.h"
+
+#include <filesystem>
+#include <fmt/format.h>
+
+#include "common/input_error.h"
+#include "reports/gnuplot.h"
+#include "reports/series_csv.h"
+#include "scenario/scenario_file.h"
+
+namespace dasr {
+namespace {
+
+// Columns of WriteSeriesCsv, 1-based as gnuplot counts them.
+enum Column {
+  kT = 1, kEeX, kEeY, kEeZ, kEeNorm, kEeRx, kEeRy, kEeRz, kEeAngle,
+  kVx, kVy, kVz, kWx, kWy, kWz, kBaseX, kBaseY, kBaseZ, kBaseNorm, kBaseRx, kBaseRy, kBaseRz, kBaseAngle,
+};
+
+const PaperRun& Find(const std::vector<PaperRun>& runs, const std::string& scenario, const std::string& planner) {
+  for (const PaperRun& r : runs) {
+    if (r.scenario == scenario && r.planner == planner) return r;
+  }
+  throw std::logic_error("no run " + scenario + "/" + planner);
+}
+
+std::string CsvName(const PaperRun& r) { return r.scenario + "_" + r.planner + ".csv"; }
+
+// A panel of one run: the columns listed (each scaled), labelled, with the singular interval shaded.
+std::string Panel(const std::string& dir, const PaperRun& run, const std::string& title, const std::string& ylabel,
+                  const std::vector<std::pair<int, std::string>>& columns, double scale, bool log_y = false) {
+  std::string s = fmt::format("set title {}\nset ylabel {}\n", GnuplotQuote(title), GnuplotQuote(ylabel));
+  s += "unset object 1\nunset arrow\n";
+  for (double t : run.pulse_starts) {
+    s += fmt::format("set arrow from {},graph 0 to {},graph 1 nohead dashtype 2 lc rgb '#888888'\n", t, t);
+  }
+  if (run.result.metrics.singular_interval_s) {
+    s += fmt::format("set object 1 rect from {},graph 0 to {},graph 1 fc rgb '#e8e8e8' fs solid noborder behind\n",
+                     run.result.metrics.singular_interval_s->first, run.result.metrics.singular_interval_s->second);
+  }
+  s += log_y ? "set logscale y\nset format y '10^{%L}'\n" : "unset logscale y\nset format y '%g'\n";
+  const std::string file = GnuplotQuote((std::filesystem::path(dir) / CsvName(run)).string());
+  const char* colours[] = {"#1f77b4", "#d62728", "#2ca02c", "#000000"};
+  s += "plot ";
+  for (std::size_t i = 0; i < columns.size(); ++i) {
+    s += fmt::format("{}{} every 10 using 1:(${}*{}) with lines lw 1.5 lc rgb '{}' title {}", i ? ", " : "", file,
+                     columns[i].first, scale, colours[i % 4], GnuplotQuote(columns[i].second));
+  }
+  return s + "\n";
+}
+
+std::string Figure(const std::string& svg, int panels) {
+  return fmt::format(
+      "set terminal svg size 900,{} dynamic enhanced font 'Helvetica,13' background rgb 'white'\n"
+      "set output {}\nset datafile separator ','\nset key inside right top opaque box\nset grid\n"
+      "set lmargin 12\nset rmargin 4\n"
+      "set xlabel 't [s]'\nset multiplot layout {},1\n",
+      330 * panels, GnuplotQuote(svg), panels);
+}
+
+std::string Sci(double x) { return fmt::format("{:.3e}", x); }
+
+}  // namespace
+
+double SettlingTime(const std::vector<SeriesRow>& series, double fraction) {
+  double max_p = 0.0, max_a = 0.0;
+  for (const SeriesRow& r : series) {
+    max_p = std::max(max_p, r.ee_position_error.norm());
+    max_a = std::max(max_a, r.ee_rotation_error_deg.norm());
+  }
+  for (std::size_t i = series.size(); i-- > 0;) {
+    if (series[i].ee_position_error.norm() > fraction * max_p || series[i].ee_rotation_error_deg.norm() > fraction * max_a) {
+      return i + 1 < series.size() ? series[i + 1].t : -1.0;
+    }
+  }
+  return series.empty() ? -1.0 : series.front().t;
+}
+
+PaperReport WritePaperReport(const std::string& outdir) {
+  std::error_code ec;
+  std::filesystem::create_directories(outdir, ec);
+  if (ec) throw InputError(outdir + ": cannot create directory (" + ec.message() + ")");
+  PaperReport report;
+  for (const char* scenario_name : {"S1", "S2"}) {
+    for (const char* planner : {"pose_feedback", "open_loop"}) {
+      Scenario scenario = LoadScenario(scenario_name);
+      scenario.planner = PlannerOptions::ForName(planner, scenario.planner);
+      RunOptions options;
+      options.record_series = true;
+      PaperRun run{scenario_name, planner, RunScenario(scenario, options), {}};
+      for (const Disturbance& d : scenario.plant.disturbances) run.pulse_starts.push_back(d.start);
+      const std::string csv = (std::filesystem::path(outdir) / CsvName(run)).string();
+      WriteSeriesCsv(csv, run.result.series);
+      report.files.push_back(csv);
+      report.runs.push_back(std::move(run));
+    }
+  }
+  const PaperRun& s1 = Find(report.runs, "S1", "pose_feedback");
+  const PaperRun& s1x = Find(report.runs, "S1", "open_loop");
+  const PaperRun& s2 = Find(report.runs, "S2", "pose_feedback");
+  const PaperRun& s2x = Find(report.runs, "S2", "open_loop");
+  const std::string pf = "pose feedback", ol = "open loop (stand-in for Xu et al.)";
+  auto svg = [&](const std::string& name) {
+    const std::string path = (std::filesystem::path(outdir) / name).string();
+    report.files.push_back(path);
+    return path;
+  };
+  const std::vector<std::pair<int, std::string>> ee_p = {{kEeX, "e_x"}, {kEeY, "e_y"}, {kEeZ, "e_z"}, {kEeNorm, "|e_p|"}};
+  const std::vector<std::pair<int, std::string>> ee_r = {{kEeRx, "r_x"}, {kEeRy, "r_y"}, {kEeRz, "r_z"}, {kEeAngle, "angle"}};
+  const std::vector<std::pair<int, std::string>> v = {{kVx, "v_x"}, {kVy, "v_y"}, {kVz, "v_z"}};
+  const std::vector<std::pair<int, std::string>> w = {{kWx, "w_x"}, {kWy, "w_y"}, {kWz, "w_z"}};
+  const std::vector<std::pair<int, std::string>> b_p = {{kBaseX, "e_x"}, {kBaseY, "e_y"}, {kBaseZ, "e_z"}, {kBaseNorm, "|e_p|"}};
+  const std::vector<std::pair<int, std::string>> b_r = {{kBaseRx, "r_x"}, {kBaseRy, "r_y"}, {kBaseRz, "r_z"}, {kBaseAngle, "angle"}};
+  const std::string note = " (grey: σ_{min}(J_m) < ξ)";
+
+  std::string script;
+  script += Figure(svg("fig3_S1_end_effector_position_error.svg"), 2);
+  script += Panel(outdir, s1, "Fig. 3 - S1 end-effector position error, " + pf + note, "error [mm]", ee_p, 1e3);
+  script += Panel(outdir, s1x, "S1 end-effector position error, " + ol, "error [mm]", ee_p, 1e3);
+  script += "unset multiplot\n";
+  script += Figure(svg("fig3b_S1_end_effector_error_log.svg"), 2);
+  script += Panel(outdir, s1, "S1 |e_p|, log scale: exponential decay after the crossing", "|e_p| [m]",
+                  {{kEeNorm, pf}}, 1.0, true);
+  script += Panel(outdir, s1x, "S1 |e_p|, log scale", "|e_p| [m]", {{kEeNorm, ol}}, 1.0, true);
+  script += "unset multiplot\n";
+  script += Figure(svg("fig4_S1_end_effector_attitude_error.svg"), 2);
+  script += Panel(outdir, s1, "Fig. 4 - S1 end-effector attitude error (rotation vector), " + pf, "error [deg]", ee_r, 1.0);
+  script += Panel(outdir, s1x, "S1 end-effector attitude error, " + ol, "error [deg]", ee_r, 1.0);
+  script += "unset multiplot\n";
+  script += Figure(svg("fig5_S1_base_velocity.svg"), 2);
+  script += Panel(outdir, s1, "Fig. 5 - S1 base linear velocity, " + pf, "v_0 [mm/s]", v, 1e3);
+  script += Panel(outdir, s1, "S1 base angular velocity, " + pf, "ω_0 [deg/s]", w, 57.29577951308232);
+  script += "unset multiplot\n";
+  script += Figure(svg("fig6_S2_base_velocity.svg"), 2);
+  script += Panel(outdir, s2, "Fig. 6 - S2 disturbed base linear velocity (dashed: the pulse), " + pf, "v_0 [mm/s]", v, 1e3);
+  script += Panel(outdir, s2, "S2 disturbed base angular velocity, " + pf, "ω_0 [deg/s]", w, 57.29577951308232);
+  script += "unset multiplot\n";
+  script += Figure(svg("fig7_S2_base_position_error.svg"), 2);
+  script += Panel(outdir, s2, "Fig. 7 - S2 base position error, " + pf, "error [mm]", b_p, 1e3);
+  script += Panel(outdir, s2x, "S2 base position error, " + ol, "error [mm]", b_p, 1e3);
+  script += "unset multiplot\n";
+  script += Figure(svg("fig8_S2_base_attitude_error.svg"), 2);
+  script += Panel(outdir, s2, "Fig. 8 - S2 base attitude error, " + pf, "error [deg]", b_r, 1.0);
+  script += Panel(outdir, s2x, "S2 base attitude error, " + ol, "error [deg]", b_r, 1.0);
+  script += "unset multiplot\n";
+  script += Figure(svg("figS2_end_effector_errors.svg"), 2);
+  script += Panel(outdir, s2, "S2 end-effector position error, " + pf, "error [mm]", ee_p, 1e3);
+  script += Panel(outdir, s2, "S2 end-effector attitude error, " + pf, "error [deg]", ee_r, 1.0);
+  script += "unset multiplot\n";
+  RunGnuplot(script);
+
+  auto interval = [](const ScenarioMetrics& m) {
+    return m.singular_interval_s ? fmt::format("{:.3f}-{:.3f} s", m.singular_interval_s->first, m.singular_interval_s->second)
+                                 : std::string("none");
+  };
+  const ScenarioMetrics &a = s1.result.metrics, &b = s1x.result.metrics, &c = s2.result.metrics, &d = s2x.result.metrics;
+  const double settle = SettlingTime(s1.result.series, 0.01);
+  std::string t = "| experiment | quantity | paper | dasr |\n|---|---|---|---|\n";
+  t += fmt::format("| S1, pose feedback | max end-effector position error | 4.521e-4 m | {} m |\n", Sci(a.max_position_error_m));
+  t += fmt::format("| S1, pose feedback | max end-effector attitude error | 1.39 deg | {:.4f} deg |\n", a.max_attitude_error_deg);
+  t += fmt::format("| S1, pose feedback | errors converged by (below 1% of their maxima for good) | 12.65 s | {:.2f} s |\n", settle);
+  t += fmt::format("| S1, pose feedback | final errors | ~0 | {} m, {} deg |\n", Sci(a.final_position_error_m), Sci(a.final_attitude_error_deg));
+  t += fmt::format("| S1 | singular interval (sigma_min(J_m) < xi) | 2.95-8.12 s | {} |\n", interval(a));
+  t += fmt::format("| S1, comparison (Xu) | max end-effector position error | 3.501e-3 m | {} m |\n", Sci(b.max_position_error_m));
+  t += fmt::format("| S1, comparison (Xu) | max end-effector attitude error | 1.86 deg | {:.4f} deg |\n", b.max_attitude_error_deg);
+  t += fmt::format("| S1, comparison (Xu) | final errors | error stays | {} m, {:.4f} deg |\n", Sci(b.final_position_error_m), b.final_attitude_error_deg);
+  t += fmt::format("| S2, pose feedback | max end-effector position error | 1.9e-3 m | {} m |\n", Sci(c.max_position_error_m));
+  t += fmt::format("| S2, pose feedback | max end-effector attitude error | 0.113 deg | {:.4f} deg |\n", c.max_attitude_error_deg);
+  t += fmt::format("| S2, pose feedback | max base position / attitude error | - | {} m, {:.4f} deg |\n", Sci(c.max_base_position_error_m), c.max_base_attitude_error_deg);
+  t += fmt::format("| S2, pose feedback | base held within 1 mm / 0.1 deg after the pulse | errors converge | {:.2f} s, ended by {} |\n", c.base_hold_s, c.base_hold_end);
+  t += fmt::format("| S2, comparison (Xu) | max end-effector position error | 4e-3 m | {} m |\n", Sci(d.max_position_error_m));
+  t += fmt::format("| S2, comparison (Xu) | max end-effector attitude error | 0.126 deg | {:.4f} deg |\n", d.max_attitude_error_deg);
+  t += fmt::format("| S2, comparison (Xu) | final errors | error stays | {} m, {:.4f} deg |\n", Sci(d.final_position_error_m), d.final_attitude_error_deg);
+  report.table_markdown = t;
+
+  std::string md = "# dasr paper: the paper's experiments beside ours\n\n";
+  md += "Generated by `dasr paper`. S1 and S2 are the reference scenarios of ../shared/REFERENCE.md, run with the\n"
+        "pose-feedback planner (eqs. 19-29 with ERRATA E1-E5) and the comparison planner `open_loop`\n"
+        "(k_e = k_0 = 0, the stand-in for Xu et al., ERRATA P3). Time series: the CSV files beside this one.\n\n";
+  md += t;
+  md += "\nThe numbers cannot match the paper's exactly: the paper does not give its joint axes (G1), its Euler\n"
+        "convention (G2), the numeric desired path of its Figure 2 (G3), its gains, threshold, damping and control\n"
+        "period (G4), or the size, direction and duration of its disturbance and how the planner knew P and L (G5);\n"
+        "REFERENCE.md fixes each of these, so our path, and with it when and how deeply the wrist becomes singular,\n"
+        "differ from the paper's. What must and does carry over is the shape: with pose feedback the error\n"
+        "accumulated in the singular region decays exponentially once the arm leaves it, while the comparison\n"
+        "planner keeps it. In S2 the linear impulse makes the system's centre of mass drift for good (ERRATA P1):\n"
+        "the balance arm holds the base only until it runs out of workspace (its J_Tw^b becomes singular), after\n"
+        "which the base and end-effector errors grow again; the paper's 'errors converge' holds only before that.\n"
+        "Once the balance arm has folded (theta3b near -pi) its damped inverse chatters at the control rate\n"
+        "(Figure 6 after about 12 s): ERRATA P2's caveat that the proved decay holds only outside singular regions.\n\n";
+  md += "Figures: ";
+  for (const std::string& f : report.files) {
+    if (f.size() > 4 && f.substr(f.size() - 4) == ".svg") md += "[" + std::filesystem::path(f).filename().string() + "](" + std::filesystem::path(f).filename().string() + ") ";
+  }
+  md += "\n";
+  const std::string md_path = (std::filesystem::path(outdir) / "comparison.md").string();
+  WriteFileAtomically(md_path, md);
+  report.files.push_back(md_path);
+  return report;
+}
+
+}  // namespace dasr

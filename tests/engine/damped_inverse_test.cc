@@ -1,0 +1,144 @@
+// The damped inverse of eq. (22) with ERRATA E3, and SDLS, against closed forms.
+#include "math/damped_inverse.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/LU>
+#include <Eigen/SVD>
+#include <random>
+
+#include "planner/sdls.h"
+
+namespace dasr {
+namespace {
+
+// A 6x6 matrix with the given singular values and random singular vectors.
+SmallMatrix WithSingularValues(const Eigen::Matrix<double, 6, 1>& s, std::mt19937_64& rng) {
+  std::normal_distribution<double> n(0.0, 1.0);
+  Eigen::Matrix<double, 6, 6> a, b;
+  for (int i = 0; i < 36; ++i) a(i) = n(rng), b(i) = n(rng);
+  const Eigen::Matrix<double, 6, 6> U = Eigen::HouseholderQR<Eigen::Matrix<double, 6, 6>>(a).householderQ();
+  const Eigen::Matrix<double, 6, 6> V = Eigen::HouseholderQR<Eigen::Matrix<double, 6, 6>>(b).householderQ();
+  return U * s.asDiagonal() * V.transpose();
+}
+
+SmallVector RandomVector(int n, std::mt19937_64& rng) {
+  std::normal_distribution<double> d(0.0, 1.0);
+  SmallVector x(n);
+  for (int i = 0; i < n; ++i) x[i] = d(rng);
+  return x;
+}
+
+const DampingOptions kPaper{DampingSchedule::kPaperCosine, 0.05, 0.05};
+
+TEST(DampedInverse, EqualsTheExactInverseWhenEverySingularValueExceedsXi) {
+  std::mt19937_64 rng(1);
+  for (double smallest : {0.051, 0.06, 0.5}) {  // 0.051: the LU shortcut's bound fails, the SVD runs
+    Eigen::Matrix<double, 6, 1> s;
+    s << 3, 2, 1, 0.7, 0.3, smallest;
+    const SmallMatrix A = WithSingularValues(s, rng);
+    const SmallVector x = RandomVector(6, rng);
+    SmallVector y;
+    const DampedInverseInfo info = ApplyDampedInverse(A, x, kPaper, &y);
+    const SmallVector exact = A.fullPivLu().solve(x);
+    EXPECT_LT((y - exact).norm(), 1e-12 * exact.norm()) << smallest;
+    EXPECT_FALSE(info.damped);
+    EXPECT_LE(info.sigma_min, smallest * (1 + 1e-12));
+    if (info.sigma_min_exact) EXPECT_NEAR(info.sigma_min, smallest, 1e-12);
+  }
+}
+
+TEST(DampedInverse, IsContinuousInSigmaAtXi) {
+  std::mt19937_64 rng(2);
+  Eigen::Matrix<double, 6, 1> s;
+  s << 3, 2, 1, 0.7, 0.3, 0.05;
+  const SmallVector x = RandomVector(6, rng);
+  std::mt19937_64 same(7);
+  const SmallMatrix below = WithSingularValues(s - Eigen::Matrix<double, 6, 1>::Unit(5) * 1e-9, same);
+  same.seed(7);
+  const SmallMatrix above = WithSingularValues(s + Eigen::Matrix<double, 6, 1>::Unit(5) * 1e-9, same);
+  SmallVector y_below, y_above;
+  ApplyDampedInverse(below, x, kPaper, &y_below);
+  ApplyDampedInverse(above, x, kPaper, &y_above);
+  EXPECT_LT((y_below - y_above).norm(), 1e-6 * y_above.norm());
+  EXPECT_DOUBLE_EQ(DampingSquared(0.05, true, kPaper), 0.0);  // (1 + cos pi) lambda_m^2 / 2 = 0
+  EXPECT_DOUBLE_EQ(DampingSquared(0.0, true, kPaper), 0.05 * 0.05);  // lambda_m is the largest damping
+}
+
+TEST(DampedInverse, OutputNormIsBoundedBySigmaOverSigmaSquaredPlusLambdaSquared) {
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(0.0, 0.1);
+  for (int trial = 0; trial < 200; ++trial) {
+    Eigen::Matrix<double, 6, 1> s;
+    s << 2, 1, u(rng), u(rng), u(rng), 1e-9 * u(rng);
+    const SmallMatrix A = WithSingularValues(s, rng);
+    const SmallVector x = RandomVector(6, rng);
+    SmallVector y;
+    ApplyDampedInverse(A, x, kPaper, &y);
+    double bound = 0.0;
+    for (int i = 0; i < 6; ++i) bound = std::max(bound, s[i] / (s[i] * s[i] + DampingSquared(s[i], i == 5, kPaper)));
+    EXPECT_LE(y.norm(), x.norm() * bound * (1 + 1e-9));
+  }
+}
+
+TEST(DampedInverse, ConstantDampingEqualsTheClosedFormOfWampler) {
+  std::mt19937_64 rng(4);
+  Eigen::Matrix<double, 6, 1> s;
+  s << 3, 2, 1, 0.2, 0.01, 0.0;
+  const SmallMatrix A = WithSingularValues(s, rng);
+  const SmallVector x = RandomVector(6, rng);
+  SmallVector y;
+  ApplyDampedInverse(A, x, {DampingSchedule::kConstant, 0.05, 0.05}, &y);
+  const Eigen::Matrix<double, 6, 6> Ad = A;
+  const Eigen::Matrix<double, 6, 1> closed =
+      Ad.transpose() * (Ad * Ad.transpose() + 0.05 * 0.05 * Eigen::Matrix<double, 6, 6>::Identity()).inverse() *
+      Eigen::Matrix<double, 6, 1>(x);
+  EXPECT_LT((y - SmallVector(closed)).norm(), 1e-10 * closed.norm());
+}
+
+TEST(DampedInverse, RectangularMatricesGiveThePseudoInverse) {
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> n(0.0, 1.0);
+  SmallMatrix wide(3, 5), tall(3, 2);
+  for (int i = 0; i < 15; ++i) wide(i) = n(rng);
+  for (int i = 0; i < 6; ++i) tall(i) = n(rng);
+  const SmallVector x = RandomVector(3, rng);
+  SmallVector y;
+  ApplyDampedInverse(wide, x, kPaper, &y);
+  EXPECT_LT((wide * y - x).norm(), 1e-12);  // minimum-norm solution of an underdetermined system
+  const Eigen::MatrixXd W = wide;
+  EXPECT_LT((Eigen::VectorXd(y) - W.completeOrthogonalDecomposition().solve(Eigen::VectorXd(x))).norm(), 1e-12);
+  ApplyDampedInverse(tall, x, kPaper, &y);
+  const Eigen::MatrixXd T = tall;
+  EXPECT_LT((Eigen::VectorXd(y) - T.colPivHouseholderQr().solve(Eigen::VectorXd(x))).norm(), 1e-12);  // least squares
+}
+
+TEST(Sdls, FarFromSingularAndForSmallStepsItIsTheExactInverse) {
+  std::mt19937_64 rng(6);
+  Eigen::Matrix<double, 6, 1> s;
+  s << 3, 2, 1, 0.7, 0.5, 0.4;
+  const SmallMatrix J = WithSingularValues(s, rng);
+  const SmallVector x = RandomVector(6, rng) * 0.1;
+  DampedInverseInfo info;
+  const SmallVector y = ApplySdls(J, x, 1e-3, M_PI / 4, &info);
+  const SmallVector exact = J.fullPivLu().solve(x);
+  EXPECT_FALSE(info.damped);
+  EXPECT_LT((y - exact).norm(), 1e-12 * exact.norm());
+}
+
+TEST(Sdls, ClampsEachJointStepAtGammaMax) {
+  std::mt19937_64 rng(7);
+  Eigen::Matrix<double, 6, 1> s;
+  s << 3, 2, 1, 0.7, 0.5, 1e-6;
+  const SmallMatrix J = WithSingularValues(s, rng);
+  const SmallVector x = RandomVector(6, rng);
+  DampedInverseInfo info;
+  const double h = 1e-3, gamma_max = M_PI / 4;
+  const SmallVector y = ApplySdls(J, x, h, gamma_max, &info);
+  EXPECT_TRUE(info.damped);
+  EXPECT_LE((y * h).cwiseAbs().maxCoeff(), gamma_max * (1 + 1e-12));
+  EXPECT_NEAR(info.sigma_min, 1e-6, 1e-12);
+}
+
+}  // namespace
+}  // namespace dasr

@@ -1,0 +1,103 @@
+// The free-floating plant: impulses, conservation and the integrator's order.
+#include "plant/plant.h"
+
+#include <gtest/gtest.h>
+
+#include "robot/momentum.h"
+#include "robot/robot_file.h"
+
+namespace dasr {
+namespace {
+
+TEST(Plant, APulseChangesMomentumByExactlyItsImpulse) {
+  const Robot robot = DefaultRobot();
+  PlantOptions options;
+  Disturbance d;
+  d.start = 0.0105;  // not on a period boundary: the plant splits the period there
+  d.duration = 0.05;
+  d.linear_impulse = Eigen::Vector3d(0.5, 0.25, 0.0);
+  d.angular_impulse = Eigen::Vector3d(0.1, 0.0, 0.15);
+  options.disturbances.push_back(d);
+  const Eigen::VectorXd ra = Eigen::VectorXd::Constant(6, 0.1), rb = Eigen::VectorXd::Constant(3, -0.1),
+                        rw = Eigen::VectorXd::Constant(3, 0.2);
+  Plant plant(robot, options, RobotState::Initial(robot), Vector6d::Zero());
+  Eigen::Vector3d p_mid = Eigen::Vector3d::Zero();
+  Vector6d F_before = Vector6d::Zero();
+  for (int k = 0; k < 100; ++k) {
+    if (k == 10) F_before = plant.momentum();
+    plant.Step(ra, rb, rw, 1e-3);
+    if (plant.steps() == 35) p_mid = plant.state().p_NC0;  // t = 35 ms, the pulse's middle
+  }
+  EXPECT_EQ(F_before, Vector6d::Zero());
+  EXPECT_LT((plant.momentum().head<3>() - d.linear_impulse).norm(), 1e-15);
+  // About N's origin: dL + p_NC0 x dP, p_NC0 where the base is during the pulse.
+  EXPECT_LT((plant.momentum().tail<3>() - (d.angular_impulse + p_mid.cross(d.linear_impulse))).norm(), 1e-5);
+  // And the bodies carry it: momentum summed body by body from the motion equals it.
+  double largest = 0.0;
+  const double residual = plant.MomentumResidual(&largest);
+  EXPECT_GT(largest, 0.1);
+  EXPECT_LT(residual, 1e-12 * largest);
+}
+
+TEST(Plant, BasePoseIntegrationIsFourthOrder) {
+  const Robot robot = DefaultRobot();
+  const Eigen::VectorXd ra = (Eigen::VectorXd(6) << 0.3, -0.2, 0.4, 0.5, -0.3, 0.2).finished();
+  const Eigen::VectorXd rb = (Eigen::VectorXd(3) << -0.2, 0.3, 0.1).finished(), rw = Eigen::VectorXd::Constant(3, 0.5);
+  auto final_pose = [&](double h) {
+    Plant plant(robot, PlantOptions{}, RobotState::Initial(robot), Vector6d::Zero());
+    const int steps = static_cast<int>(std::lround(0.8 / h));
+    for (int k = 0; k < steps; ++k) plant.Step(ra, rb, rw, h);
+    return plant.state();
+  };
+  const RobotState reference = final_pose(1e-4);
+  auto error = [&](const RobotState& s) {
+    return (s.p_NC0 - reference.p_NC0).norm() + s.q_NB.angularDistance(reference.q_NB);
+  };
+  const double e1 = error(final_pose(0.08)), e2 = error(final_pose(0.04));
+  std::printf("measured: RK4 base-pose error %.3e at h = 0.08 s, %.3e at 0.04 s, ratio %.2f\n", e1, e2, e1 / e2);
+  EXPECT_GT(e1 / e2, 12.0);  // 2^4 = 16 for a fourth-order method
+  EXPECT_LT(e1 / e2, 20.0);
+}
+
+TEST(Plant, LimitsAndLagShapeTheAppliedRates) {
+  const Robot robot = DefaultRobot();
+  PlantOptions options;
+  options.joint_rate_limit = 0.5;
+  options.wheel_speed_limit = 1.0;
+  options.actuator_time_constant = 0.1;
+  Plant plant(robot, options, RobotState::Initial(robot), Vector6d::Zero());
+  const Eigen::VectorXd ra = Eigen::VectorXd::Constant(6, 2.0), rb = Eigen::VectorXd::Constant(3, 0.2),
+                        rw = Eigen::VectorXd::Constant(3, -5.0);
+  plant.Step(ra, rb, rw, 0.01);
+  EXPECT_NEAR(plant.velocity().theta_dot_b[0], 0.2 * (1 - std::exp(-0.1)), 1e-15);  // lag, below the limit
+  for (int k = 0; k < 200; ++k) plant.Step(ra, rb, rw, 0.01);
+  EXPECT_DOUBLE_EQ(plant.velocity().theta_dot_a.maxCoeff(), 0.5);
+  EXPECT_DOUBLE_EQ(plant.velocity().wheel_speeds.minCoeff(), -1.0);
+  EXPECT_TRUE(plant.joint_rate_limited());
+  EXPECT_TRUE(plant.wheel_speed_limited());
+}
+
+TEST(Plant, MeasurementNoiseIsDeterministicAndHasTheStatedSize) {
+  const Robot robot = DefaultRobot();
+  PlantOptions options;
+  options.ee_position_noise = 1e-3;
+  options.noise_seed = 42;
+  Plant a(robot, options, RobotState::Initial(robot), Vector6d::Zero());
+  Plant b(robot, options, RobotState::Initial(robot), Vector6d::Zero());
+  const Eigen::VectorXd ra = Eigen::VectorXd::Zero(6), rb = Eigen::VectorXd::Zero(3), rw = Eigen::VectorXd::Zero(3);
+  double sum2 = 0.0;
+  const int n = 2000;
+  for (int k = 0; k < n; ++k) {
+    PlantMeasurement ma, mb;
+    a.Measure(&ma);
+    b.Measure(&mb);
+    ASSERT_EQ(ma.p_NE, mb.p_NE);
+    sum2 += (ma.p_NE - a.kinematics().p_NE).squaredNorm();
+    a.Step(ra, rb, rw, 1e-3);
+    b.Step(ra, rb, rw, 1e-3);
+  }
+  EXPECT_NEAR(std::sqrt(sum2 / (3 * n)), 1e-3, 0.05e-3);
+}
+
+}  // namespace
+}  // namespace dasr

@@ -1,0 +1,160 @@
+// The paper's claims and the plant's physics on the shipped scenarios (issue 3, item 7).
+#include "scenario/run_scenario.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "scenario/scenario_file.h"
+
+namespace dasr {
+namespace {
+
+ScenarioResult RunWithSeries(const Scenario& scenario) {
+  RunOptions options;
+  options.record_series = true;
+  return RunScenario(scenario, options);
+}
+
+// Least-squares slope of ln(value(row)) over rows with t in [t0, t1].
+template <typename F>
+double LogSlope(const std::vector<SeriesRow>& series, double t0, double t1, F value) {
+  double n = 0, st = 0, sy = 0, stt = 0, sty = 0;
+  for (const SeriesRow& r : series) {
+    if (r.t < t0 || r.t > t1) continue;
+    const double y = std::log(value(r));
+    n += 1;
+    st += r.t;
+    sy += y;
+    stt += r.t * r.t;
+    sty += r.t * y;
+  }
+  return (n * sty - st * sy) / (n * stt - st * st);
+}
+
+const SeriesRow& At(const std::vector<SeriesRow>& series, double t) {
+  for (const SeriesRow& r : series) {
+    if (r.t >= t - 1e-9) return r;
+  }
+  return series.back();
+}
+
+TEST(S1, PrintedSignOfEquation28MakesTheBaseDriftAndErratumE1MakesItDecay) {
+  Scenario printed = LoadScenario("S1");
+  printed.planner.printed_sign_eq28 = true;
+  const ScenarioResult wrong = RunWithSeries(printed);
+  const ScenarioResult right = RunWithSeries(LoadScenario("S1"));
+  // ERRATA E1: with the printed sign, about 3 cm and 20 deg of base drift within 20 s.
+  EXPECT_GT(wrong.metrics.max_base_position_error_m, 0.02);
+  EXPECT_GT(wrong.metrics.max_base_attitude_error_deg, 15.0);
+  // It grows while the arm moves (until T = 10 s), and no feedback takes it back afterwards.
+  EXPECT_GT(At(wrong.series, 10.0).base_position_error.norm(), At(wrong.series, 5.0).base_position_error.norm());
+  EXPECT_GT(At(wrong.series, 5.0).base_position_error.norm(), At(wrong.series, 2.0).base_position_error.norm());
+  EXPECT_GT(At(wrong.series, 20.0).base_position_error.norm(), 0.5 * wrong.metrics.max_base_position_error_m);
+  // With E1 the base is held: what the arm's motion disturbs, the feedback removes.
+  EXPECT_LT(right.metrics.max_base_position_error_m, 1e-6);
+  EXPECT_LT(right.metrics.max_base_attitude_error_deg, 1e-4);
+  EXPECT_LT(At(right.series, 19.0).base_position_error.norm(), 0.01 * right.metrics.max_base_position_error_m);
+}
+
+TEST(S1, AfterTheCrossingThePoseFeedbackErrorDecaysAtKe) {
+  const Scenario scenario = LoadScenario("S1");
+  const ScenarioResult result = RunWithSeries(scenario);
+  ASSERT_TRUE(result.metrics.singular_interval_s.has_value());
+  const double exit = result.metrics.singular_interval_s->second;
+  const double k_e = scenario.planner.k_e[0];
+  // Half a second starting 0.1 s after the exit: the error falls by e while the floor that holding
+  // the rates sets on the moving path (see TrackingErrorBeforeTheCrossing...) stays near 1% of it.
+  const double slope_p = LogSlope(result.series, exit + 0.1, exit + 0.6,
+                                  [](const SeriesRow& r) { return r.ee_position_error.norm(); });
+  const double slope_q = LogSlope(result.series, exit + 0.1, exit + 0.6,
+                                  [](const SeriesRow& r) { return r.ee_rotation_error_deg.norm(); });
+  std::printf("measured: S1 decay rate after exit at %.3f s: position %.5f /s, attitude %.5f /s (k_e = %g)\n", exit,
+              -slope_p, -slope_q, k_e);
+  EXPECT_NEAR(-slope_p, k_e, 0.02 * k_e) << "position log-slope " << slope_p;
+  EXPECT_NEAR(-slope_q, k_e, 0.02 * k_e) << "attitude log-slope " << slope_q;
+  EXPECT_LT(result.metrics.final_position_error_m, 1e-9);
+}
+
+TEST(S1, TheComparisonPlannersErrorStaysAfterTheCrossing) {
+  Scenario scenario = LoadScenario("S1");
+  scenario.planner = PlannerOptions::ForName("open_loop", scenario.planner);
+  const ScenarioResult result = RunWithSeries(scenario);
+  ASSERT_TRUE(result.metrics.singular_interval_s.has_value());
+  const double exit = result.metrics.singular_interval_s->second;
+  const SeriesRow& at_exit = At(result.series, exit);
+  const double p0 = at_exit.ee_position_error.norm(), a0 = at_exit.ee_rotation_error_deg.norm();
+  ASSERT_GT(p0, 1e-4);
+  for (const SeriesRow& r : result.series) {
+    if (r.t < exit) continue;
+    ASSERT_NEAR(r.ee_position_error.norm(), p0, 0.05 * p0) << "t = " << r.t;
+    ASSERT_NEAR(r.ee_rotation_error_deg.norm(), a0, 0.05 * a0) << "t = " << r.t;
+  }
+}
+
+TEST(S1, MomentumSummedBodyByBodyStaysAtItsInitialValue) {
+  for (const char* planner : {"pose_feedback", "open_loop", "sdls"}) {
+    Scenario scenario = LoadScenario("S1");
+    scenario.planner = PlannerOptions::ForName(planner, scenario.planner);
+    const ScenarioResult result = RunScenario(scenario);
+    ASSERT_GT(result.metrics.max_body_momentum, 0.1) << planner;
+    std::printf("measured: S1 %s momentum residual %.3e N s, largest body momentum %.3e N s\n", planner,
+                result.metrics.momentum_residual, result.metrics.max_body_momentum);
+    EXPECT_LT(result.metrics.momentum_residual, 1e-12 * result.metrics.max_body_momentum)
+        << planner << ": residual " << result.metrics.momentum_residual << " N s, largest body momentum "
+        << result.metrics.max_body_momentum << " N s";
+  }
+}
+
+TEST(S1, TrackingErrorBeforeTheCrossingIsFirstOrderInTheControlPeriod) {
+  // Zero initial error on a feasible, non-singular stretch: the error comes only from holding the
+  // rates over each period, so halving the period halves it.
+  Scenario coarse = LoadScenario("S1");
+  coarse.horizon = 4.5;  // sigma_min(J_m) > xi until 5.3 s
+  Scenario fine = coarse;
+  fine.control_period = coarse.control_period / 2;
+  const ScenarioResult a = RunScenario(coarse), b = RunScenario(fine);
+  ASSERT_FALSE(a.metrics.singular_interval_s.has_value());
+  const double ratio = a.metrics.max_position_error_m / b.metrics.max_position_error_m;
+  std::printf("measured: S1 before the crossing: max error %.4e m at 1 ms, %.4e m at 0.5 ms, ratio %.4f\n",
+              a.metrics.max_position_error_m, b.metrics.max_position_error_m, ratio);
+  EXPECT_NEAR(ratio, 2.0, 0.05) << a.metrics.max_position_error_m << " m at 1 ms, " << b.metrics.max_position_error_m
+                                << " m at 0.5 ms";
+  EXPECT_NEAR(a.metrics.max_attitude_error_deg / b.metrics.max_attitude_error_deg, 2.0, 0.05);
+  EXPECT_GT(a.metrics.max_position_error_m, 1e-6);  // "a few um at 1 ms on S1 before the crossing"
+  EXPECT_LT(a.metrics.max_position_error_m, 1e-5);
+}
+
+TEST(S2, TheKnockIsAbsorbedUntilTheBalanceArmRunsOutOfWorkspace) {
+  const ScenarioResult result = RunWithSeries(LoadScenario("S2"));
+  EXPECT_EQ(result.outcome, RunOutcome::kCompleted);
+  // ERRATA P1: the base is held after the pulse, and the hold ends when J_Tw^b turns singular.
+  EXPECT_GT(result.metrics.base_hold_s, 2.0);
+  EXPECT_EQ(result.metrics.base_hold_end, "balance_arm_singular");
+  const SeriesRow& before_loss = At(result.series, 6.05 + result.metrics.base_hold_s - 0.5);
+  EXPECT_LT(before_loss.base_position_error.norm(), 1e-3);
+  // The momentum residual stays at round-off across the pulse, relative to the body momenta.
+  EXPECT_LT(result.metrics.momentum_residual, 1e-12 * result.metrics.max_body_momentum);
+}
+
+TEST(Scenario, NumericalFailureIsAResultNotACrash) {
+  Scenario scenario = LoadScenario("S1");
+  scenario.horizon = 1.0;
+  scenario.initial.p_NC0.x() = std::nan("");
+  const ScenarioResult result = RunScenario(scenario);
+  EXPECT_EQ(result.outcome, RunOutcome::kNumericalFailure);
+  EXPECT_NE(result.message.find("non-finite"), std::string::npos) << result.message;
+}
+
+TEST(Scenario, WallTimeBudgetEndsTheRun) {
+  Scenario scenario = LoadScenario("S1");
+  RunOptions options;
+  options.max_wall_time_s = 1e-9;
+  const ScenarioResult result = RunScenario(scenario, options);
+  EXPECT_EQ(result.outcome, RunOutcome::kTimedOut);
+  EXPECT_LT(result.metrics.steps, 20000);
+}
+
+}  // namespace
+}  // namespace dasr
