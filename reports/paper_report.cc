@@ -113,40 +113,46 @@ PaperReport WritePaperReport(const std::string& outdir) {
   const std::vector<std::pair<int, std::string>> b_r = {{kBaseRx, "r_x"}, {kBaseRy, "r_y"}, {kBaseRz, "r_z"}, {kBaseAngle, "angle"}};
   const std::string note = " (grey: σ_{min}(J_m) < ξ)";
 
+  struct PanelSpec {
+    const PaperRun* run;
+    std::string title, ylabel;
+    std::vector<std::pair<int, std::string>> columns;
+    double scale;
+    bool log_y = false;
+  };
+  constexpr double kDeg = 57.29577951308232;
+  const std::vector<std::pair<std::string, std::vector<PanelSpec>>> figures = {
+      {"fig3_S1_end_effector_position_error.svg",
+       {{&s1, "Fig. 3 - S1 end-effector position error, " + pf + note, "error [mm]", ee_p, 1e3},
+        {&s1x, "S1 end-effector position error, " + ol, "error [mm]", ee_p, 1e3}}},
+      {"fig3b_S1_end_effector_error_log.svg",
+       {{&s1, "S1 |e_p|, log scale: exponential decay after the crossing", "|e_p| [m]", {{kEeNorm, pf}}, 1.0, true},
+        {&s1x, "S1 |e_p|, log scale", "|e_p| [m]", {{kEeNorm, ol}}, 1.0, true}}},
+      {"fig4_S1_end_effector_attitude_error.svg",
+       {{&s1, "Fig. 4 - S1 end-effector attitude error (rotation vector), " + pf, "error [deg]", ee_r, 1.0},
+        {&s1x, "S1 end-effector attitude error, " + ol, "error [deg]", ee_r, 1.0}}},
+      {"fig5_S1_base_velocity.svg",
+       {{&s1, "Fig. 5 - S1 base linear velocity, " + pf, "v_0 [mm/s]", v, 1e3},
+        {&s1, "S1 base angular velocity, " + pf, "ω_0 [deg/s]", w, kDeg}}},
+      {"fig6_S2_base_velocity.svg",
+       {{&s2, "Fig. 6 - S2 disturbed base linear velocity (dashed: the pulse), " + pf, "v_0 [mm/s]", v, 1e3},
+        {&s2, "S2 disturbed base angular velocity, " + pf, "ω_0 [deg/s]", w, kDeg}}},
+      {"fig7_S2_base_position_error.svg",
+       {{&s2, "Fig. 7 - S2 base position error, " + pf, "error [mm]", b_p, 1e3},
+        {&s2x, "S2 base position error, " + ol, "error [mm]", b_p, 1e3}}},
+      {"fig8_S2_base_attitude_error.svg",
+       {{&s2, "Fig. 8 - S2 base attitude error, " + pf, "error [deg]", b_r, 1.0},
+        {&s2x, "S2 base attitude error, " + ol, "error [deg]", b_r, 1.0}}},
+      {"figS2_end_effector_errors.svg",
+       {{&s2, "S2 end-effector position error, " + pf, "error [mm]", ee_p, 1e3},
+        {&s2, "S2 end-effector attitude error, " + pf, "error [deg]", ee_r, 1.0}}},
+  };
   std::string script;
-  script += Figure(svg("fig3_S1_end_effector_position_error.svg"), 2);
-  script += Panel(outdir, s1, "Fig. 3 - S1 end-effector position error, " + pf + note, "error [mm]", ee_p, 1e3);
-  script += Panel(outdir, s1x, "S1 end-effector position error, " + ol, "error [mm]", ee_p, 1e3);
-  script += "unset multiplot\n";
-  script += Figure(svg("fig3b_S1_end_effector_error_log.svg"), 2);
-  script += Panel(outdir, s1, "S1 |e_p|, log scale: exponential decay after the crossing", "|e_p| [m]",
-                  {{kEeNorm, pf}}, 1.0, true);
-  script += Panel(outdir, s1x, "S1 |e_p|, log scale", "|e_p| [m]", {{kEeNorm, ol}}, 1.0, true);
-  script += "unset multiplot\n";
-  script += Figure(svg("fig4_S1_end_effector_attitude_error.svg"), 2);
-  script += Panel(outdir, s1, "Fig. 4 - S1 end-effector attitude error (rotation vector), " + pf, "error [deg]", ee_r, 1.0);
-  script += Panel(outdir, s1x, "S1 end-effector attitude error, " + ol, "error [deg]", ee_r, 1.0);
-  script += "unset multiplot\n";
-  script += Figure(svg("fig5_S1_base_velocity.svg"), 2);
-  script += Panel(outdir, s1, "Fig. 5 - S1 base linear velocity, " + pf, "v_0 [mm/s]", v, 1e3);
-  script += Panel(outdir, s1, "S1 base angular velocity, " + pf, "ω_0 [deg/s]", w, 57.29577951308232);
-  script += "unset multiplot\n";
-  script += Figure(svg("fig6_S2_base_velocity.svg"), 2);
-  script += Panel(outdir, s2, "Fig. 6 - S2 disturbed base linear velocity (dashed: the pulse), " + pf, "v_0 [mm/s]", v, 1e3);
-  script += Panel(outdir, s2, "S2 disturbed base angular velocity, " + pf, "ω_0 [deg/s]", w, 57.29577951308232);
-  script += "unset multiplot\n";
-  script += Figure(svg("fig7_S2_base_position_error.svg"), 2);
-  script += Panel(outdir, s2, "Fig. 7 - S2 base position error, " + pf, "error [mm]", b_p, 1e3);
-  script += Panel(outdir, s2x, "S2 base position error, " + ol, "error [mm]", b_p, 1e3);
-  script += "unset multiplot\n";
-  script += Figure(svg("fig8_S2_base_attitude_error.svg"), 2);
-  script += Panel(outdir, s2, "Fig. 8 - S2 base attitude error, " + pf, "error [deg]", b_r, 1.0);
-  script += Panel(outdir, s2x, "S2 base attitude error, " + ol, "error [deg]", b_r, 1.0);
-  script += "unset multiplot\n";
-  script += Figure(svg("figS2_end_effector_errors.svg"), 2);
-  script += Panel(outdir, s2, "S2 end-effector position error, " + pf, "error [mm]", ee_p, 1e3);
-  script += Panel(outdir, s2, "S2 end-effector attitude error, " + pf, "error [deg]", ee_r, 1.0);
-  script += "unset multiplot\n";
+  for (const auto& [name, panels] : figures) {
+    script += Figure(svg(name), static_cast<int>(panels.size()));
+    for (const PanelSpec& p : panels) script += Panel(outdir, *p.run, p.title, p.ylabel, p.columns, p.scale, p.log_y);
+    script += "unset multiplot\n";
+  }
   RunGnuplot(script);
 
   auto interval = [](const ScenarioMetrics& m) {

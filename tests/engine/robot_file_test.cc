@@ -10,6 +10,7 @@
 #include <iostream>
 
 #include "common/input_error.h"
+#include "support/input_error_matcher.h"
 
 namespace dasr {
 namespace {
@@ -80,15 +81,7 @@ class BadRobotFileTest : public ::testing::TestWithParam<BadFileCase> {};
 TEST_P(BadRobotFileTest, IsRejectedNamingFileKeyAndValue) {
   const BadFileCase& c = GetParam();
   const std::string path = WriteTemp(c.name, Edit(c));
-  try {
-    LoadRobotFile(path);
-    ADD_FAILURE() << "accepted a malformed robot file (" << c.name << ")";
-  } catch (const InputError& e) {
-    const std::string message = e.what();
-    std::cout << "  " << c.name << ": " << message << "\n";
-    EXPECT_NE(message.find(path), std::string::npos) << message;
-    for (const std::string& s : c.expected) EXPECT_NE(message.find(s), std::string::npos) << "'" << s << "' not in: " << message;
-  }
+  testing::ExpectInputError([&] { LoadRobotFile(path); }, c.name, path, c.expected);
   std::filesystem::remove(path);
 }
 

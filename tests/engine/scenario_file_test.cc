@@ -10,6 +10,7 @@
 
 #include "common/builtin_files.h"
 #include "common/input_error.h"
+#include "support/input_error_matcher.h"
 
 namespace dasr {
 namespace {
@@ -68,15 +69,7 @@ TEST_P(BadScenarioTest, IsRejectedNamingFileKeyAndValue) {
   const std::size_t robot = text.find("../robots/paper.toml");
   if (robot != std::string::npos) text.replace(robot, 20, std::string(DASR_SOURCE_DIR) + "/campaigns/robots/paper.toml");
   std::ofstream(path) << text;
-  try {
-    LoadScenario(path);
-    ADD_FAILURE() << "accepted a malformed scenario (" << c.name << ")";
-  } catch (const InputError& e) {
-    const std::string message = e.what();
-    std::cout << "  " << c.name << ": " << message << "\n";
-    EXPECT_NE(message.find(path), std::string::npos) << message;
-    for (const std::string& s : c.expected) EXPECT_NE(message.find(s), std::string::npos) << "'" << s << "' not in: " << message;
-  }
+  testing::ExpectInputError([&] { LoadScenario(path); }, c.name, path, c.expected);
   std::filesystem::remove(path);
 }
 
