@@ -105,13 +105,13 @@ PaperReport WritePaperReport(const std::string& outdir) {
     report.files.push_back(path);
     return path;
   };
-  const std::vector<std::pair<int, std::string>> ee_p = {{kEeX, "e_x"}, {kEeY, "e_y"}, {kEeZ, "e_z"}, {kEeNorm, "|e_p|"}};
+  const std::vector<std::pair<int, std::string>> ee_p = {{kEeX, "e_x"}, {kEeY, "e_y"}, {kEeZ, "e_z"}, {kEeNorm, "|e_{p}|"}};
   const std::vector<std::pair<int, std::string>> ee_r = {{kEeRx, "r_x"}, {kEeRy, "r_y"}, {kEeRz, "r_z"}, {kEeAngle, "angle"}};
   const std::vector<std::pair<int, std::string>> v = {{kVx, "v_x"}, {kVy, "v_y"}, {kVz, "v_z"}};
   const std::vector<std::pair<int, std::string>> w = {{kWx, "w_x"}, {kWy, "w_y"}, {kWz, "w_z"}};
-  const std::vector<std::pair<int, std::string>> b_p = {{kBaseX, "e_x"}, {kBaseY, "e_y"}, {kBaseZ, "e_z"}, {kBaseNorm, "|e_p|"}};
+  const std::vector<std::pair<int, std::string>> b_p = {{kBaseX, "e_x"}, {kBaseY, "e_y"}, {kBaseZ, "e_z"}, {kBaseNorm, "|e_{p}|"}};
   const std::vector<std::pair<int, std::string>> b_r = {{kBaseRx, "r_x"}, {kBaseRy, "r_y"}, {kBaseRz, "r_z"}, {kBaseAngle, "angle"}};
-  const std::string note = " (grey: σ_{min}(J_m) < ξ)";
+  const std::string note = " (grey: σ_{min}(J_{m}) < ξ)";
 
   struct PanelSpec {
     const PaperRun* run;
@@ -126,17 +126,17 @@ PaperReport WritePaperReport(const std::string& outdir) {
        {{&s1, "Fig. 3 - S1 end-effector position error, " + pf + note, "error [mm]", ee_p, 1e3},
         {&s1x, "S1 end-effector position error, " + ol, "error [mm]", ee_p, 1e3}}},
       {"fig3b_S1_end_effector_error_log.svg",
-       {{&s1, "S1 |e_p|, log scale: exponential decay after the crossing", "|e_p| [m]", {{kEeNorm, pf}}, 1.0, true},
-        {&s1x, "S1 |e_p|, log scale", "|e_p| [m]", {{kEeNorm, ol}}, 1.0, true}}},
+       {{&s1, "S1 |e_{p}|, log scale: exponential decay after the crossing", "|e_{p}| [m]", {{kEeNorm, pf}}, 1.0, true},
+        {&s1x, "S1 |e_{p}|, log scale", "|e_{p}| [m]", {{kEeNorm, ol}}, 1.0, true}}},
       {"fig4_S1_end_effector_attitude_error.svg",
        {{&s1, "Fig. 4 - S1 end-effector attitude error (rotation vector), " + pf, "error [deg]", ee_r, 1.0},
         {&s1x, "S1 end-effector attitude error, " + ol, "error [deg]", ee_r, 1.0}}},
       {"fig5_S1_base_velocity.svg",
-       {{&s1, "Fig. 5 - S1 base linear velocity, " + pf, "v_0 [mm/s]", v, 1e3},
-        {&s1, "S1 base angular velocity, " + pf, "ω_0 [deg/s]", w, kDeg}}},
+       {{&s1, "Fig. 5 - S1 base linear velocity, " + pf, "v_{0} [mm/s]", v, 1e3},
+        {&s1, "S1 base angular velocity, " + pf, "ω_{0} [deg/s]", w, kDeg}}},
       {"fig6_S2_base_velocity.svg",
-       {{&s2, "Fig. 6 - S2 disturbed base linear velocity (dashed: the pulse), " + pf, "v_0 [mm/s]", v, 1e3},
-        {&s2, "S2 disturbed base angular velocity, " + pf, "ω_0 [deg/s]", w, kDeg}}},
+       {{&s2, "Fig. 6 - S2 disturbed base linear velocity (dashed: the pulse), " + pf, "v_{0} [mm/s]", v, 1e3},
+        {&s2, "S2 disturbed base angular velocity, " + pf, "ω_{0} [deg/s]", w, kDeg}}},
       {"fig7_S2_base_position_error.svg",
        {{&s2, "Fig. 7 - S2 base position error, " + pf, "error [mm]", b_p, 1e3},
         {&s2x, "S2 base position error, " + ol, "error [mm]", b_p, 1e3}}},
