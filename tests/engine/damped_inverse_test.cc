@@ -44,7 +44,9 @@ TEST(DampedInverse, EqualsTheExactInverseWhenEverySingularValueExceedsXi) {
     EXPECT_LT((y - exact).norm(), 1e-12 * exact.norm()) << smallest;
     EXPECT_FALSE(info.damped);
     EXPECT_LE(info.sigma_min, smallest * (1 + 1e-12));
-    if (info.sigma_min_exact) EXPECT_NEAR(info.sigma_min, smallest, 1e-12);
+    if (info.sigma_min_exact) {
+      EXPECT_NEAR(info.sigma_min, smallest, 1e-12);
+    }
   }
 }
 
