@@ -1,14 +1,21 @@
 // dasr — the command line. Each subcommand is a thin layer over the engine; input errors
 // (InputError, bad command-line arguments) print one message and exit with code 2.
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <cstdio>
+#include <map>
 #include <exception>
 #include <string>
 
+#include "campaign/campaign.h"
+#include "campaign/ledger.h"
+#include "campaign/metrics.h"
+#include "campaign/run_campaign.h"
+#include "campaign/trial.h"
 #include "cli/scenario_json.h"
 #include "common/input_error.h"
 #include "reports/paper_report.h"
-#include "reports/series_csv.h"
+#include "scenario/series_csv.h"
 #include "scenario/run_scenario.h"
 #include "scenario/scenario_file.h"
 #include "robot/robot_file.h"
@@ -45,6 +52,80 @@ int RunOneScenario(const std::string& path_or_name, const std::string& planner, 
   return 0;
 }
 
+struct RunArgs {
+  std::string campaign = "default";
+  std::string out;
+  int threads = 0;
+  bool fresh = false;
+  std::string shard;
+};
+
+int RunCampaignCommand(const RunArgs& args) {
+  const dasr::Campaign campaign = dasr::LoadCampaign(args.campaign);  // every input checked before any file is made
+  dasr::CampaignRunOptions options;
+  options.out_dir = args.out.empty() ? "runs/" + campaign.name : args.out;
+  options.threads = args.threads;
+  options.fresh = args.fresh;
+  if (!args.shard.empty()) {
+    int i = -1, n = -1;
+    char slash = 0;
+    if (std::sscanf(args.shard.c_str(), "%d%c%d", &i, &slash, &n) != 3 || slash != '/' || n < 1 || i < 0 || i >= n) {
+      throw dasr::InputError("--shard " + args.shard + ": expected i/n with 0 <= i < n");
+    }
+    options.shard_index = i;
+    options.shard_count = n;
+  }
+  std::printf("campaign %s: %lld trials of scenario %s, seed %llu -> %s\n", campaign.name.c_str(),
+              static_cast<long long>(campaign.trials), campaign.base.name.c_str(),
+              static_cast<unsigned long long>(campaign.seed), options.out_dir.c_str());
+  std::fflush(stdout);
+  const dasr::CampaignSummary summary = dasr::RunCampaign(campaign, options);
+  std::printf("%s\n", summary.Brief().c_str());
+  return 0;
+}
+
+int ExportCommand(const std::string& dir, const std::string& output) {
+  const dasr::Ledger ledger(dir);
+  const std::string path = output.empty() ? dir + "/trials.csv" : output;
+  dasr::WriteFileAtomically(path, ledger.ExportCsv());
+  std::printf("wrote %s\n", path.c_str());
+  return 0;
+}
+
+int ReplayCommand(const std::string& dir, long long trial, const std::string& output) {
+  const dasr::Ledger ledger(dir);
+  const dasr::Campaign campaign = dasr::ParseCampaign(ledger.Manifest("campaign_text"), ledger.Manifest("campaign_source"));
+  if (campaign.hash != ledger.Manifest("campaign_hash")) {
+    throw dasr::InputError(ledger.path() + ": the campaign's scenario has changed since it ran; a replay would differ");
+  }
+  if (trial < 0 || trial >= campaign.trials) {
+    throw dasr::InputError("TRIAL " + std::to_string(trial) + ": the campaign has trials 0 to " + std::to_string(campaign.trials - 1));
+  }
+  const dasr::TrialRecord record = dasr::RunTrial(campaign, trial, /*record_series=*/true);
+  const std::string path = output.empty() ? dir + "/replay_trial_" + std::to_string(trial) + ".csv" : output;
+  dasr::WriteSeriesCsv(path, record.series);
+  std::printf("trial %lld: %s%s%s\ninputs %s\nwrote %s\n", trial, dasr::ToString(record.outcome),
+              record.detail.empty() ? "" : ": ", record.detail.c_str(), record.inputs_json.c_str(), path.c_str());
+  std::string outcome, inputs;
+  const std::map<std::string, double> stored = ledger.StoredMetrics(trial, &outcome, &inputs);
+  if (stored.empty()) {
+    std::printf("(trial %lld is not in the ledger yet: nothing to compare)\n", trial);
+    return 0;
+  }
+  int differences = 0;
+  for (const dasr::MetricDef& m : dasr::NumericMetrics()) {
+    const double now = m.get(record.metrics), then = stored.at(m.name);
+    const bool same = (std::isnan(now) || std::isinf(now)) ? std::isnan(then) : now == then;  // NULL holds non-finite
+    if (!same) {
+      std::printf("differs: %s stored %.17g, replayed %.17g\n", m.name, then, now);
+      ++differences;
+    }
+  }
+  if (outcome != dasr::ToString(record.outcome) || inputs != record.inputs_json) ++differences;
+  std::printf(differences == 0 ? "bit-for-bit identical to the stored row\n" : "%d differences from the stored row\n", differences);
+  return differences == 0 ? 0 : 1;
+}
+
 int WritePaper(const std::string& outdir) {
   const dasr::PaperReport report = dasr::WritePaperReport(outdir);
   std::printf("%s\n", report.table_markdown.c_str());
@@ -58,8 +139,22 @@ int main(int argc, char** argv) {
   CLI::App app{"dasr: Monte Carlo robustness and verification harness for a dual-arm free-floating space robot"};
   app.require_subcommand(1);
 
-  CLI::App* run = app.add_subcommand(
-      "run", "Run the main job on its built-in default (for now: the reference robot's summary)");
+  RunArgs run_args;
+  CLI::App* run = app.add_subcommand("run", "Run a campaign (default: the built-in 'default' campaign) into a database");
+  run->add_option("CAMPAIGN", run_args.campaign, "campaign file (TOML) or shipped name")->capture_default_str();
+  run->add_option("--out", run_args.out, "output folder (default: runs/<campaign name>)");
+  run->add_option("--threads", run_args.threads, "worker threads (default: every core)")->check(CLI::PositiveNumber);
+  run->add_flag("--fresh", run_args.fresh, "delete an existing database of this folder first");
+  run->add_option("--shard", run_args.shard, "run only the trials i, i+n, i+2n, ... (i/n), for array jobs");
+  std::string ledger_dir, export_output, replay_output;
+  long long replay_trial = -1;
+  CLI::App* export_cmd = app.add_subcommand("export", "Write a campaign's trial table as CSV");
+  export_cmd->add_option("DIR", ledger_dir, "the campaign's output folder")->required();
+  export_cmd->add_option("--output", export_output, "CSV file (default: DIR/trials.csv)");
+  CLI::App* replay = app.add_subcommand("replay", "Rerun one trial bit-for-bit and write its full time series");
+  replay->add_option("DIR", ledger_dir, "the campaign's output folder")->required();
+  replay->add_option("TRIAL", replay_trial, "trial index")->required();
+  replay->add_option("--output", replay_output, "CSV file (default: DIR/replay_trial_<TRIAL>.csv)");
   std::string robot_path;
   CLI::App* robot = app.add_subcommand("robot", "Load and validate a robot file and print its summary");
   robot->add_option("FILE", robot_path, "robot file (TOML); default: the built-in paper robot");
@@ -85,7 +180,9 @@ int main(int argc, char** argv) {
   }
 
   try {
-    if (run->parsed()) return PrintRobot("");
+    if (run->parsed()) return RunCampaignCommand(run_args);
+    if (export_cmd->parsed()) return ExportCommand(ledger_dir, export_output);
+    if (replay->parsed()) return ReplayCommand(ledger_dir, replay_trial, replay_output);
     if (robot->parsed()) return PrintRobot(robot_path);
     if (scenario->parsed()) return RunOneScenario(scenario_arg, planner_name, json, series_path);
     if (paper->parsed()) return WritePaper(paper_dir);

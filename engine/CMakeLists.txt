@@ -2,10 +2,21 @@
 set(DASR_BUILTIN_FILES
   campaigns/robots/paper.toml
   campaigns/scenarios/S1.toml
-  campaigns/scenarios/S2.toml)
+  campaigns/scenarios/S2.toml
+  campaigns/default.toml
+  campaigns/paper_singularity.toml
+  campaigns/paper_disturbance.toml
+  campaigns/model_mismatch.toml)
 dasr_embed_files(${CMAKE_CURRENT_BINARY_DIR}/builtin_files_data.cc ${PROJECT_SOURCE_DIR} ${DASR_BUILTIN_FILES})
 
 add_library(dasr_engine STATIC
+  campaign/campaign.cc
+  campaign/dispersion.cc
+  campaign/ledger.cc
+  campaign/metrics.cc
+  campaign/parameters.cc
+  campaign/run_campaign.cc
+  campaign/trial.cc
   common/builtin_files.cc
   common/counter_rng.cc
   common/toml_reader.cc
@@ -26,7 +37,9 @@ add_library(dasr_engine STATIC
   scenario/run_scenario.cc
   scenario/scenario.cc
   scenario/scenario_file.cc
+  scenario/series_csv.cc
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_files_data.cc)
 add_library(dasr::engine ALIAS dasr_engine)
 target_include_directories(dasr_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(dasr_engine PUBLIC Eigen3::Eigen PRIVATE tomlplusplus::tomlplusplus fmt::fmt)
+target_link_libraries(dasr_engine PUBLIC Eigen3::Eigen
+                      PRIVATE tomlplusplus::tomlplusplus fmt::fmt TBB::tbb SQLiteCpp nlohmann_json::nlohmann_json Boost::headers)

@@ -5,7 +5,7 @@
 
 #include "common/input_error.h"
 #include "reports/gnuplot.h"
-#include "reports/series_csv.h"
+#include "scenario/series_csv.h"
 #include "scenario/scenario_file.h"
 
 namespace dasr {

@@ -169,6 +169,18 @@ Eigen::VectorXd TomlReader::NumberOrVector(const std::string& key, int size) {
   return Vector(key, size);
 }
 
+std::vector<std::string> TomlReader::StringArray(const std::string& key) {
+  const toml::node& node = Require(key);
+  const toml::array* array = node.as_array();
+  if (array == nullptr) FailAt(&node, key, "expected an array of strings");
+  std::vector<std::string> out;
+  for (const toml::node& item : *array) {
+    if (!item.is_string()) FailAt(&node, key, "expected an array of strings");
+    out.emplace_back(*item.value<std::string_view>());
+  }
+  return out;
+}
+
 std::string TomlReader::Choice(const std::string& key, const std::vector<std::string>& choices) {
   const std::string value = String(key);
   std::string known;

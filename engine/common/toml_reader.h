@@ -45,6 +45,8 @@ class TomlReader {
   Eigen::Vector3d Vector3(const std::string& key) { return Vector(key, 3); }
   /// A number (every entry equal) or an array of `size` numbers.
   Eigen::VectorXd NumberOrVector(const std::string& key, int size);
+  /// An array of strings.
+  std::vector<std::string> StringArray(const std::string& key);
   /// One of `choices`.
   std::string Choice(const std::string& key, const std::vector<std::string>& choices);
   /// A 3-vector of non-zero length, returned normalised.

@@ -1,6 +1,9 @@
 // The dasr program as a user runs it: exit codes and what it prints.
 #include <gtest/gtest.h>
+#include <fcntl.h>
+#include <signal.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
@@ -28,8 +31,8 @@ Result Dasr(const std::string& args) {
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
 }
 
-TEST(Cli, RunPrintsTheReferenceRobotSummaryBesideThePaper) {
-  const Result run = Dasr("run");
+TEST(Cli, RobotPrintsTheReferenceRobotSummaryBesideThePaper) {
+  const Result run = Dasr("robot");
   EXPECT_EQ(run.exit_code, 0) << run.output;
   EXPECT_NE(run.output.find("438.000 kg"), std::string::npos) << run.output;
   EXPECT_NE(run.output.find("[0.786400, 0.301200, 0.480700]"), std::string::npos) << run.output;
@@ -123,6 +126,90 @@ TEST(Cli, PaperWritesSeriesFiguresAndTheComparisonTable) {
   EXPECT_NE(table.find("4.521e-4 m"), std::string::npos);
   EXPECT_NE(table.find("G3"), std::string::npos);
   std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+
+namespace {
+
+std::filesystem::path TempDir(const std::string& name) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("dasr_cli_" + name);
+  std::filesystem::remove_all(dir);
+  return dir;
+}
+
+std::string ReadAll(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+int RowsIn(const std::filesystem::path& dir) {
+  const Result r = Dasr("export " + dir.string() + " --output " + (dir / "probe.csv").string());
+  if (r.exit_code != 0) return 0;
+  int rows = -1;  // the header
+  std::ifstream in(dir / "probe.csv");
+  for (std::string line; std::getline(in, line);) ++rows;
+  return rows;
+}
+
+TEST(Cli, AKilledCampaignResumesToTheRowsOfAnUninterruptedRun) {
+  // The default campaign: 64 S1 trials, about 5 s on 2 threads. Kill it with SIGKILL part-way.
+  const std::filesystem::path killed = TempDir("killed"), whole = TempDir("whole");
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    const int devnull = open("/dev/null", O_WRONLY);
+    dup2(devnull, 1);
+    dup2(devnull, 2);
+    execl(DASR_BINARY, DASR_BINARY, "run", "default", "--threads", "2", "--out", killed.c_str(), nullptr);
+    _exit(127);
+  }
+  int rows = 0;
+  for (int i = 0; i < 600 && rows < 8; ++i) {  // until some rows are committed (at most 60 s)
+    usleep(100000);
+    rows = RowsIn(killed);
+  }
+  kill(pid, SIGKILL);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the campaign finished before it could be killed";
+  const int at_kill = RowsIn(killed);
+  std::printf("measured: killed with %d of 64 rows committed\n", at_kill);
+  EXPECT_GT(at_kill, 0);
+  EXPECT_LT(at_kill, 64);
+
+  const Result resumed = Dasr("run default --threads 2 --out " + killed.string());
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  EXPECT_NE(resumed.output.find("64 of 64 trials recorded (" + std::to_string(64 - at_kill) + " this run"), std::string::npos)
+      << resumed.output;
+  const Result uninterrupted = Dasr("run default --threads 1 --out " + whole.string());
+  ASSERT_EQ(uninterrupted.exit_code, 0) << uninterrupted.output;
+  ASSERT_EQ(Dasr("export " + killed.string()).exit_code, 0);
+  ASSERT_EQ(Dasr("export " + whole.string()).exit_code, 0);
+  EXPECT_EQ(ReadAll(killed / "trials.csv"), ReadAll(whole / "trials.csv"));
+
+  // A finished campaign does nothing when rerun; a replay reproduces its row bit for bit.
+  const Result again = Dasr("run default --out " + killed.string());
+  EXPECT_NE(again.output.find("(0 this run"), std::string::npos) << again.output;
+  const Result replay = Dasr("replay " + killed.string() + " 17");
+  EXPECT_EQ(replay.exit_code, 0) << replay.output;
+  EXPECT_NE(replay.output.find("bit-for-bit identical"), std::string::npos) << replay.output;
+  EXPECT_TRUE(std::filesystem::exists(killed / "replay_trial_17.csv"));
+}
+
+TEST(Cli, BadCampaignFilesExitWithCode2AndLeaveNoDatabase) {
+  const std::filesystem::path dir = TempDir("bad_campaign");
+  std::filesystem::create_directories(dir);
+  std::string text = ReadAll(std::string(DASR_SOURCE_DIR) + "/tests/data/campaigns/small.toml");
+  text.replace(text.find("trials = 40"), 11, "trials = -40");
+  text.replace(text.find("../short_S1.toml"), 16, std::string(DASR_SOURCE_DIR) + "/tests/data/short_S1.toml");
+  std::ofstream(dir / "bad.toml") << text;
+  const Result r = Dasr("run " + (dir / "bad.toml").string() + " --out " + (dir / "out").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("trials: must be a positive number of trials (got -40)"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out")) << "a rejected campaign left files behind";
+  EXPECT_EQ(Dasr("export /nonexistent").exit_code, 2);
+  EXPECT_EQ(Dasr("replay /nonexistent 3").exit_code, 2);
 }
 
 }  // namespace

@@ -10,6 +10,8 @@ namespace dasr {
 /// Writes a scenario's time series as CSV (header row; SI units and degrees as the column names
 /// say) to `path`, through a temporary file renamed into place. Throws InputError if it cannot.
 void WriteSeriesCsv(const std::string& path, const std::vector<SeriesRow>& series);
+/// The same CSV as text.
+std::string SeriesCsvText(const std::vector<SeriesRow>& series);
 
 /// Writes `text` to `path` atomically (temporary file + rename). Throws InputError if it cannot.
 void WriteFileAtomically(const std::string& path, const std::string& text);

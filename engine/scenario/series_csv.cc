@@ -1,4 +1,4 @@
-#include "reports/series_csv.h"
+#include "scenario/series_csv.h"
 
 #include <cstdio>
 #include <filesystem>
@@ -24,6 +24,10 @@ void WriteFileAtomically(const std::string& path, const std::string& text) {
 }
 
 void WriteSeriesCsv(const std::string& path, const std::vector<SeriesRow>& series) {
+  WriteFileAtomically(path, SeriesCsvText(series));
+}
+
+std::string SeriesCsvText(const std::vector<SeriesRow>& series) {
   std::string text =
       "t_s,ee_ex_m,ee_ey_m,ee_ez_m,ee_position_error_m,ee_rx_deg,ee_ry_deg,ee_rz_deg,ee_attitude_error_deg,"
       "base_vx_m_s,base_vy_m_s,base_vz_m_s,base_wx_rad_s,base_wy_rad_s,base_wz_rad_s,"
@@ -41,7 +45,7 @@ void WriteSeriesCsv(const std::string& path, const std::vector<SeriesRow>& serie
     text += fmt::format("{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.3e}\n", b.x(), b.y(), b.z(),
                         b.norm(), c.x(), c.y(), c.z(), c.norm(), r.sigma_min_Jm, r.momentum_residual);
   }
-  WriteFileAtomically(path, text);
+  return text;
 }
 
 }  // namespace dasr

@@ -1,0 +1,127 @@
+#include "campaign/campaign.h"
+
+#include <fmt/format.h>
+#include <regex>
+
+#include "campaign/metrics.h"
+#include "campaign/parameters.h"
+#include "common/builtin_files.h"
+#include "common/input_error.h"
+#include "common/toml_reader.h"
+#include "scenario/scenario_file.h"
+
+namespace dasr {
+
+bool Requirement::Holds(double x) const {
+  if (op == "<") return x < value;
+  if (op == "<=") return x <= value;
+  if (op == ">") return x > value;
+  return x >= value;  // NaN never holds
+}
+
+std::string HashText(const std::string& text) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (const unsigned char c : text) h = (h ^ c) * 0x100000001b3ULL;
+  return fmt::format("{:016x}", h);
+}
+
+namespace {
+
+Requirement ParseRequirement(TomlReader& root, const std::string& key, const std::string& text) {
+  static const std::regex pattern(R"(^\s*([A-Za-z_0-9]+)\s*(<=|>=|<|>)\s*([-+0-9.eE]+)\s*$)");
+  std::smatch m;
+  if (!std::regex_match(text, m, pattern)) {
+    root.Fail(key, "'" + text + "' is not of the form 'metric < value' (or <=, >, >=)");
+  }
+  Requirement r{m[1], m[2], 0.0, text};
+  try {
+    r.value = std::stod(m[3]);
+  } catch (const std::exception&) {
+    root.Fail(key, "'" + text + "': not a number");
+  }
+  if (FindMetric(r.metric) == nullptr) {
+    std::string known;
+    for (const MetricDef& d : NumericMetrics()) known += (known.empty() ? "" : ", ") + std::string(d.name);
+    root.Fail(key, "'" + text + "': no metric '" + r.metric + "' (known: " + known + ")");
+  }
+  return r;
+}
+
+}  // namespace
+
+Campaign ParseCampaign(const std::string& text, const std::string& source) {
+  TomlReader root = TomlReader::Parse(text, source);
+  Campaign c;
+  c.source = source;
+  c.text = text;
+  c.name = root.String("name");
+  if (!std::regex_match(c.name, std::regex("^[A-Za-z0-9_.-]+$"))) {
+    root.Fail("name", "use letters, digits, '_', '-', '.' only (it names the output folder)");
+  }
+  if (root.Has("description")) root.String("description");
+  c.scenario_source = ResolveSource(source, root.String("scenario"));
+  std::string scenario_text;
+  try {
+    scenario_text = ReadSource(c.scenario_source);
+    c.base = ParseScenario(scenario_text, c.scenario_source);
+  } catch (const InputError& e) {
+    throw InputError(std::string(e.what()) + " (the scenario named by 'scenario' in " + source + ")");
+  }
+  c.hash = HashText(text + '\0' + scenario_text);
+  const long long trials = root.Integer("trials");
+  if (trials <= 0) root.Fail("trials", "must be a positive number of trials");
+  c.trials = trials;
+  const long long seed = root.Integer("seed");
+  if (seed < 0) root.Fail("seed", "must be >= 0");
+  c.seed = static_cast<std::uint64_t>(seed);
+  if (root.Has("max_trial_wall_time_s")) c.max_trial_wall_time_s = root.PositiveNumber("max_trial_wall_time_s");
+
+  if (root.Has("dispersions")) {
+    TrialEdit edit(c.base);
+    for (TomlReader& d : root.TableArray("dispersions")) {
+      const std::string parameter = d.String("parameter");
+      ParameterTarget target;
+      std::string why;
+      if (!LocateParameter(&edit, parameter, &target, &why)) {
+        d.Fail("parameter", "binds to nothing in scenario " + c.base.name + ": " + why);
+      }
+      const int size = static_cast<int>(ReadTarget(target).size());
+      c.dispersions.push_back(ReadDispersion(d, ParameterDimension(parameter), size));
+    }
+  }
+  if (root.Has("requirements")) {
+    for (const std::string& r : root.StringArray("requirements")) c.requirements.push_back(ParseRequirement(root, "requirements", r));
+  }
+  if (root.Has("retention")) {
+    TomlReader t = root.Table("retention");
+    if (t.Has("failures")) c.retention.failures = t.Boolean("failures");
+    if (t.Has("worst_metric")) {
+      c.retention.worst_metric = t.String("worst_metric");
+      if (FindMetric(c.retention.worst_metric) == nullptr) t.Fail("worst_metric", "no such metric");
+      const long long k = t.Integer("worst_count");
+      if (k < 0) t.Fail("worst_count", "must be >= 0");
+      c.retention.worst_count = static_cast<int>(k);
+    }
+    if (t.Has("series_stride")) {
+      const long long k = t.Integer("series_stride");
+      if (k < 1) t.Fail("series_stride", "must be >= 1");
+      c.retention.stride = static_cast<int>(k);
+    }
+    if (t.Has("random_count")) {
+      const long long k = t.Integer("random_count");
+      if (k < 0) t.Fail("random_count", "must be >= 0");
+      c.retention.random_count = static_cast<int>(k);
+    }
+    t.Finish();
+  }
+  root.Finish();
+  return c;
+}
+
+Campaign LoadCampaign(const std::string& path_or_name) {
+  const std::string builtin = BuiltinSourceByName("campaigns", path_or_name);
+  const std::string source = builtin.empty() ? path_or_name : builtin;
+  return ParseCampaign(ReadSource(source), source);
+}
+
+}  // namespace dasr

@@ -1,0 +1,56 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "campaign/dispersion.h"
+#include "scenario/scenario.h"
+
+namespace dasr {
+
+/// "metric < value" (or <=, >, >=) over one of NumericMetrics().
+struct Requirement {
+  std::string metric;
+  std::string op;  ///< "<", "<=", ">", ">="
+  double value = 0.0;
+  std::string text;  ///< as written
+  bool Holds(double x) const;
+};
+
+/// Which trials keep their full time series: failures, the worst `worst_count` by `worst_metric`
+/// (largest first), and `random_count` more drawn by the campaign's seed.
+struct Retention {
+  bool failures = true;
+  std::string worst_metric;
+  int worst_count = 0;
+  int random_count = 0;
+  int stride = 10;  ///< keep every stride-th sample (dasr replay writes them all)
+};
+
+/// A campaign file, loaded and bound: every dispersion's parameter exists in the base scenario.
+struct Campaign {
+  std::string name;
+  std::string source;    ///< where it was read from
+  std::string text;      ///< the campaign file as read
+  std::string hash;      ///< of the campaign text and its base scenario's text (hex FNV-1a 64)
+  std::string scenario_source;
+  Scenario base;
+  std::int64_t trials = 0;
+  std::uint64_t seed = 0;
+  double max_trial_wall_time_s = 0.0;  ///< 0: no budget
+  std::vector<Dispersion> dispersions;
+  std::vector<Requirement> requirements;
+  Retention retention;
+};
+
+/// Parses and binds a campaign file (format: README "Campaign files"); the base scenario path is
+/// relative to `source`. Throws InputError naming the file, the key and the value.
+Campaign ParseCampaign(const std::string& text, const std::string& source);
+/// Loads a campaign by file path, or by the name of a shipped one (campaigns/<name>.toml).
+Campaign LoadCampaign(const std::string& path_or_name);
+
+/// The FNV-1a 64 hash of `text`, as 16 hex digits.
+std::string HashText(const std::string& text);
+
+}  // namespace dasr

@@ -1,0 +1,209 @@
+#include "campaign/ledger.h"
+
+#include <SQLiteCpp/SQLiteCpp.h>
+#include <chrono>
+#include <cmath>
+#include <ctime>
+#include <filesystem>
+#include <fmt/format.h>
+#include <limits>
+#include <unistd.h>
+
+#include "campaign/metrics.h"
+#include "common/input_error.h"
+
+namespace dasr {
+namespace {
+
+constexpr const char* kProgramVersion = "dasr 0.1.0";
+
+std::string Host() {
+  char name[256] = {};
+  gethostname(name, sizeof(name) - 1);
+  return name;
+}
+
+std::string NowUtc() {
+  const std::time_t t = std::time(nullptr);
+  char text[64];
+  std::strftime(text, sizeof(text), "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  return text;
+}
+
+}  // namespace
+
+Ledger::Ledger(const std::string& dir, const Campaign& campaign, bool fresh) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw InputError(dir + ": cannot create directory (" + ec.message() + ")");
+  path_ = (std::filesystem::path(dir) / kFileName).string();
+  if (fresh) {
+    for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(path_ + suffix, ec);
+  }
+  const bool existed = std::filesystem::exists(path_);
+  try {
+    db_ = std::make_unique<SQLite::Database>(path_, SQLite::OPEN_READWRITE | SQLite::OPEN_CREATE);
+    db_->exec("PRAGMA journal_mode=WAL");
+    db_->exec("PRAGMA synchronous=NORMAL");
+    db_->setBusyTimeout(10000);
+    CreateSchema();
+  } catch (const SQLite::Exception& e) {
+    throw InputError(path_ + ": cannot open the campaign database (" + e.what() + ")");
+  }
+  const std::string hash = Manifest("campaign_hash");
+  if (existed && !hash.empty() && hash != campaign.hash) {
+    db_.reset();
+    throw InputError(path_ + ": holds another campaign (hash " + hash + ", this file's is " + campaign.hash +
+                     "): the campaign or its scenario changed. Rerun with --fresh to start afresh, or use another --out");
+  }
+  if (hash.empty()) {
+    SQLite::Transaction t(*db_);
+    SetManifest("campaign_name", campaign.name);
+    SetManifest("campaign_source", campaign.source);
+    SetManifest("campaign_text", campaign.text);
+    SetManifest("campaign_hash", campaign.hash);
+    SetManifest("seed", std::to_string(campaign.seed));
+    SetManifest("trials", std::to_string(campaign.trials));
+    SetManifest("program_version", kProgramVersion);
+    SetManifest("start_time", NowUtc());
+    SetManifest("host", Host());
+    t.commit();
+  }
+}
+
+Ledger::Ledger(const std::string& dir) {
+  path_ = (std::filesystem::path(dir) / kFileName).string();
+  if (!std::filesystem::exists(path_)) throw InputError(dir + ": no campaign database (" + kFileName + ") here");
+  try {
+    db_ = std::make_unique<SQLite::Database>(path_, SQLite::OPEN_READWRITE);
+    db_->setBusyTimeout(10000);
+  } catch (const SQLite::Exception& e) {
+    throw InputError(path_ + ": cannot open the campaign database (" + e.what() + ")");
+  }
+}
+
+Ledger::~Ledger() = default;
+
+void Ledger::CreateSchema() {
+  db_->exec("CREATE TABLE IF NOT EXISTS manifest (key TEXT PRIMARY KEY, value TEXT NOT NULL)");
+  std::string columns;
+  for (const MetricDef& m : NumericMetrics()) columns += fmt::format(", {} REAL", m.name);
+  db_->exec("CREATE TABLE IF NOT EXISTS trials (trial INTEGER PRIMARY KEY, outcome TEXT NOT NULL, detail TEXT NOT NULL, "
+            "inputs TEXT NOT NULL" + columns + ", base_hold_end TEXT)");
+  db_->exec("CREATE TABLE IF NOT EXISTS series (trial INTEGER PRIMARY KEY, csv TEXT NOT NULL)");
+}
+
+void Ledger::SetManifest(const std::string& key, const std::string& value) {
+  SQLite::Statement q(*db_, "INSERT OR REPLACE INTO manifest (key, value) VALUES (?, ?)");
+  q.bind(1, key);
+  q.bind(2, value);
+  q.exec();
+}
+
+std::string Ledger::Manifest(const std::string& key) const {
+  SQLite::Statement q(*db_, "SELECT value FROM manifest WHERE key = ?");
+  q.bind(1, key);
+  return q.executeStep() ? q.getColumn(0).getString() : "";
+}
+
+std::vector<std::int64_t> Ledger::DoneTrials() const {
+  std::vector<std::int64_t> out;
+  SQLite::Statement q(*db_, "SELECT trial FROM trials ORDER BY trial");
+  while (q.executeStep()) out.push_back(q.getColumn(0).getInt64());
+  return out;
+}
+
+void Ledger::Insert(const TrialRecord& r) {
+  const auto& metrics = NumericMetrics();
+  std::string names, marks;
+  for (const MetricDef& m : metrics) {
+    names += std::string(", ") + m.name;
+    marks += ", ?";
+  }
+  SQLite::Statement q(*db_, "INSERT OR REPLACE INTO trials (trial, outcome, detail, inputs" + names +
+                                ", base_hold_end) VALUES (?, ?, ?, ?" + marks + ", ?)");
+  int k = 1;
+  q.bind(k++, static_cast<int64_t>(r.index));
+  q.bind(k++, ToString(r.outcome));
+  q.bind(k++, r.detail);
+  q.bind(k++, r.inputs_json);
+  for (const MetricDef& m : metrics) {
+    const double x = m.get(r.metrics);
+    if (std::isfinite(x)) q.bind(k++, x);
+    else q.bind(k++);  // NULL: no such value (no singular interval, or a failed trial)
+  }
+  q.bind(k++, r.metrics.base_hold_end);
+  q.exec();
+}
+
+void Ledger::InsertSeries(std::int64_t trial, const std::string& csv) {
+  SQLite::Statement q(*db_, "INSERT OR REPLACE INTO series (trial, csv) VALUES (?, ?)");
+  q.bind(1, static_cast<int64_t>(trial));
+  q.bind(2, csv);
+  q.exec();
+}
+
+bool Ledger::HasSeries(std::int64_t trial) const {
+  SQLite::Statement q(*db_, "SELECT 1 FROM series WHERE trial = ?");
+  q.bind(1, static_cast<int64_t>(trial));
+  return q.executeStep();
+}
+
+std::vector<std::int64_t> Ledger::Worst(const std::string& metric, int count) const {
+  if (FindMetric(metric) == nullptr) return {};
+  std::vector<std::int64_t> out;
+  SQLite::Statement q(*db_, "SELECT trial FROM trials WHERE " + metric + " IS NOT NULL ORDER BY " + metric +
+                                " DESC, trial LIMIT ?");
+  q.bind(1, count);
+  while (q.executeStep()) out.push_back(q.getColumn(0).getInt64());
+  return out;
+}
+
+std::vector<std::int64_t> Ledger::NonPassing() const {
+  std::vector<std::int64_t> out;
+  SQLite::Statement q(*db_, "SELECT trial FROM trials WHERE outcome != 'pass' ORDER BY trial");
+  while (q.executeStep()) out.push_back(q.getColumn(0).getInt64());
+  return out;
+}
+
+std::string Ledger::ExportCsv() const {
+  std::string names;
+  for (const MetricDef& m : NumericMetrics()) names += std::string(",") + m.name;
+  std::string out = "trial,outcome,detail,inputs" + names + ",base_hold_end\n";
+  SQLite::Statement q(*db_, "SELECT trial, outcome, detail, inputs" + names.substr(0) + ", base_hold_end FROM trials ORDER BY trial");
+  auto quote = [](const std::string& s) {
+    std::string o = "\"";
+    for (char c : s) o += c == '"' ? std::string("\"\"") : std::string(1, c);
+    return o + "\"";
+  };
+  const int n_metrics = static_cast<int>(NumericMetrics().size());
+  while (q.executeStep()) {
+    out += std::to_string(q.getColumn(0).getInt64()) + "," + q.getColumn(1).getString() + "," +
+           quote(q.getColumn(2).getString()) + "," + quote(q.getColumn(3).getString());
+    for (int i = 0; i < n_metrics; ++i) {
+      const SQLite::Column c = q.getColumn(4 + i);
+      out += c.isNull() ? "," : fmt::format(",{:.17g}", c.getDouble());
+    }
+    out += "," + q.getColumn(4 + n_metrics).getString() + "\n";
+  }
+  return out;
+}
+
+std::map<std::string, double> Ledger::StoredMetrics(std::int64_t trial, std::string* outcome, std::string* inputs) const {
+  std::string names;
+  for (const MetricDef& m : NumericMetrics()) names += std::string(", ") + m.name;
+  SQLite::Statement q(*db_, "SELECT outcome, inputs" + names + " FROM trials WHERE trial = ?");
+  q.bind(1, static_cast<int64_t>(trial));
+  std::map<std::string, double> out;
+  if (!q.executeStep()) return out;
+  *outcome = q.getColumn(0).getString();
+  *inputs = q.getColumn(1).getString();
+  int i = 2;
+  for (const MetricDef& m : NumericMetrics()) {
+    const SQLite::Column c = q.getColumn(i++);
+    out[m.name] = c.isNull() ? std::numeric_limits<double>::quiet_NaN() : c.getDouble();
+  }
+  return out;
+}
+
+}  // namespace dasr

@@ -1,0 +1,57 @@
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "campaign/campaign.h"
+#include "campaign/trial.h"
+
+namespace SQLite {
+class Database;
+}
+
+namespace dasr {
+
+/// One campaign's durable record: DIR/campaign.sqlite in WAL mode, with a manifest (campaign text
+/// and hash, seed, program version, start time, host) and one row per trial, keyed by its index,
+/// committed as it arrives. Rows hold only deterministic values, so separate processes (shards,
+/// MPI ranks) that run disjoint trials produce rows that merge into one campaign by union.
+/// Not thread-safe: one writer.
+class Ledger {
+ public:
+  static constexpr const char* kFileName = "campaign.sqlite";
+
+  /// Opens DIR's ledger for `campaign`, creating DIR and the database if missing. An existing
+  /// ledger of a different campaign (another hash) is refused with InputError unless `fresh`, which
+  /// deletes it first.
+  Ledger(const std::string& dir, const Campaign& campaign, bool fresh);
+  /// Opens an existing ledger read-only (export, replay); InputError if there is none.
+  explicit Ledger(const std::string& dir);
+  ~Ledger();
+
+  const std::string& path() const { return path_; }
+  std::string Manifest(const std::string& key) const;
+  /// Indices of the trials already recorded.
+  std::vector<std::int64_t> DoneTrials() const;
+  void Insert(const TrialRecord& record);
+  void InsertSeries(std::int64_t trial, const std::string& csv);
+  bool HasSeries(std::int64_t trial) const;
+  /// Up to `count` trial indices ordered by `metric` (largest first; NULLs last).
+  std::vector<std::int64_t> Worst(const std::string& metric, int count) const;
+  std::vector<std::int64_t> NonPassing() const;
+  /// The trial table as CSV (header row; metrics with 17 significant digits), ordered by trial.
+  std::string ExportCsv() const;
+  /// One stored row's metric values by name (NaN for NULL), its outcome and inputs.
+  std::map<std::string, double> StoredMetrics(std::int64_t trial, std::string* outcome, std::string* inputs) const;
+  void SetManifest(const std::string& key, const std::string& value);
+
+ private:
+  void CreateSchema();
+  std::string path_;
+  std::unique_ptr<SQLite::Database> db_;
+};
+
+}  // namespace dasr

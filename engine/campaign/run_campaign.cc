@@ -1,0 +1,165 @@
+#include "campaign/run_campaign.h"
+
+#include <oneapi/tbb/concurrent_queue.h>
+#include <oneapi/tbb/global_control.h>
+#include <oneapi/tbb/parallel_for_each.h>
+#include <oneapi/tbb/task_arena.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <fmt/format.h>
+#include <set>
+#include <thread>
+#include <unistd.h>
+
+#include "campaign/ledger.h"
+#include "scenario/series_csv.h"
+
+namespace dasr {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Trials/s, ETA and a bar on a terminal (redrawn in place); a plain line every 5 s otherwise.
+class Progress {
+ public:
+  Progress(bool enabled, std::int64_t total, std::int64_t already) : enabled_(enabled), total_(total), done_(already),
+      start_done_(already), tty_(isatty(fileno(stderr)) != 0), start_(Clock::now()), last_(start_) {}
+  void Update(std::int64_t done, std::int64_t failures, bool final = false) {
+    if (!enabled_) return;
+    const auto now = Clock::now();
+    const double since = std::chrono::duration<double>(now - last_).count();
+    if (!final && since < (tty_ ? 0.2 : 5.0)) return;
+    last_ = now;
+    done_ = done;
+    const double elapsed = std::chrono::duration<double>(now - start_).count();
+    const double rate = elapsed > 0 ? static_cast<double>(done - start_done_) / elapsed : 0.0;
+    const double eta = rate > 0 ? static_cast<double>(total_ - done) / rate : 0.0;
+    const double fraction = total_ > 0 ? static_cast<double>(done) / static_cast<double>(total_) : 1.0;
+    if (tty_) {
+      const int width = 30, filled = static_cast<int>(fraction * width);
+      std::fprintf(stderr, "\r[%s%s] %lld/%lld trials, %lld failures, %.1f trials/s, ETA %.0f s   ",
+                   std::string(filled, '#').c_str(), std::string(width - filled, '.').c_str(),
+                   static_cast<long long>(done), static_cast<long long>(total_), static_cast<long long>(failures), rate, eta);
+      if (final) std::fputc('\n', stderr);
+    } else {
+      std::fprintf(stderr, "progress: %lld/%lld trials, %lld failures, %.1f trials/s, ETA %.0f s\n",
+                   static_cast<long long>(done), static_cast<long long>(total_), static_cast<long long>(failures), rate, eta);
+    }
+    std::fflush(stderr);
+  }
+
+ private:
+  bool enabled_;
+  std::int64_t total_, done_, start_done_;
+  bool tty_;
+  Clock::time_point start_, last_;
+};
+
+}  // namespace
+
+std::string CampaignSummary::Brief() const {
+  return fmt::format("{} of {} trials recorded ({} this run, {:.1f} s): {} pass, {} requirement violated, {} numerical "
+                     "failure, {} timed out; {} time series kept; {}",
+                     recorded, trials, ran, seconds, passed, violated, failed, timed_out, series_kept, database);
+}
+
+CampaignSummary RunCampaign(const Campaign& campaign, const CampaignRunOptions& options) {
+  const auto start = Clock::now();
+  Ledger ledger(options.out_dir, campaign, options.fresh);
+  const std::vector<std::int64_t> done_list = ledger.DoneTrials();
+  const std::set<std::int64_t> done(done_list.begin(), done_list.end());
+  std::vector<std::int64_t> todo;
+  std::int64_t in_shard = 0;
+  for (std::int64_t i = 0; i < campaign.trials; ++i) {
+    if (i % options.shard_count != options.shard_index) continue;
+    ++in_shard;
+    if (done.count(i) == 0) todo.push_back(i);
+  }
+
+  const int threads = options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(std::max(1, threads)));
+  tbb::task_arena arena(std::max(1, threads));
+  tbb::concurrent_bounded_queue<TrialRecord> finished;
+  finished.set_capacity(1024);  // memory stays flat however many trials there are
+  std::atomic<bool> computing{true};
+  CampaignSummary summary;
+  summary.trials = campaign.trials;
+  summary.database = ledger.path();
+
+  // The writer: this thread commits rows as they arrive while the arena computes them.
+  std::thread workers([&] {
+    arena.execute([&] {
+      tbb::parallel_for_each(todo.begin(), todo.end(), [&](std::int64_t index) {
+        finished.push(RunTrial(campaign, index, /*record_series=*/false));
+      });
+    });
+    computing = false;
+    finished.push(TrialRecord{-1});  // wakes the writer
+  });
+  Progress progress(options.progress, in_shard, in_shard - static_cast<std::int64_t>(todo.size()));
+  std::int64_t failures = 0, recorded_now = 0;
+  for (;;) {
+    TrialRecord record;
+    finished.pop(record);
+    if (record.index < 0) {
+      if (!computing && finished.empty()) break;
+      continue;
+    }
+    ledger.Insert(record);  // autocommit: one durable row per finished trial
+    ++recorded_now;
+    if (record.outcome != TrialOutcome::kPass) ++failures;
+    progress.Update(in_shard - static_cast<std::int64_t>(todo.size()) + recorded_now, failures);
+  }
+  workers.join();
+  summary.ran = recorded_now;
+
+  // Retention: failures, the worst k and a seeded random sample keep their series; a trial is a pure
+  // function of its index, so they are rerun with recording on (and already kept ones skipped).
+  std::set<std::int64_t> keep;
+  if (campaign.retention.failures) {
+    for (std::int64_t i : ledger.NonPassing()) keep.insert(i);
+  }
+  if (campaign.retention.worst_count > 0) {
+    for (std::int64_t i : ledger.Worst(campaign.retention.worst_metric, campaign.retention.worst_count)) keep.insert(i);
+  }
+  const CounterRng pick(campaign.seed, "retention.random");
+  for (int k = 0; k < campaign.retention.random_count && k < campaign.trials; ++k) {
+    keep.insert(static_cast<std::int64_t>(pick.Bits(static_cast<std::uint64_t>(k)) % static_cast<std::uint64_t>(campaign.trials)));
+  }
+  std::vector<std::int64_t> to_record;
+  for (std::int64_t i : keep) {
+    if (i % options.shard_count == options.shard_index && !ledger.HasSeries(i)) to_record.push_back(i);
+  }
+  std::vector<std::string> csv(to_record.size());
+  arena.execute([&] {
+    tbb::parallel_for(std::size_t{0}, to_record.size(), [&](std::size_t k) {
+      const TrialRecord r = RunTrial(campaign, to_record[k], /*record_series=*/true);
+      std::vector<SeriesRow> kept;
+      for (std::size_t i = 0; i < r.series.size(); ++i) {
+        if ((i + 1) % static_cast<std::size_t>(campaign.retention.stride) == 0 || i + 1 == r.series.size()) kept.push_back(r.series[i]);
+      }
+      csv[k] = SeriesCsvText(kept);
+    });
+  });
+  for (std::size_t k = 0; k < to_record.size(); ++k) ledger.InsertSeries(to_record[k], csv[k]);
+  progress.Update(in_shard, failures, /*final=*/true);
+
+  // Totals over every recorded row.
+  std::string outcome, inputs;
+  for (std::int64_t i : ledger.DoneTrials()) {
+    ledger.StoredMetrics(i, &outcome, &inputs);
+    ++summary.recorded;
+    if (outcome == "pass") ++summary.passed;
+    else if (outcome == "requirement_violated") ++summary.violated;
+    else if (outcome == "numerical_failure") ++summary.failed;
+    else ++summary.timed_out;
+    if (ledger.HasSeries(i)) ++summary.series_kept;
+  }
+  summary.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  return summary;
+}
+
+}  // namespace dasr

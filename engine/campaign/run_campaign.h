@@ -1,0 +1,37 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "campaign/campaign.h"
+
+namespace dasr {
+
+struct CampaignRunOptions {
+  int threads = 0;           ///< 0: every core
+  std::string out_dir;       ///< where campaign.sqlite lives
+  bool fresh = false;        ///< delete an existing ledger first
+  bool progress = true;      ///< a live bar on a terminal, a line every few seconds otherwise
+  int shard_index = 0;       ///< run only trials with index % shard_count == shard_index
+  int shard_count = 1;
+};
+
+struct CampaignSummary {
+  std::int64_t trials = 0;        ///< in the campaign
+  std::int64_t recorded = 0;      ///< rows in the ledger at the end
+  std::int64_t ran = 0;           ///< trials this call ran
+  std::int64_t passed = 0, violated = 0, failed = 0, timed_out = 0;  ///< over all recorded rows
+  std::int64_t series_kept = 0;
+  double seconds = 0.0;
+  std::string database;
+  std::string Brief() const;
+};
+
+/// Runs every trial of `campaign` not yet in the ledger of `options.out_dir`, in parallel (oneTBB,
+/// one task per trial, no locks on the trial path), committing each row as it finishes; then keeps
+/// the time series that the retention rule names. Killed at any moment, it loses at most the trials
+/// in flight; run again, it finishes with exactly the rows an uninterrupted run writes.
+/// Throws InputError for a ledger of another campaign (see Ledger).
+CampaignSummary RunCampaign(const Campaign& campaign, const CampaignRunOptions& options);
+
+}  // namespace dasr

@@ -1,0 +1,152 @@
+// The campaign engine: loading and binding, thread-count independence, resumption, failures.
+#include "campaign/run_campaign.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "campaign/campaign.h"
+#include "campaign/ledger.h"
+#include "campaign/trial.h"
+#include "common/builtin_files.h"
+#include "support/input_error_matcher.h"
+
+namespace dasr {
+namespace {
+
+const std::string kData = std::string(DASR_SOURCE_DIR) + "/tests/data/campaigns/";
+
+std::string FreshDir(const std::string& name) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("dasr_campaign_test_" + name);
+  std::filesystem::remove_all(dir);
+  return dir.string();
+}
+
+CampaignSummary RunInto(const Campaign& c, const std::string& dir, int threads) {
+  CampaignRunOptions options;
+  options.out_dir = dir;
+  options.threads = threads;
+  options.progress = false;
+  return RunCampaign(c, options);
+}
+
+TEST(Campaign, ShippedCampaignsLoadAndBind) {
+  for (const char* name : {"default", "paper_singularity", "paper_disturbance", "model_mismatch"}) {
+    const Campaign c = LoadCampaign(name);
+    EXPECT_EQ(c.name, name);
+    EXPECT_GT(c.trials, 0);
+    EXPECT_FALSE(c.dispersions.empty()) << name;
+    EXPECT_FALSE(c.requirements.empty()) << name;
+  }
+}
+
+TEST(Campaign, OneAndTwoThreadsGiveIdenticalRows) {
+  const Campaign c = LoadCampaign(kData + "small.toml");
+  const std::string a = FreshDir("threads1"), b = FreshDir("threads2");
+  const CampaignSummary one = RunInto(c, a, 1), two = RunInto(c, b, 2);
+  EXPECT_EQ(one.recorded, c.trials);
+  EXPECT_EQ(two.recorded, c.trials);
+  EXPECT_GT(one.passed, 0);
+  EXPECT_GT(one.violated, 0);  // the requirement splits the trials
+  EXPECT_EQ(Ledger(a).ExportCsv(), Ledger(b).ExportCsv());
+}
+
+TEST(Campaign, ATrialIsAPureFunctionOfItsIndex) {
+  const Campaign c = LoadCampaign(kData + "small.toml");
+  const TrialRecord first = RunTrial(c, 5, false), again = RunTrial(c, 5, false);
+  EXPECT_EQ(first.inputs_json, again.inputs_json);
+  EXPECT_EQ(first.metrics.max_position_error_m, again.metrics.max_position_error_m);
+  EXPECT_NE(first.inputs_json, RunTrial(c, 6, false).inputs_json);
+  // Sampling and evaluation are separate: the same values through EvaluateTrial give the same row.
+  const TrialRecord direct = EvaluateTrial(c.base, SampleTrial(c, 5), c.requirements, RunOptions{});
+  EXPECT_EQ(direct.metrics.max_position_error_m, first.metrics.max_position_error_m);
+  EXPECT_EQ(direct.outcome, first.outcome);
+}
+
+TEST(Campaign, ResumingAPartialLedgerGivesTheRowsOfAnUninterruptedRun) {
+  const Campaign c = LoadCampaign(kData + "small.toml");
+  const std::string whole = FreshDir("whole"), part = FreshDir("part");
+  RunInto(c, whole, 2);
+  {  // a ledger that holds only some trials, as a killed run leaves it (the CLI test kills for real)
+    CampaignRunOptions options;
+    options.out_dir = part;
+    options.progress = false;
+    options.shard_index = 0;
+    options.shard_count = 3;
+    RunCampaign(c, options);
+  }
+  EXPECT_LT(Ledger(part).DoneTrials().size(), static_cast<std::size_t>(c.trials));
+  const CampaignSummary resumed = RunInto(c, part, 2);
+  EXPECT_EQ(resumed.recorded, c.trials);
+  EXPECT_EQ(Ledger(part).ExportCsv(), Ledger(whole).ExportCsv());
+  EXPECT_EQ(RunInto(c, part, 2).ran, 0);  // a finished campaign: nothing to do
+}
+
+TEST(Campaign, AChangedCampaignIsRefusedUnlessFresh) {
+  const Campaign c = LoadCampaign(kData + "small.toml");
+  const std::string dir = FreshDir("changed");
+  RunInto(c, dir, 2);
+  std::string text = c.text;
+  text.replace(text.find("seed = 7"), 8, "seed = 8");
+  const Campaign changed = ParseCampaign(text, c.source);
+  testing::ExpectInputError([&] { RunInto(changed, dir, 2); }, "changed", dir, {"holds another campaign", "--fresh"});
+  CampaignRunOptions options;
+  options.out_dir = dir;
+  options.fresh = true;
+  options.progress = false;
+  EXPECT_EQ(RunCampaign(changed, options).ran, changed.trials);
+}
+
+TEST(Campaign, NumericalFailuresAreRecordedAndTheCampaignCompletes) {
+  const Campaign c = LoadCampaign(kData + "failing.toml");
+  const std::string dir = FreshDir("failing");
+  const CampaignSummary s = RunInto(c, dir, 2);
+  EXPECT_EQ(s.recorded, c.trials);
+  EXPECT_GT(s.failed, 0);
+  EXPECT_GT(s.passed, 0);
+  const std::string csv = Ledger(dir).ExportCsv();
+  EXPECT_NE(csv.find("numerical_failure,\"sampled robot is not physical: robot: base mass"), std::string::npos) << csv;
+  EXPECT_EQ(s.series_kept, s.failed);  // failures keep their time series
+}
+
+struct BadCampaign {
+  std::string name, from, to;
+  std::vector<std::string> expected;
+};
+void PrintTo(const BadCampaign& c, std::ostream* os) { *os << c.name; }
+class BadCampaignTest : public ::testing::TestWithParam<BadCampaign> {};
+
+TEST_P(BadCampaignTest, IsRejectedNamingTheKey) {
+  const BadCampaign& c = GetParam();
+  std::string text = ReadSource(kData + "small.toml");
+  const std::size_t at = text.find(c.from);
+  ASSERT_NE(at, std::string::npos) << c.from;
+  text.replace(at, c.from.size(), c.to);
+  const std::string path = kData + "bad_" + c.name + ".toml.tmp";  // beside small.toml: its scenario path resolves
+  std::ofstream(path) << text;
+  testing::ExpectInputError([&] { LoadCampaign(path); }, c.name, path, c.expected);
+  std::filesystem::remove(path);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Malformed, BadCampaignTest,
+    ::testing::Values(
+        BadCampaign{"unknown_key", "seed = 7", "seed = 7\ncolour = 1", {"colour", "unknown key"}},
+        BadCampaign{"wrong_type", "trials = 40", "trials = \"many\"", {"trials", "expected an integer", "many"}},
+        BadCampaign{"negative_trials", "trials = 40", "trials = -5", {"trials", "positive", "-5"}},
+        BadCampaign{"unbound_parameter", "parameter = \"robot.base.mass_kg\"", "parameter = \"robot.base.colour_kg\"",
+                    {"dispersions[0].parameter", "binds to nothing", "robot.base.colour_kg"}},
+        BadCampaign{"bad_sigma", "sigma = 5.0", "sigma = -5.0", {"dispersions[0].sigma", "> 0", "-5.0"}},
+        BadCampaign{"bad_bounds", "low = -20.0\nhigh = 20.0", "low = 20.0\nhigh = -20.0", {"dispersions[3].high", "exceed low"}},
+        BadCampaign{"bad_unit", "sigma = 1.0\nunit = \"deg\"", "sigma = 1.0\nunit = \"kg\"", {"dispersions[7].unit", "not a unit of angle"}},
+        BadCampaign{"bad_distribution", "distribution = \"normal\"", "distribution = \"gaussian\"",
+                    {"dispersions[0].distribution", "expected one of", "gaussian"}},
+        BadCampaign{"bad_requirement", "max_position_error_m < 2e-3", "max_position_error < 2e-3",
+                    {"requirements", "no metric 'max_position_error'"}},
+        BadCampaign{"missing_scenario", "scenario = \"../short_S1.toml\"", "scenario = \"../nothing.toml\"",
+                    {"nothing.toml", "cannot open"}}),
+    [](const ::testing::TestParamInfo<BadCampaign>& info) { return info.param.name; });
+
+}  // namespace
+}  // namespace dasr
