@@ -6,7 +6,9 @@ set(DASR_BUILTIN_FILES
   campaigns/default.toml
   campaigns/paper_singularity.toml
   campaigns/paper_disturbance.toml
-  campaigns/model_mismatch.toml)
+  campaigns/model_mismatch.toml
+  campaigns/scenarios/crossing.toml
+  campaigns/singular_crossings.toml)
 dasr_embed_files(${CMAKE_CURRENT_BINARY_DIR}/builtin_files_data.cc ${PROJECT_SOURCE_DIR} ${DASR_BUILTIN_FILES})
 
 add_library(dasr_engine STATIC
@@ -25,6 +27,7 @@ add_library(dasr_engine STATIC
   math/so3.cc
   path/line_slerp_path.cc
   path/pose.cc
+  path/singular_crossing.cc
   planner/planner.cc
   planner/sdls.cc
   plant/plant.cc

@@ -186,6 +186,8 @@ bool LocateParameter(TrialEdit* e, const std::string& name, ParameterTarget* t, 
         else if (k < q.size()) *t = &q[k], found = true;
       }
       if (parts[2] == "turn_angle_rad") *t = &e->scenario.goal.turn_angle, found = true;
+      if (parts[2] == "crossing_family" && e->scenario.goal.from_joints) *t = &e->scenario.goal.crossing_family, found = true;
+      if (parts[2] == "crossing_offset_rad" && e->scenario.goal.from_joints) *t = &e->scenario.goal.crossing_offset, found = true;
     }
   } else if (head == "initial_state" && index < 0 && parts.size() == 2) {
     std::string leaf;

@@ -8,6 +8,7 @@
 #include "common/input_error.h"
 #include "math/mrp.h"
 #include "path/line_slerp_path.h"
+#include "path/singular_crossing.h"
 #include "robot/momentum.h"
 
 namespace dasr {
@@ -78,6 +79,10 @@ void ResolveGoal(const Scenario& scenario, Eigen::Vector3d* p_NE, Eigen::Quatern
   }
   RobotState at_goal = scenario.initial;
   at_goal.theta_a = goal.mission_arm_joints;
+  const auto family = static_cast<SingularFamily>(std::lround(goal.crossing_family));
+  if (family != SingularFamily::kNone) {
+    at_goal.theta_a = CrossingGoalJoints(*scenario.robot, scenario.initial, goal.mission_arm_joints, family, goal.crossing_offset);
+  }
   Kinematics kin(*scenario.robot);
   ComputeKinematics(*scenario.robot, at_goal, &kin);
   *p_NE = kin.p_NE;

@@ -20,6 +20,10 @@ bool Scenario::IsValid(std::string* why) const {
   if (goal.from_joints && goal.mission_arm_joints.size() != robot->num_joints(ArmId::kMission)) {
     return fail("path goal joint angles do not match the mission arm");
   }
+  if (!(goal.crossing_family == 0 || goal.crossing_family == 1 || goal.crossing_family == 2 || goal.crossing_family == 3)) {
+    return fail("path crossing family must be 0 (none), 1 (wrist), 2 (elbow) or 3 (shoulder)");
+  }
+  if (!std::isfinite(goal.crossing_offset)) return fail("path crossing offset must be finite");
   if (!(control_period > 0.0) || !std::isfinite(control_period)) return fail("control period must be > 0");
   if (!(horizon >= control_period) || !std::isfinite(horizon)) return fail("horizon must be >= the control period");
   if (!(path_duration > 0.0)) return fail("path duration must be > 0");

@@ -21,6 +21,11 @@ struct PathGoal {
   double turn_angle = 0.0;                             ///< [rad] about turn_axis_E, after the joints
   Eigen::Vector3d p_NE = Eigen::Vector3d::Zero();      ///< when !from_joints
   Eigen::Quaterniond q_NE = Eigen::Quaterniond::Identity();
+  /// The path generator (path/singular_crossing.h), with from_joints: 0 none, 1 wrist, 2 elbow,
+  /// 3 shoulder (a number, so that a campaign can choose it), and the key joint's offset [rad] from
+  /// the singular set.
+  double crossing_family = 0.0;
+  double crossing_offset = 0.0;
 };
 
 /// How the planner knows the momentum F (REFERENCE.md S1, S2).

@@ -26,6 +26,11 @@ void ReadGoal(TomlReader& t, PathGoal* goal) {
   if (t.Has("mission_arm_joints_rad")) {
     goal->from_joints = true;
     goal->mission_arm_joints = t.Vector("mission_arm_joints_rad");
+    if (t.Has("crossing_family")) {
+      const std::string family = t.Choice("crossing_family", {"none", "wrist", "elbow", "shoulder"});
+      goal->crossing_family = family == "none" ? 0 : family == "wrist" ? 1 : family == "elbow" ? 2 : 3;
+      goal->crossing_offset = t.Number("crossing_offset_rad");
+    }
     if (t.Has("turn_axis") || t.Has("turn_angle_rad")) {
       goal->turn_axis_E = t.Direction("turn_axis");
       goal->turn_angle = t.Number("turn_angle_rad");

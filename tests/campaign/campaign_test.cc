@@ -32,7 +32,7 @@ CampaignSummary RunInto(const Campaign& c, const std::string& dir, int threads) 
 }
 
 TEST(Campaign, ShippedCampaignsLoadAndBind) {
-  for (const char* name : {"default", "paper_singularity", "paper_disturbance", "model_mismatch"}) {
+  for (const char* name : {"default", "paper_singularity", "paper_disturbance", "model_mismatch", "singular_crossings"}) {
     const Campaign c = LoadCampaign(name);
     EXPECT_EQ(c.name, name);
     EXPECT_GT(c.trials, 0);
