@@ -133,18 +133,25 @@ CampaignSummary RunCampaign(const Campaign& campaign, const CampaignRunOptions& 
   for (std::int64_t i : keep) {
     if (i % options.shard_count == options.shard_index && !ledger.HasSeries(i)) to_record.push_back(i);
   }
-  std::vector<std::string> csv(to_record.size());
-  arena.execute([&] {
-    tbb::parallel_for(std::size_t{0}, to_record.size(), [&](std::size_t k) {
-      const TrialRecord r = RunTrial(campaign, to_record[k], /*record_series=*/true);
-      std::vector<SeriesRow> kept;
-      for (std::size_t i = 0; i < r.series.size(); ++i) {
-        if ((i + 1) % static_cast<std::size_t>(campaign.retention.stride) == 0 || i + 1 == r.series.size()) kept.push_back(r.series[i]);
-      }
-      csv[k] = SeriesCsvText(kept);
+  // In batches, so that memory holds a few series at a time however many trials are kept.
+  const std::size_t batch = 4 * static_cast<std::size_t>(std::max(1, threads));
+  for (std::size_t begin = 0; begin < to_record.size(); begin += batch) {
+    const std::size_t end = std::min(to_record.size(), begin + batch);
+    std::vector<std::string> csv(end - begin);
+    arena.execute([&] {
+      tbb::parallel_for(begin, end, [&](std::size_t k) {
+        const TrialRecord r = RunTrial(campaign, to_record[k], /*record_series=*/true);
+        std::vector<SeriesRow> kept;
+        for (std::size_t i = 0; i < r.series.size(); ++i) {
+          if ((i + 1) % static_cast<std::size_t>(campaign.retention.stride) == 0 || i + 1 == r.series.size()) {
+            kept.push_back(r.series[i]);
+          }
+        }
+        csv[k - begin] = SeriesCsvText(kept);
+      });
     });
-  });
-  for (std::size_t k = 0; k < to_record.size(); ++k) ledger.InsertSeries(to_record[k], csv[k]);
+    for (std::size_t k = begin; k < end; ++k) ledger.InsertSeries(to_record[k], csv[k - begin]);
+  }
   progress.Update(in_shard, failures, /*final=*/true);
 
   // Totals over every recorded row.
