@@ -97,7 +97,9 @@ CampaignSummary RunCampaign(const Campaign& campaign, const CampaignRunOptions& 
       });
     });
     computing = false;
-    finished.push(TrialRecord{-1});  // wakes the writer
+    TrialRecord stop;
+    stop.index = -1;
+    finished.push(stop);  // wakes the writer
   });
   Progress progress(options.progress, in_shard, in_shard - static_cast<std::int64_t>(todo.size()));
   std::int64_t failures = 0, recorded_now = 0;
