@@ -37,6 +37,7 @@ if(DASR_BUILD_TESTS)
   find_package(rapidcheck REQUIRED)
   find_package(mujoco REQUIRED)
   find_package(orocos_kdl REQUIRED)
+  add_subdirectory(properties)
   add_subdirectory(tests)
 endif()
 
