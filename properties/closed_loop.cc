@@ -3,6 +3,7 @@
 #include <cmath>
 #include <fmt/format.h>
 
+#include "path/line_slerp_path.h"
 #include "path/pose.h"
 #include "plant/plant.h"
 
@@ -21,8 +22,11 @@ ClosedLoopTrace RunClosedLoop(const ClosedLoopCase& c) {
   Kinematics kin(robot);
   ComputeKinematics(robot, c.state, &kin);
   PlannerInput in;
-  in.desired_ee.p_NX = kin.p_NE + c.ee_position_offset;
-  in.desired_ee.q_NX = Turned(Eigen::Quaterniond(kin.R_NE), c.ee_rotation_offset);
+  const Eigen::Vector3d p_start = kin.p_NE + c.ee_position_offset;
+  const Eigen::Quaterniond q_start = Turned(Eigen::Quaterniond(kin.R_NE), c.ee_rotation_offset);
+  const LineSlerpPath path(p_start, q_start, p_start + c.path_position_offset, Turned(q_start, c.path_rotation_offset),
+                           c.path_duration);
+  in.desired_ee = path.At(0.0);
   in.desired_base.p_NX = c.state.p_NC0 + c.base_position_offset;
   in.desired_base.q_NX = Turned(c.state.q_NB, c.base_rotation_offset);
   in.period = c.period;
@@ -35,7 +39,7 @@ ClosedLoopTrace RunClosedLoop(const ClosedLoopCase& c) {
   auto sample = [&](double t) {
     const Kinematics& k = plant.kinematics();
     trace.t.push_back(t);
-    trace.ee_error.push_back(PoseError(k.p_NE, Eigen::Quaterniond(k.R_NE), in.desired_ee).norm());
+    trace.ee_error.push_back(PoseError(k.p_NE, Eigen::Quaterniond(k.R_NE), path.At(t)).norm());
     trace.base_error.push_back(PoseError(k.p_NC0, plant.state().q_NB, in.desired_base).norm());
   };
   sample(0.0);
@@ -47,6 +51,8 @@ ClosedLoopTrace RunClosedLoop(const ClosedLoopCase& c) {
     in.p_NE = m.p_NE;
     in.q_NE = m.q_NE;
     in.F = plant.momentum();
+    in.desired_ee = path.At(n * c.period);  // read at the start of the period
+    trace.max_path_speed = std::max(trace.max_path_speed, in.desired_ee.v_NX.norm() + in.desired_ee.w_NX.norm());
     const PlannerCommand& cmd = planner.Plan(in, &ws);
     trace.sigma_Jm.push_back(cmd.mission.sigma_min);
     trace.sigma_JTwb.push_back(cmd.balance.sigma_min);
@@ -57,6 +63,8 @@ ClosedLoopTrace RunClosedLoop(const ClosedLoopCase& c) {
   }
   return trace;
 }
+
+double HoldingFloor(const ClosedLoopCase& c, const ClosedLoopTrace& trace) { return c.period * trace.max_path_speed; }
 
 bool DecaysAtLeastAt(const std::vector<double>& t, const std::vector<double>& error, double k, double eps,
                      double delta, std::string* why) {

@@ -22,6 +22,11 @@ struct ClosedLoopCase {
   Eigen::Vector3d base_rotation_offset = Eigen::Vector3d::Zero();
   double period = 1e-3;
   double duration = 1.0;
+  /// A moving path: the end-effector target travels (line + slerp, quintic, REFERENCE.md) by these
+  /// offsets over `path_duration` from where the offset target above starts; zero: at rest.
+  Eigen::Vector3d path_position_offset = Eigen::Vector3d::Zero();
+  Eigen::Vector3d path_rotation_offset = Eigen::Vector3d::Zero();
+  double path_duration = 1.0;
 };
 
 /// Per control period: the time, |e| of the end effector and of the base ([m; MRP] 6-vectors), and
@@ -29,7 +34,12 @@ struct ClosedLoopCase {
 struct ClosedLoopTrace {
   std::vector<double> t, ee_error, base_error, sigma_Jm, sigma_JTwb;
   double min_sigma_Jm = 0.0, min_sigma_JTwb = 0.0;
+  double max_path_speed = 0.0;  ///< largest |v_d| + |w_d| of the end-effector path [m/s + rad/s]
 };
+
+/// delta(h): the floor that holding the rates over a period h sets on a moving path, h times the
+/// path's largest speed (first order in h; zero on a path at rest).
+double HoldingFloor(const ClosedLoopCase& c, const ClosedLoopTrace& trace);
 
 ClosedLoopTrace RunClosedLoop(const ClosedLoopCase& c);
 

@@ -65,6 +65,23 @@ RC_GTEST_PROP(ClosedLoop, EndEffectorAndBaseErrorsDecayAtTheirGains, ()) {
   RC_ASSERT(base);
 }
 
+// On a moving path the bound gains the floor delta(h) that holding the rates over a period sets.
+RC_GTEST_PROP(ClosedLoop, OnAMovingPathTheErrorDecaysToTheHoldingFloor, ()) {
+  properties::ClosedLoopCase c = GenCase(true, false);
+  c.path_position_offset = Vec(0.03);
+  c.path_rotation_offset = Vec(0.1);
+  c.path_duration = *InRange(0.5, 2.0);
+  c.duration = c.path_duration;
+  const properties::ClosedLoopTrace trace = properties::RunClosedLoop(c);
+  RC_PRE(trace.min_sigma_Jm > c.planner.xi && trace.min_sigma_JTwb > c.planner.xi);
+  const double delta = properties::HoldingFloor(c, trace);
+  RC_CLASSIFY(delta > 1e-4, "fast path");
+  std::string why;
+  const bool ok = properties::DecaysAtLeastAt(trace.t, trace.ee_error, c.planner.k_e.minCoeff(), kEps, delta + kDelta, &why);
+  if (!ok) RC_LOG() << why << " (delta(h) = " << delta << ")\n";
+  RC_ASSERT(ok);
+}
+
 // Base stabilisation: with the end effector on target and the balance arm and wheels away from
 // their singular sets, the base pose error decays at k_0.
 RC_GTEST_PROP(ClosedLoop, BasePoseErrorDecaysAtK0, ()) {
