@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <vector>
 #include <exception>
 #include <string>
 
@@ -126,6 +127,19 @@ int ReplayCommand(const std::string& dir, long long trial, const std::string& ou
   return differences == 0 ? 0 : 1;
 }
 
+int MergeCommand(const std::string& out, const std::vector<std::string>& shards) {
+  const dasr::Ledger first(shards.front());
+  const dasr::Campaign campaign = dasr::ParseCampaign(first.Manifest("campaign_text"), first.Manifest("campaign_source"));
+  dasr::Ledger merged(out, campaign, /*fresh=*/false);
+  for (const std::string& shard : shards) {
+    const std::int64_t added = merged.MergeFrom(shard);
+    std::printf("merged %s: %lld trials added\n", shard.c_str(), static_cast<long long>(added));
+  }
+  std::printf("%s: %zu of %lld trials\n", merged.path().c_str(), merged.DoneTrials().size(),
+              static_cast<long long>(campaign.trials));
+  return 0;
+}
+
 int WritePaper(const std::string& outdir) {
   const dasr::PaperReport report = dasr::WritePaperReport(outdir);
   std::printf("%s\n", report.table_markdown.c_str());
@@ -151,6 +165,11 @@ int main(int argc, char** argv) {
   CLI::App* export_cmd = app.add_subcommand("export", "Write a campaign's trial table as CSV");
   export_cmd->add_option("DIR", ledger_dir, "the campaign's output folder")->required();
   export_cmd->add_option("--output", export_output, "CSV file (default: DIR/trials.csv)");
+  std::string merge_out;
+  std::vector<std::string> merge_shards;
+  CLI::App* merge = app.add_subcommand("merge", "Join shards of one campaign (dasr run --shard i/n) into one database");
+  merge->add_option("OUT", merge_out, "output folder")->required();
+  merge->add_option("SHARD", merge_shards, "shard output folders")->required();
   CLI::App* replay = app.add_subcommand("replay", "Rerun one trial bit-for-bit and write its full time series");
   replay->add_option("DIR", ledger_dir, "the campaign's output folder")->required();
   replay->add_option("TRIAL", replay_trial, "trial index")->required();
@@ -182,6 +201,7 @@ int main(int argc, char** argv) {
   try {
     if (run->parsed()) return RunCampaignCommand(run_args);
     if (export_cmd->parsed()) return ExportCommand(ledger_dir, export_output);
+    if (merge->parsed()) return MergeCommand(merge_out, merge_shards);
     if (replay->parsed()) return ReplayCommand(ledger_dir, replay_trial, replay_output);
     if (robot->parsed()) return PrintRobot(robot_path);
     if (scenario->parsed()) return RunOneScenario(scenario_arg, planner_name, json, series_path);

@@ -189,6 +189,36 @@ std::string Ledger::ExportCsv() const {
   return out;
 }
 
+std::int64_t Ledger::MergeFrom(const std::string& dir) {
+  const std::string other = (std::filesystem::path(dir) / kFileName).string();
+  std::string hash;
+  {
+    const Ledger source(dir);
+    hash = source.Manifest("campaign_hash");
+  }
+  if (hash != Manifest("campaign_hash")) {
+    throw InputError(other + ": a shard of another campaign (hash " + hash + ", expected " + Manifest("campaign_hash") + ")");
+  }
+  SQLite::Statement attach(*db_, "ATTACH DATABASE ? AS shard");
+  attach.bind(1, other);
+  attach.exec();
+  const int disagreeing = db_->execAndGet(
+      "SELECT COUNT(*) FROM trials t JOIN shard.trials s ON t.trial = s.trial "
+      "WHERE t.outcome != s.outcome OR t.inputs != s.inputs OR t.detail != s.detail").getInt();
+  std::int64_t added = 0;
+  if (disagreeing == 0) {
+    SQLite::Transaction t(*db_);
+    added = db_->exec("INSERT OR IGNORE INTO trials SELECT * FROM shard.trials");
+    db_->exec("INSERT OR IGNORE INTO series SELECT * FROM shard.series");
+    t.commit();
+  }
+  db_->exec("DETACH DATABASE shard");
+  if (disagreeing != 0) {
+    throw InputError(other + ": " + std::to_string(disagreeing) + " trials disagree with rows already merged");
+  }
+  return added;
+}
+
 std::map<std::string, double> Ledger::StoredMetrics(std::int64_t trial, std::string* outcome, std::string* inputs) const {
   std::string names;
   for (const MetricDef& m : NumericMetrics()) names += std::string(", ") + m.name;

@@ -205,10 +205,6 @@ bool LocateParameter(TrialEdit* e, const std::string& name, ParameterTarget* t, 
 }
 
 std::string ParameterDimension(const std::string& name) {
-  auto ends = [&name](const char* suffix) {
-    const std::string s(suffix);
-    return name.size() >= s.size() && name.compare(name.size() - s.size(), s.size(), s) == 0;
-  };
   std::string leaf = name;
   if (const std::size_t bracket = leaf.rfind('['); bracket != std::string::npos && leaf.back() == ']') {
     leaf = leaf.substr(0, bracket);
@@ -217,7 +213,6 @@ std::string ParameterDimension(const std::string& name) {
     const std::string s(suffix);
     return leaf.size() >= s.size() && leaf.compare(leaf.size() - s.size(), s.size(), s) == 0;
   };
-  (void)ends;
   if (leaf_ends("_kgm2")) return "inertia";
   if (leaf_ends("_rad_s")) return "angular_rate";
   if (leaf_ends("_per_s")) return "rate";

@@ -197,6 +197,23 @@ TEST(Cli, AKilledCampaignResumesToTheRowsOfAnUninterruptedRun) {
   EXPECT_TRUE(std::filesystem::exists(killed / "replay_trial_17.csv"));
 }
 
+TEST(Cli, MergedShardsEqualASingleRun) {
+  const std::string campaign = std::string(DASR_SOURCE_DIR) + "/tests/data/campaigns/small.toml";
+  const std::filesystem::path a = TempDir("shard0"), b = TempDir("shard1"), merged = TempDir("merged"), whole = TempDir("single");
+  ASSERT_EQ(Dasr("run " + campaign + " --shard 0/2 --out " + a.string()).exit_code, 0);
+  ASSERT_EQ(Dasr("run " + campaign + " --shard 1/2 --out " + b.string()).exit_code, 0);
+  const Result m = Dasr("merge " + merged.string() + " " + a.string() + " " + b.string());
+  ASSERT_EQ(m.exit_code, 0) << m.output;
+  EXPECT_NE(m.output.find("40 of 40 trials"), std::string::npos) << m.output;
+  ASSERT_EQ(Dasr("run " + campaign + " --threads 1 --out " + whole.string()).exit_code, 0);
+  ASSERT_EQ(Dasr("export " + merged.string()).exit_code, 0);
+  ASSERT_EQ(Dasr("export " + whole.string()).exit_code, 0);
+  EXPECT_EQ(ReadAll(merged / "trials.csv"), ReadAll(whole / "trials.csv"));
+  // A shard of another campaign is refused.
+  const Result other = Dasr("merge " + merged.string() + " " + TempDir("nothing").string());
+  EXPECT_EQ(other.exit_code, 2);
+}
+
 TEST(Cli, BadCampaignFilesExitWithCode2AndLeaveNoDatabase) {
   const std::filesystem::path dir = TempDir("bad_campaign");
   std::filesystem::create_directories(dir);
