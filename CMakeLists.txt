@@ -29,6 +29,7 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 
 add_subdirectory(engine)
 add_subdirectory(reports)
+add_subdirectory(analysis)
 add_subdirectory(cli)
 
 if(DASR_BUILD_TESTS)

@@ -1,0 +1,41 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace dasr::analysis {
+
+/// Mean and sample standard deviation with a two-sided Student-t interval for the mean.
+struct MeanInterval {
+  double mean = 0, sd = 0, lower = 0, upper = 0;
+  std::int64_t n = 0;
+};
+MeanInterval StudentT(const std::vector<double>& x, double confidence);
+
+/// A two-sided Clopper-Pearson interval for a proportion k / n (exact, from beta quantiles).
+struct Proportion {
+  double estimate = 0, lower = 0, upper = 0;
+};
+Proportion ClopperPearson(std::int64_t k, std::int64_t n, double confidence);
+
+/// The one-sided lower Clopper-Pearson bound: "met in at least p of cases with confidence c".
+/// With no failures it is (1 - c)^(1/n).
+double LowerBound(std::int64_t k, std::int64_t n, double confidence);
+
+/// Failure-free trials needed to claim "met in at least p with confidence c": ceil(ln(1-c) / ln p).
+std::int64_t TrialsNeeded(double p, double confidence);
+
+/// A distribution-free interval for the q-quantile from order statistics: x_(l) <= xi_q <= x_(u)
+/// with probability >= confidence (binomial tails, about equal on each side). Ranks are 1-based;
+/// lower/upper are -inf/+inf where the sample is too small.
+struct QuantileInterval {
+  double estimate = 0, lower = 0, upper = 0;
+  std::int64_t lower_rank = 0, upper_rank = 0;
+};
+QuantileInterval OrderStatisticInterval(std::vector<double> x, double q, double confidence);
+
+/// Spearman's rank correlation (average ranks for ties); NaN if either side is constant.
+double Spearman(const std::vector<double>& x, const std::vector<double>& y);
+
+}  // namespace dasr::analysis

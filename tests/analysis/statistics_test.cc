@@ -1,0 +1,62 @@
+// Statistics against tabled values and closed forms.
+#include "analysis/statistics.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace dasr::analysis {
+namespace {
+
+TEST(ClopperPearson, MatchesTabledIntervals) {
+  // Exact 95% intervals (e.g. Clopper & Pearson 1934; any exact-binomial table).
+  Proportion r = ClopperPearson(0, 10, 0.95);
+  EXPECT_DOUBLE_EQ(r.lower, 0.0);
+  EXPECT_NEAR(r.upper, 0.30850, 5e-5);
+  r = ClopperPearson(5, 10, 0.95);
+  EXPECT_NEAR(r.lower, 0.18709, 5e-5);
+  EXPECT_NEAR(r.upper, 0.81291, 5e-5);
+  r = ClopperPearson(10, 10, 0.95);
+  EXPECT_NEAR(r.lower, 0.69150, 5e-5);
+  EXPECT_DOUBLE_EQ(r.upper, 1.0);
+}
+
+TEST(ClopperPearson, ZeroFailuresGiveTheClosedFormLowerBound) {
+  for (std::int64_t n : {10, 22, 100, 1000}) {
+    EXPECT_NEAR(LowerBound(n, n, 0.9), std::pow(0.1, 1.0 / n), 1e-12) << n;  // (1 - c)^(1/N)
+  }
+  EXPECT_EQ(TrialsNeeded(0.99, 0.9), 230);  // ln 0.1 / ln 0.99 = 229.1
+  EXPECT_EQ(TrialsNeeded(0.9, 0.95), 29);
+}
+
+TEST(OrderStatistics, MedianIntervalOfOneHundred) {
+  // The classic distribution-free 95% interval for the median of n = 100 is (x_(40), x_(61)).
+  std::vector<double> x(100);
+  for (int i = 0; i < 100; ++i) x[i] = 100 - i;  // the values are their own ranks, shuffled order
+  const QuantileInterval r = OrderStatisticInterval(x, 0.5, 0.95);
+  EXPECT_EQ(r.lower_rank, 40);
+  EXPECT_EQ(r.upper_rank, 61);
+  EXPECT_EQ(r.lower, 40.0);
+  EXPECT_EQ(r.upper, 61.0);
+}
+
+TEST(StudentT, IntervalOfAKnownSample) {
+  // x = 1..10: mean 5.5, s = 3.02765, t_{0.975, 9} = 2.26216 -> half-width 2.16585.
+  std::vector<double> x;
+  for (int i = 1; i <= 10; ++i) x.push_back(i);
+  const MeanInterval r = StudentT(x, 0.95);
+  EXPECT_DOUBLE_EQ(r.mean, 5.5);
+  EXPECT_NEAR(r.sd, 3.0276504, 1e-6);
+  EXPECT_NEAR(r.upper - r.mean, 2.1658506, 1e-6);
+}
+
+TEST(Spearman, RanksNotValues) {
+  const std::vector<double> x = {1, 2, 3, 4, 5}, y = {1, 4, 9, 16, 100}, z = {5, 4, 3, 2, 1};
+  EXPECT_DOUBLE_EQ(Spearman(x, y), 1.0);
+  EXPECT_DOUBLE_EQ(Spearman(x, z), -1.0);
+  EXPECT_NEAR(Spearman({1, 2, 3, 4}, {1, 3, 2, 4}), 0.8, 1e-12);  // 1 - 6*2/(4*15)
+  EXPECT_TRUE(std::isnan(Spearman(x, {1, 1, 1, 1, 1})));
+}
+
+}  // namespace
+}  // namespace dasr::analysis
