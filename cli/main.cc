@@ -14,6 +14,7 @@
 #include "campaign/run_campaign.h"
 #include "campaign/trial.h"
 #include "cli/scenario_json.h"
+#include "cli/stats_command.h"
 #include "common/input_error.h"
 #include "reports/paper_report.h"
 #include "scenario/series_csv.h"
@@ -170,6 +171,11 @@ int main(int argc, char** argv) {
   CLI::App* merge = app.add_subcommand("merge", "Join shards of one campaign (dasr run --shard i/n) into one database");
   merge->add_option("OUT", merge_out, "output folder")->required();
   merge->add_option("SHARD", merge_shards, "shard output folders")->required();
+  std::string stats_dir;
+  double confidence = 0.9;
+  CLI::App* stats = app.add_subcommand("stats", "Pass rates, requirement verdicts, metric statistics and failure drivers");
+  stats->add_option("DIR", stats_dir, "the campaign's output folder")->required();
+  stats->add_option("--confidence", confidence, "confidence level of every interval")->check(CLI::Range(0.5, 0.9999))->capture_default_str();
   CLI::App* replay = app.add_subcommand("replay", "Rerun one trial bit-for-bit and write its full time series");
   replay->add_option("DIR", ledger_dir, "the campaign's output folder")->required();
   replay->add_option("TRIAL", replay_trial, "trial index")->required();
@@ -202,6 +208,7 @@ int main(int argc, char** argv) {
     if (run->parsed()) return RunCampaignCommand(run_args);
     if (export_cmd->parsed()) return ExportCommand(ledger_dir, export_output);
     if (merge->parsed()) return MergeCommand(merge_out, merge_shards);
+    if (stats->parsed()) return std::printf("%s", dasr::CampaignStatsText(stats_dir, confidence).c_str()) < 0;
     if (replay->parsed()) return ReplayCommand(ledger_dir, replay_trial, replay_output);
     if (robot->parsed()) return PrintRobot(robot_path);
     if (scenario->parsed()) return RunOneScenario(scenario_arg, planner_name, json, series_path);

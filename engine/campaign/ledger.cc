@@ -189,6 +189,23 @@ std::string Ledger::ExportCsv() const {
   return out;
 }
 
+std::vector<Ledger::Row> Ledger::Rows() const {
+  std::string names;
+  for (const MetricDef& m : NumericMetrics()) names += std::string(", ") + m.name;
+  SQLite::Statement q(*db_, "SELECT trial, outcome, detail, inputs" + names + " FROM trials ORDER BY trial");
+  std::vector<Row> rows;
+  const int n = static_cast<int>(NumericMetrics().size());
+  while (q.executeStep()) {
+    Row r{q.getColumn(0).getInt64(), q.getColumn(1).getString(), q.getColumn(2).getString(), q.getColumn(3).getString(), {}};
+    for (int i = 0; i < n; ++i) {
+      const SQLite::Column c = q.getColumn(4 + i);
+      r.metrics.push_back(c.isNull() ? std::numeric_limits<double>::quiet_NaN() : c.getDouble());
+    }
+    rows.push_back(std::move(r));
+  }
+  return rows;
+}
+
 std::int64_t Ledger::MergeFrom(const std::string& dir) {
   const std::string other = (std::filesystem::path(dir) / kFileName).string();
   std::string hash;

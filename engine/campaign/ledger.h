@@ -47,6 +47,13 @@ class Ledger {
   /// One stored row's metric values by name (NaN for NULL), its outcome and inputs.
   std::map<std::string, double> StoredMetrics(std::int64_t trial, std::string* outcome, std::string* inputs) const;
   void SetManifest(const std::string& key, const std::string& value);
+  /// One stored trial row: metrics by NumericMetrics() order (NaN for NULL).
+  struct Row {
+    std::int64_t trial = 0;
+    std::string outcome, detail, inputs;
+    std::vector<double> metrics;
+  };
+  std::vector<Row> Rows() const;
   /// Adds every trial row and time series of the ledger in `dir` (a shard of the same campaign:
   /// same hash) that this one lacks. Rows both hold must agree (they are deterministic); InputError
   /// otherwise. Returns the number of trial rows added.

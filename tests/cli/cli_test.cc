@@ -214,6 +214,18 @@ TEST(Cli, MergedShardsEqualASingleRun) {
   EXPECT_EQ(other.exit_code, 2);
 }
 
+TEST(Cli, StatsReportsPassRatesRequirementsAndFailureDrivers) {
+  const std::filesystem::path dir = TempDir("stats");
+  ASSERT_EQ(Dasr("run " + std::string(DASR_SOURCE_DIR) + "/tests/data/campaigns/failing.toml --out " + dir.string()).exit_code, 0);
+  const Result r = Dasr("stats " + dir.string() + " --confidence 0.95");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  // 6 of 10 pass: the exact 95% Clopper-Pearson interval is [0.2624, 0.8784].
+  EXPECT_NE(r.output.find("pass rate 6/10 = 0.6000, Clopper-Pearson interval [0.2624, 0.8784]"), std::string::npos) << r.output;
+  // The sampled base mass decides failure (negative masses fail): a strong negative rank correlation.
+  EXPECT_NE(r.output.find("with failure: robot.base.mass_kg (-0.8"), std::string::npos) << r.output;
+  EXPECT_EQ(Dasr("stats /nonexistent").exit_code, 2);
+}
+
 TEST(Cli, BadCampaignFilesExitWithCode2AndLeaveNoDatabase) {
   const std::filesystem::path dir = TempDir("bad_campaign");
   std::filesystem::create_directories(dir);

@@ -1,0 +1,12 @@
+#pragma once
+
+#include <string>
+
+namespace dasr {
+
+/// `dasr stats DIR`: pass rate and requirement verdicts with Clopper-Pearson intervals, each
+/// metric's mean (Student-t) and median / 95th percentile (order-statistic bounds), and the
+/// dispersed inputs most rank-correlated with the metrics and with failure. Returns the text.
+std::string CampaignStatsText(const std::string& dir, double confidence);
+
+}  // namespace dasr
