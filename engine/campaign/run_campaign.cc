@@ -25,15 +25,15 @@ using Clock = std::chrono::steady_clock;
 // Trials/s, ETA and a bar on a terminal (redrawn in place); a plain line every 5 s otherwise.
 class Progress {
  public:
-  Progress(bool enabled, std::int64_t total, std::int64_t already) : enabled_(enabled), total_(total), done_(already),
-      start_done_(already), tty_(isatty(fileno(stderr)) != 0), start_(Clock::now()), last_(start_) {}
+  Progress(bool enabled, std::int64_t total, std::int64_t already)
+      : enabled_(enabled), total_(total), start_done_(already), tty_(isatty(fileno(stderr)) != 0), start_(Clock::now()),
+        last_(start_) {}
   void Update(std::int64_t done, std::int64_t failures, bool final = false) {
     if (!enabled_) return;
     const auto now = Clock::now();
     const double since = std::chrono::duration<double>(now - last_).count();
     if (!final && since < (tty_ ? 0.2 : 5.0)) return;
     last_ = now;
-    done_ = done;
     const double elapsed = std::chrono::duration<double>(now - start_).count();
     const double rate = elapsed > 0 ? static_cast<double>(done - start_done_) / elapsed : 0.0;
     const double eta = rate > 0 ? static_cast<double>(total_ - done) / rate : 0.0;
@@ -53,7 +53,7 @@ class Progress {
 
  private:
   bool enabled_;
-  std::int64_t total_, done_, start_done_;
+  std::int64_t total_, start_done_;
   bool tty_;
   Clock::time_point start_, last_;
 };
