@@ -24,6 +24,7 @@ find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(SQLiteCpp REQUIRED)
+find_package(Ceres REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
