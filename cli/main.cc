@@ -13,6 +13,7 @@
 #include "campaign/metrics.h"
 #include "campaign/run_campaign.h"
 #include "campaign/trial.h"
+#include "cli/fit_command.h"
 #include "cli/scenario_json.h"
 #include "cli/stats_command.h"
 #include "common/input_error.h"
@@ -176,6 +177,10 @@ int main(int argc, char** argv) {
   CLI::App* stats = app.add_subcommand("stats", "Pass rates, requirement verdicts, metric statistics and failure drivers");
   stats->add_option("DIR", stats_dir, "the campaign's output folder")->required();
   stats->add_option("--confidence", confidence, "confidence level of every interval")->check(CLI::Range(0.5, 0.9999))->capture_default_str();
+  std::string fit_dir;
+  CLI::App* fit = app.add_subcommand("fit", "Identify decay rates and fit them against the chosen gains (k_hat = alpha k + beta)");
+  fit->add_option("DIR", fit_dir, "the campaign's output folder")->required();
+  fit->add_option("--confidence", confidence, "confidence level of the intervals")->check(CLI::Range(0.5, 0.9999))->capture_default_str();
   CLI::App* replay = app.add_subcommand("replay", "Rerun one trial bit-for-bit and write its full time series");
   replay->add_option("DIR", ledger_dir, "the campaign's output folder")->required();
   replay->add_option("TRIAL", replay_trial, "trial index")->required();
@@ -208,6 +213,7 @@ int main(int argc, char** argv) {
     if (run->parsed()) return RunCampaignCommand(run_args);
     if (export_cmd->parsed()) return ExportCommand(ledger_dir, export_output);
     if (merge->parsed()) return MergeCommand(merge_out, merge_shards);
+    if (fit->parsed()) return std::printf("%s", dasr::FitCampaignText(fit_dir, confidence).c_str()) < 0;
     if (stats->parsed()) return std::printf("%s", dasr::CampaignStatsText(stats_dir, confidence).c_str()) < 0;
     if (replay->parsed()) return ReplayCommand(ledger_dir, replay_trial, replay_output);
     if (robot->parsed()) return PrintRobot(robot_path);

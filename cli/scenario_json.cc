@@ -1,5 +1,6 @@
 #include "cli/scenario_json.h"
 
+#include <cmath>
 #include <nlohmann/json.hpp>
 
 namespace dasr {
@@ -32,6 +33,11 @@ std::string ScenarioResultJson(const std::string& scenario_name, const ScenarioR
   j["min_sigma_JTwb"] = m.min_sigma_JTwb;
   j["base_hold_s"] = m.base_hold_s;
   j["base_hold_end"] = m.base_hold_end;
+  auto number_or_null = [](double x) { return std::isfinite(x) ? nlohmann::ordered_json(x) : nlohmann::ordered_json(nullptr); };
+  j["rate_ee_position_per_s"] = number_or_null(m.rate_ee_position);
+  j["rate_ee_attitude_per_s"] = number_or_null(m.rate_ee_attitude);
+  j["rate_base_position_per_s"] = number_or_null(m.rate_base_position);
+  j["rate_base_attitude_per_s"] = number_or_null(m.rate_base_attitude);
   return j.dump(2);
 }
 

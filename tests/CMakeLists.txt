@@ -26,6 +26,7 @@ dasr_add_test(dispersion_test SOURCES campaign/dispersion_test.cc DEPS dasr::eng
 dasr_add_test(campaign_test SOURCES campaign/campaign_test.cc DEPS dasr_test_support)
 dasr_add_test(properties_test SOURCES properties/properties_test.cc DEPS dasr::properties rapidcheck_gtest)
 dasr_add_test(statistics_test SOURCES analysis/statistics_test.cc DEPS dasr::analysis)
+dasr_add_test(linear_fit_test SOURCES analysis/linear_fit_test.cc DEPS dasr::analysis)
 dasr_add_test(rate_fit_test SOURCES analysis/rate_fit_test.cc DEPS dasr::analysis dasr::engine)
 dasr_add_test(cli_test SOURCES cli/cli_test.cc DEPS nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_test PRIVATE DASR_BINARY="$<TARGET_FILE:dasr>")

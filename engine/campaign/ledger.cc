@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fmt/format.h>
 #include <limits>
+#include <set>
 #include <unistd.h>
 
 #include "campaign/metrics.h"
@@ -47,6 +48,7 @@ Ledger::Ledger(const std::string& dir, const Campaign& campaign, bool fresh) {
     db_->exec("PRAGMA synchronous=NORMAL");
     db_->setBusyTimeout(10000);
     CreateSchema();
+    CheckSchema();
   } catch (const SQLite::Exception& e) {
     throw InputError(path_ + ": cannot open the campaign database (" + e.what() + ")");
   }
@@ -77,8 +79,21 @@ Ledger::Ledger(const std::string& dir) {
   try {
     db_ = std::make_unique<SQLite::Database>(path_, SQLite::OPEN_READWRITE);
     db_->setBusyTimeout(10000);
+    CheckSchema();
   } catch (const SQLite::Exception& e) {
     throw InputError(path_ + ": cannot open the campaign database (" + e.what() + ")");
+  }
+}
+
+void Ledger::CheckSchema() const {
+  std::set<std::string> columns;
+  SQLite::Statement q(*db_, "PRAGMA table_info(trials)");
+  while (q.executeStep()) columns.insert(q.getColumn(1).getString());
+  for (const MetricDef& m : NumericMetrics()) {
+    if (columns.count(m.name) == 0) {
+      throw InputError(path_ + ": written by another version of dasr (no column " + m.name +
+                       "); rerun its campaign with --fresh");
+    }
   }
 }
 
@@ -187,6 +202,28 @@ std::string Ledger::ExportCsv() const {
     out += "," + q.getColumn(4 + n_metrics).getString() + "\n";
   }
   return out;
+}
+
+std::string Ledger::Series(std::int64_t trial) const {
+  SQLite::Statement q(*db_, "SELECT csv FROM series WHERE trial = ?");
+  q.bind(1, static_cast<int64_t>(trial));
+  return q.executeStep() ? q.getColumn(0).getString() : "";
+}
+
+void Ledger::StoreFit(const std::string& channel, int n, double alpha, double alpha_lower, double alpha_upper, double beta,
+                      double beta_lower, double beta_upper) {
+  db_->exec("CREATE TABLE IF NOT EXISTS fits (channel TEXT PRIMARY KEY, trials INTEGER, alpha REAL, alpha_lower REAL, "
+            "alpha_upper REAL, beta REAL, beta_lower REAL, beta_upper REAL)");
+  SQLite::Statement q(*db_, "INSERT OR REPLACE INTO fits VALUES (?, ?, ?, ?, ?, ?, ?, ?)");
+  q.bind(1, channel);
+  q.bind(2, n);
+  q.bind(3, alpha);
+  q.bind(4, alpha_lower);
+  q.bind(5, alpha_upper);
+  q.bind(6, beta);
+  q.bind(7, beta_lower);
+  q.bind(8, beta_upper);
+  q.exec();
 }
 
 std::vector<Ledger::Row> Ledger::Rows() const {

@@ -54,6 +54,11 @@ class Ledger {
     std::vector<double> metrics;
   };
   std::vector<Row> Rows() const;
+  /// A retained time series (CSV text), or empty.
+  std::string Series(std::int64_t trial) const;
+  /// Stores (replaces) one channel's rate fit k_hat = alpha k + beta in the table `fits`.
+  void StoreFit(const std::string& channel, int n, double alpha, double alpha_lower, double alpha_upper, double beta,
+                double beta_lower, double beta_upper);
   /// Adds every trial row and time series of the ledger in `dir` (a shard of the same campaign:
   /// same hash) that this one lacks. Rows both hold must agree (they are deterministic); InputError
   /// otherwise. Returns the number of trial rows added.
@@ -61,6 +66,8 @@ class Ledger {
 
  private:
   void CreateSchema();
+  /// Demands every metric column (a ledger of another dasr version is an InputError).
+  void CheckSchema() const;
   std::string path_;
   std::unique_ptr<SQLite::Database> db_;
 };

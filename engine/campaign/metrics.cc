@@ -24,6 +24,10 @@ const std::vector<MetricDef>& NumericMetrics() {
       {"min_sigma_JTwb", [](const ScenarioMetrics& m) { return m.min_sigma_JTwb; }},
       {"base_hold_s", [](const ScenarioMetrics& m) { return m.base_hold_s; }},
       {"steps", [](const ScenarioMetrics& m) { return static_cast<double>(m.steps); }},
+      {"rate_ee_position_per_s", [](const ScenarioMetrics& m) { return m.rate_ee_position; }},
+      {"rate_ee_attitude_per_s", [](const ScenarioMetrics& m) { return m.rate_ee_attitude; }},
+      {"rate_base_position_per_s", [](const ScenarioMetrics& m) { return m.rate_base_position; }},
+      {"rate_base_attitude_per_s", [](const ScenarioMetrics& m) { return m.rate_base_attitude; }},
   };
   return metrics;
 }

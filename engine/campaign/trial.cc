@@ -43,7 +43,8 @@ ScenarioMetrics UnrunMetrics() {
   for (double* x : {&m.max_position_error_m, &m.max_attitude_error_deg, &m.final_position_error_m,
                     &m.final_attitude_error_deg, &m.singular_time_s, &m.max_base_position_error_m,
                     &m.max_base_attitude_error_deg, &m.momentum_residual, &m.max_body_momentum, &m.peak_joint_rate_rad_s,
-                    &m.peak_wheel_speed_rad_s, &m.min_sigma_Jm, &m.min_sigma_JTwb, &m.base_hold_s}) {
+                    &m.peak_wheel_speed_rad_s, &m.min_sigma_Jm, &m.min_sigma_JTwb, &m.base_hold_s, &m.rate_ee_position,
+                    &m.rate_ee_attitude, &m.rate_base_position, &m.rate_base_attitude}) {
     *x = kNaN;
   }
   m.base_hold_end = "not_run";

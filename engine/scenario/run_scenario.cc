@@ -1,6 +1,7 @@
 #include "scenario/run_scenario.h"
 
 #include <chrono>
+#include <limits>
 #include <cmath>
 #include <fmt/format.h>
 #include <numbers>
@@ -46,6 +47,24 @@ struct HoldTracker {
     if (holding) hold_s = t - hold_begin;
   }
 };
+
+// Least-squares slope of ln y over a window of samples, kept as running sums.
+struct LogSlope {
+  double n = 0, st = 0, sy = 0, stt = 0, sty = 0;
+  void Reset() { *this = LogSlope{}; }
+  void Add(double t, double y) {
+    if (!(y > 0)) return;
+    const double l = std::log(y);
+    n += 1, st += t, sy += l, stt += t * t, sty += t * l;
+  }
+  /// Minus the slope (a decay rate), or NaN with fewer than 10 samples.
+  double Rate() const {
+    if (n < 10) return std::numeric_limits<double>::quiet_NaN();
+    return -(n * sty - st * sy) / (n * stt - st * st);
+  }
+};
+
+constexpr double kRateWindowDelay = 0.1, kRateWindowLength = 0.5;  // [s]
 
 }  // namespace
 
@@ -128,6 +147,10 @@ ScenarioResult RunScenario(const Scenario& scenario, const RunOptions& options) 
   for (const Disturbance& d : scenario.plant.disturbances) last_pulse_end = std::max(last_pulse_end, d.start + d.duration);
   HoldTracker hold;
   hold.start = last_pulse_end;
+  LogSlope ee_p, ee_q, base_p, base_q;
+  double ee_window = kRateWindowDelay;  // moves past every period spent in the singular region
+  const double base_window = scenario.plant.disturbances.empty() ? std::numeric_limits<double>::infinity()
+                                                                 : last_pulse_end + kRateWindowDelay;
 
   ScenarioResult result;
   result.planner = scenario.planner.name;
@@ -166,6 +189,9 @@ ScenarioResult RunScenario(const Scenario& scenario, const RunOptions& options) 
 
     const bool singular = cmd.mission.sigma_min < scenario.planner.xi;
     if (singular) {
+      ee_window = t + kRateWindowDelay;
+      ee_p.Reset();
+      ee_q.Reset();
       if (!m.singular_interval_s) m.singular_interval_s = std::make_pair(t, t);
       m.singular_interval_s->second = t;
       m.singular_time_s += h;
@@ -223,6 +249,14 @@ ScenarioResult RunScenario(const Scenario& scenario, const RunOptions& options) 
                          : plant.wheel_speed_limited()               ? "wheel_speed_limit"
                                                                      : "drift";
     hold.Sample(t1, within, reason);
+    if (t1 >= ee_window && t1 < ee_window + kRateWindowLength) {
+      ee_p.Add(t1, e_ee.head<3>().norm());
+      ee_q.Add(t1, e_ee.tail<3>().norm());
+    }
+    if (t1 >= base_window && t1 < base_window + kRateWindowLength) {
+      base_p.Add(t1, e_base.head<3>().norm());
+      base_q.Add(t1, e_base.tail<3>().norm());
+    }
 
     if (options.record_series) {
       SeriesRow row;
@@ -245,6 +279,10 @@ ScenarioResult RunScenario(const Scenario& scenario, const RunOptions& options) 
     }
   }
   m.base_hold_s = hold.hold_s;
+  m.rate_ee_position = ee_p.Rate();
+  m.rate_ee_attitude = ee_q.Rate();
+  m.rate_base_position = base_p.Rate();
+  m.rate_base_attitude = base_q.Rate();
   m.base_hold_end = hold.end;
   return result;
 }

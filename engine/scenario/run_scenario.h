@@ -47,6 +47,10 @@ struct ScenarioMetrics {
   double min_sigma_JTwb = 0.0;          ///< of the balance arm's J_Tw^b
   double base_hold_s = 0.0;             ///< after the last disturbance (or t = 0): how long within tolerance
   std::string base_hold_end;            ///< horizon, never_held, balance_arm_singular, joint_rate_limit, wheel_speed_limit, drift
+  /// Running estimates of the observed decay rates [1/s]: minus the least-squares slope of ln|e|
+  /// over the 0.5 s that start 0.1 s after the arm last left the singular region (end effector) or
+  /// after the last disturbance ended (base); NaN where there is no such window.
+  double rate_ee_position = 0.0, rate_ee_attitude = 0.0, rate_base_position = 0.0, rate_base_attitude = 0.0;
   long long steps = 0;
 };
 

@@ -226,6 +226,22 @@ TEST(Cli, StatsReportsPassRatesRequirementsAndFailureDrivers) {
   EXPECT_EQ(Dasr("stats /nonexistent").exit_code, 2);
 }
 
+TEST(Cli, FitIdentifiesTheRatesAndFitsThemAgainstTheGains) {
+  const std::filesystem::path dir = TempDir("fit");
+  ASSERT_EQ(Dasr("run " + std::string(DASR_SOURCE_DIR) + "/tests/data/campaigns/small.toml --out " + dir.string()).exit_code, 0);
+  const Result r = Dasr("fit " + dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  // Exact momentum, small plant mismatch: the end-effector position rate is the chosen gain.
+  const std::size_t at = r.output.find("end-effector position");
+  ASSERT_NE(at, std::string::npos) << r.output;
+  int trials = 0;
+  double alpha = 0.0;
+  ASSERT_EQ(std::sscanf(r.output.c_str() + at, "end-effector position %d %lf", &trials, &alpha), 2) << r.output;
+  EXPECT_EQ(trials, 40);
+  EXPECT_NEAR(alpha, 1.0, 0.01) << r.output;
+  EXPECT_NE(r.output.find("base position                 0             no decay windows"), std::string::npos) << r.output;
+}
+
 TEST(Cli, BadCampaignFilesExitWithCode2AndLeaveNoDatabase) {
   const std::filesystem::path dir = TempDir("bad_campaign");
   std::filesystem::create_directories(dir);
