@@ -8,7 +8,9 @@ set(DASR_BUILTIN_FILES
   campaigns/paper_disturbance.toml
   campaigns/model_mismatch.toml
   campaigns/scenarios/crossing.toml
-  campaigns/singular_crossings.toml)
+  campaigns/singular_crossings.toml
+  campaigns/actuator_lag.toml
+  campaigns/sensor_noise.toml)
 dasr_embed_files(${CMAKE_CURRENT_BINARY_DIR}/builtin_files_data.cc ${PROJECT_SOURCE_DIR} ${DASR_BUILTIN_FILES})
 
 add_library(dasr_engine STATIC
@@ -43,6 +45,7 @@ add_library(dasr_engine STATIC
   scenario/series_csv.cc
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_files_data.cc)
 add_library(dasr::engine ALIAS dasr_engine)
-target_include_directories(dasr_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(dasr_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(dasr_engine PUBLIC Eigen3::Eigen
-                      PRIVATE tomlplusplus::tomlplusplus fmt::fmt TBB::tbb SQLiteCpp nlohmann_json::nlohmann_json Boost::headers)
+                      PRIVATE tomlplusplus::tomlplusplus fmt::fmt TBB::tbb SQLiteCpp nlohmann_json::nlohmann_json Boost::headers
+                              dasr::analysis)

@@ -114,6 +114,32 @@ Campaign ParseCampaign(const std::string& text, const std::string& source) {
     }
     t.Finish();
   }
+  if (root.Has("early_stop")) {
+    TomlReader t = root.Table("early_stop");
+    EarlyStop& e = c.early_stop;
+    e.enabled = true;
+    if (t.Has("confidence")) {
+      e.confidence = t.PositiveNumber("confidence");
+      if (e.confidence >= 1.0) t.Fail("confidence", "must be below 1");
+    }
+    if (t.Has("pass_rate_interval_width")) e.pass_rate_width = t.PositiveNumber("pass_rate_interval_width");
+    if (t.Has("requirement")) {
+      const std::string text = t.String("requirement");
+      for (std::size_t i = 0; i < c.requirements.size(); ++i) {
+        if (c.requirements[i].text == text) e.requirement = static_cast<int>(i);
+      }
+      if (e.requirement < 0) t.Fail("requirement", "must be one of the campaign's requirements, written the same way");
+      e.at_least = t.PositiveNumber("at_least");
+      if (e.at_least >= 1.0) t.Fail("at_least", "must be below 1");
+    }
+    if (e.pass_rate_width == 0.0 && e.requirement < 0) t.Fail("pass_rate_interval_width", "give it, or a requirement to prove");
+    if (t.Has("check_every")) {
+      const long long k = t.Integer("check_every");
+      if (k < 1) t.Fail("check_every", "must be >= 1");
+      e.check_every = k;
+    }
+    t.Finish();
+  }
   root.Finish();
   return c;
 }

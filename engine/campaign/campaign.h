@@ -28,6 +28,19 @@ struct Retention {
   int stride = 10;  ///< keep every stride-th sample (dasr replay writes them all)
 };
 
+/// Optional early stop, evaluated on the first n trials for n = check_every, 2 check_every, ... so
+/// that where it stops does not depend on thread count or order: once the pass rate's
+/// Clopper-Pearson interval is narrower than `pass_rate_width`, or once `requirement` is proved
+/// (lower bound >= at_least) or refuted (upper bound < at_least) at `confidence`.
+struct EarlyStop {
+  bool enabled = false;
+  double confidence = 0.9;
+  double pass_rate_width = 0.0;  ///< 0: not used
+  int requirement = -1;          ///< index into Campaign::requirements; -1: not used
+  double at_least = 0.0;
+  std::int64_t check_every = 50;
+};
+
 /// A campaign file, loaded and bound: every dispersion's parameter exists in the base scenario.
 struct Campaign {
   std::string name;
@@ -42,6 +55,7 @@ struct Campaign {
   std::vector<Dispersion> dispersions;
   std::vector<Requirement> requirements;
   Retention retention;
+  EarlyStop early_stop;
 };
 
 /// Parses and binds a campaign file (format: README "Campaign files"); the base scenario path is

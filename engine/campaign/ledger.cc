@@ -204,6 +204,16 @@ std::string Ledger::ExportCsv() const {
   return out;
 }
 
+std::int64_t Ledger::DeleteFrom(std::int64_t trial) {
+  SQLite::Statement rows(*db_, "DELETE FROM trials WHERE trial >= ?");
+  rows.bind(1, static_cast<int64_t>(trial));
+  const int deleted = rows.exec();
+  SQLite::Statement series(*db_, "DELETE FROM series WHERE trial >= ?");
+  series.bind(1, static_cast<int64_t>(trial));
+  series.exec();
+  return deleted;
+}
+
 std::string Ledger::Series(std::int64_t trial) const {
   SQLite::Statement q(*db_, "SELECT csv FROM series WHERE trial = ?");
   q.bind(1, static_cast<int64_t>(trial));

@@ -54,6 +54,8 @@ class Ledger {
     std::vector<double> metrics;
   };
   std::vector<Row> Rows() const;
+  /// Deletes the rows (and series) of trials >= `trial`; returns how many rows went.
+  std::int64_t DeleteFrom(std::int64_t trial);
   /// A retained time series (CSV text), or empty.
   std::string Series(std::int64_t trial) const;
   /// Stores (replaces) one channel's rate fit k_hat = alpha k + beta in the table `fits`.

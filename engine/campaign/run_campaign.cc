@@ -14,7 +14,9 @@
 #include <thread>
 #include <unistd.h>
 
+#include "analysis/statistics.h"
 #include "campaign/ledger.h"
+#include "campaign/metrics.h"
 #include "scenario/series_csv.h"
 
 namespace dasr {
@@ -58,10 +60,67 @@ class Progress {
   Clock::time_point start_, last_;
 };
 
+// The early-stop rule over the first n trials, n = check_every, 2 check_every, ...: only complete
+// prefixes count, so the stopping point is the same for any thread count or order.
+class StopRule {
+ public:
+  StopRule(const Campaign& c) : c_(c), pass_(c.trials, -1), met_(c.trials, -1), next_(c.early_stop.check_every) {}
+  void Record(std::int64_t index, bool pass, bool met) {
+    pass_[index] = pass;
+    met_[index] = met;
+  }
+  /// The n at which to stop (and why), or -1.
+  std::int64_t Check(std::string* reason) {
+    while (next_ <= c_.trials) {
+      for (; known_ < next_; ++known_) {
+        if (pass_[known_] < 0) return -1;
+      }
+      const std::int64_t n = next_;
+      next_ += c_.early_stop.check_every;
+      const EarlyStop& e = c_.early_stop;
+      std::int64_t k = 0, m = 0;
+      for (std::int64_t i = 0; i < n; ++i) k += pass_[i], m += met_[i];
+      const analysis::Proportion rate = analysis::ClopperPearson(k, n, e.confidence);
+      if (e.pass_rate_width > 0 && rate.upper - rate.lower < e.pass_rate_width) {
+        *reason = fmt::format("pass-rate interval [{:.4f}, {:.4f}] narrower than {} after {} trials", rate.lower, rate.upper,
+                              e.pass_rate_width, n);
+        return n;
+      }
+      if (e.requirement >= 0) {
+        const std::string& text = c_.requirements[e.requirement].text;
+        const double lower = analysis::LowerBound(m, n, e.confidence);
+        const double upper = analysis::ClopperPearson(m, n, 2 * e.confidence - 1).upper;  // one-sided at confidence
+        if (lower >= e.at_least) {
+          *reason = fmt::format("proved after {} trials: '{}' met in at least {:.4f} of cases at {:.0f}% confidence", n, text,
+                                lower, 100 * e.confidence);
+          return n;
+        }
+        if (upper < e.at_least) {
+          *reason = fmt::format("refuted after {} trials: '{}' met in at most {:.4f} of cases at {:.0f}% confidence", n, text,
+                                upper, 100 * e.confidence);
+          return n;
+        }
+      }
+    }
+    return -1;
+  }
+
+ private:
+  const Campaign& c_;
+  std::vector<signed char> pass_, met_;
+  std::int64_t next_, known_ = 0;
+};
+
+bool RequirementMet(const Campaign& c, const ScenarioMetrics& m) {
+  if (c.early_stop.requirement < 0) return false;
+  const Requirement& r = c.requirements[c.early_stop.requirement];
+  return r.Holds(FindMetric(r.metric)->get(m));
+}
+
 }  // namespace
 
 std::string CampaignSummary::Brief() const {
-  return fmt::format("{} of {} trials recorded ({} this run, {:.1f} s): {} pass, {} requirement violated, {} numerical "
+  return (stop_reason.empty() ? "" : "stopped early: " + stop_reason + "\n") + fmt::format("{} of {} trials recorded ({} this run, {:.1f} s): {} pass, {} requirement violated, {} numerical "
                      "failure, {} timed out; {} time series kept; {}",
                      recorded, trials, ran, seconds, passed, violated, failed, timed_out, series_kept, database);
 }
@@ -71,9 +130,31 @@ CampaignSummary RunCampaign(const Campaign& campaign, const CampaignRunOptions& 
   Ledger ledger(options.out_dir, campaign, options.fresh);
   const std::vector<std::int64_t> done_list = ledger.DoneTrials();
   const std::set<std::int64_t> done(done_list.begin(), done_list.end());
+  // Early stop works on the whole campaign in one ledger (not on shards).
+  const bool early_stop = campaign.early_stop.enabled && options.shard_count == 1;
+  const std::string stopped_at_text = ledger.Manifest("stopped_at");
+  const std::int64_t trials = stopped_at_text.empty() ? campaign.trials : std::stoll(stopped_at_text);
+  StopRule rule(campaign);
+  if (early_stop) {
+    const auto& metrics = NumericMetrics();
+    for (const Ledger::Row& row : ledger.Rows()) {
+      bool met = false;
+      if (campaign.early_stop.requirement >= 0) {
+        const Requirement& r = campaign.requirements[campaign.early_stop.requirement];
+        met = r.Holds(row.metrics[FindMetric(r.metric) - metrics.data()]);
+      }
+      rule.Record(row.trial, row.outcome == "pass", met);
+    }
+  }
+  std::atomic<std::int64_t> stop_at{trials};
+  std::string stop_reason;
+  if (early_stop && stopped_at_text.empty()) {
+    const std::int64_t n = rule.Check(&stop_reason);
+    if (n >= 0) stop_at = n;
+  }
   std::vector<std::int64_t> todo;
   std::int64_t in_shard = 0;
-  for (std::int64_t i = 0; i < campaign.trials; ++i) {
+  for (std::int64_t i = 0; i < stop_at.load(); ++i) {
     if (i % options.shard_count != options.shard_index) continue;
     ++in_shard;
     if (done.count(i) == 0) todo.push_back(i);
@@ -93,6 +174,7 @@ CampaignSummary RunCampaign(const Campaign& campaign, const CampaignRunOptions& 
   std::thread workers([&] {
     arena.execute([&] {
       tbb::parallel_for_each(todo.begin(), todo.end(), [&](std::int64_t index) {
+        if (index >= stop_at.load(std::memory_order_relaxed)) return;  // stopped early
         finished.push(RunTrial(campaign, index, /*record_series=*/false));
       });
     });
@@ -113,10 +195,22 @@ CampaignSummary RunCampaign(const Campaign& campaign, const CampaignRunOptions& 
     ledger.Insert(record);  // autocommit: one durable row per finished trial
     ++recorded_now;
     if (record.outcome != TrialOutcome::kPass) ++failures;
+    if (early_stop && stop_reason.empty()) {
+      rule.Record(record.index, record.outcome == TrialOutcome::kPass, RequirementMet(campaign, record.metrics));
+      const std::int64_t n = rule.Check(&stop_reason);
+      if (n >= 0) stop_at = n;
+    }
     progress.Update(in_shard - static_cast<std::int64_t>(todo.size()) + recorded_now, failures);
   }
   workers.join();
   summary.ran = recorded_now;
+  if (!stop_reason.empty()) {
+    // Rows past the stopping point (computed in parallel before it was known) are not part of it.
+    summary.ran -= ledger.DeleteFrom(stop_at.load());
+    ledger.SetManifest("stopped_at", std::to_string(stop_at.load()));
+    ledger.SetManifest("stop_reason", stop_reason);
+  }
+  summary.stop_reason = ledger.Manifest("stop_reason");
 
   // Retention: failures, the worst k and a seeded random sample keep their series; a trial is a pure
   // function of its index, so they are rerun with recording on (and already kept ones skipped).
@@ -128,8 +222,9 @@ CampaignSummary RunCampaign(const Campaign& campaign, const CampaignRunOptions& 
     for (std::int64_t i : ledger.Worst(campaign.retention.worst_metric, campaign.retention.worst_count)) keep.insert(i);
   }
   const CounterRng pick(campaign.seed, "retention.random");
-  for (int k = 0; k < campaign.retention.random_count && k < campaign.trials; ++k) {
-    keep.insert(static_cast<std::int64_t>(pick.Bits(static_cast<std::uint64_t>(k)) % static_cast<std::uint64_t>(campaign.trials)));
+  const std::int64_t effective = stop_at.load();
+  for (int k = 0; k < campaign.retention.random_count && k < effective; ++k) {
+    keep.insert(static_cast<std::int64_t>(pick.Bits(static_cast<std::uint64_t>(k)) % static_cast<std::uint64_t>(effective)));
   }
   std::vector<std::int64_t> to_record;
   for (std::int64_t i : keep) {

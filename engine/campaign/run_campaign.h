@@ -24,6 +24,7 @@ struct CampaignSummary {
   std::int64_t series_kept = 0;
   double seconds = 0.0;
   std::string database;
+  std::string stop_reason;  ///< why the campaign stopped early, if it did
   std::string Brief() const;
 };
 

@@ -32,7 +32,8 @@ CampaignSummary RunInto(const Campaign& c, const std::string& dir, int threads) 
 }
 
 TEST(Campaign, ShippedCampaignsLoadAndBind) {
-  for (const char* name : {"default", "paper_singularity", "paper_disturbance", "model_mismatch", "singular_crossings"}) {
+  for (const char* name : {"default", "paper_singularity", "paper_disturbance", "model_mismatch", "singular_crossings",
+                           "actuator_lag", "sensor_noise"}) {
     const Campaign c = LoadCampaign(name);
     EXPECT_EQ(c.name, name);
     EXPECT_GT(c.trials, 0);
@@ -108,6 +109,20 @@ TEST(Campaign, NumericalFailuresAreRecordedAndTheCampaignCompletes) {
   const std::string csv = Ledger(dir).ExportCsv();
   EXPECT_NE(csv.find("numerical_failure,\"sampled robot is not physical: robot: base mass"), std::string::npos) << csv;
   EXPECT_EQ(s.series_kept, s.failed);  // failures keep their time series
+}
+
+TEST(Campaign, EarlyStopIsTheSameForAnyThreadCountAndIsRecorded) {
+  const Campaign c = LoadCampaign(kData + "early_stop.toml");
+  const std::string a = FreshDir("early1"), b = FreshDir("early2");
+  const CampaignSummary one = RunInto(c, a, 1), two = RunInto(c, b, 2);
+  // 0 failures in n trials proves "met in >= 90% at 90% confidence" once 0.1^(1/n) >= 0.9: n >= 22,
+  // checked every 5 trials: it stops at 25.
+  EXPECT_EQ(one.recorded, 25);
+  EXPECT_EQ(two.recorded, 25);
+  EXPECT_EQ(Ledger(a).ExportCsv(), Ledger(b).ExportCsv());
+  EXPECT_EQ(Ledger(a).Manifest("stopped_at"), "25");
+  EXPECT_NE(Ledger(a).Manifest("stop_reason").find("proved after 25 trials"), std::string::npos);
+  EXPECT_EQ(RunInto(c, a, 2).ran, 0);  // a stopped campaign stays stopped
 }
 
 struct BadCampaign {
