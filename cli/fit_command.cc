@@ -8,6 +8,7 @@
 
 #include "analysis/linear_fit.h"
 #include "analysis/rate_fit.h"
+#include "analysis/statistics.h"
 #include "campaign/campaign.h"
 #include "campaign/ledger.h"
 #include "campaign/metrics.h"
@@ -32,7 +33,7 @@ const Channel kChannels[] = {
 };
 
 // The Ceres fit over the same window as the running estimate, from a retained series.
-double SeriesRate(const std::string& csv, int column, double window_start) {
+analysis::RateFit SeriesRate(const std::string& csv, int column, double window_start) {
   std::istringstream in(csv);
   std::string line;
   std::getline(in, line);  // header
@@ -43,8 +44,21 @@ double SeriesRate(const std::string& csv, int column, double window_start) {
     for (std::string cell; std::getline(cells, cell, ',');) v.push_back(std::stod(cell));
     if (v[0] >= window_start && v[0] < window_start + 0.5) t.push_back(v[0]), e.push_back(v[column]);
   }
-  const analysis::RateFit fit = analysis::FitDecayRate(t, e);
-  return fit.converged && fit.samples >= 10 ? fit.k : std::nan("");
+  return analysis::FitDecayRate(t, e);
+}
+
+// When the trial's last disturbance ended: the base scenario's pulses with the trial's dispersed
+// start and duration; -1 without disturbances.
+double LastPulseEnd(const Campaign& campaign, const nlohmann::json& inputs) {
+  double end = -1.0;
+  const auto& pulses = campaign.base.plant.disturbances;
+  for (std::size_t k = 0; k < pulses.size(); ++k) {
+    const std::string key = "disturbances[" + std::to_string(k) + "].";
+    const double start = inputs.contains(key + "start_s") ? inputs[key + "start_s"].get<double>() : pulses[k].start;
+    const double duration = inputs.contains(key + "duration_s") ? inputs[key + "duration_s"].get<double>() : pulses[k].duration;
+    end = std::max(end, start + duration);
+  }
+  return end;
 }
 
 }  // namespace
@@ -65,14 +79,22 @@ std::string FitCampaignText(const std::string& dir, double confidence) {
     std::vector<double> k, k_hat;
     int from_series = 0;
     for (const Ledger::Row& r : rows) {
-      double rate = r.metrics[column];
-      if (c.end_effector && ledger.HasSeries(r.trial)) {
-        const double start = (std::isfinite(r.metrics[singular_end]) ? r.metrics[singular_end] : 0.0) + 0.1;
-        const double fitted = SeriesRate(ledger.Series(r.trial), c.csv_column, start);
-        if (std::isfinite(fitted)) rate = fitted, ++from_series;
-      }
-      if (!std::isfinite(rate) || rate * h >= 1.0) continue;
       const nlohmann::json inputs = nlohmann::json::parse(r.inputs);
+      double rate = r.metrics[column], se = std::nan(""), quality = std::nan("");
+      std::string source = "running estimate";
+      const double pulse_end = LastPulseEnd(campaign, inputs);
+      const double start = c.end_effector ? (std::isfinite(r.metrics[singular_end]) ? r.metrics[singular_end] : 0.0) + 0.1
+                                          : pulse_end + 0.1;
+      if ((c.end_effector || pulse_end >= 0) && ledger.HasSeries(r.trial)) {
+        const analysis::RateFit fitted = SeriesRate(ledger.Series(r.trial), c.csv_column, start);
+        if (fitted.converged && fitted.samples >= 10) {
+          rate = fitted.k, se = fitted.k_se, quality = fitted.rms_log_residual, source = "ceres";
+          ++from_series;
+        }
+      }
+      if (!std::isfinite(rate)) continue;
+      ledger.StoreTrialRate(r.trial, c.name, rate, se, quality, source);
+      if (rate * h >= 1.0) continue;
       double gain = nominal[c.gain_axis];
       if (inputs.contains(c.gain_key)) gain = inputs[c.gain_key][c.gain_axis].get<double>();
       k.push_back(gain);
@@ -80,7 +102,13 @@ std::string FitCampaignText(const std::string& dir, double confidence) {
     }
     const analysis::LineFit fit = analysis::FitLine(k, k_hat, confidence);
     if (!fit.valid) {
-      out += fmt::format("{:<24} {:>6} {:>28}\n", c.name, k.size(), k.size() < 3 ? "no decay windows" : "gains not dispersed");
+      if (k.size() < 3) {
+        out += fmt::format("{:<24} {:>6} {:>28}\n", c.name, k.size(), "no decay windows");
+      } else {  // one gain: the ratio alpha = mean k_hat / k, beta undefined
+        const analysis::MeanInterval mean = analysis::StudentT(k_hat, confidence);
+        out += fmt::format("{:<24} {:>6}   {:.4f} [{:.4f}, {:.4f}]   (one gain, k = {:g}: alpha = mean k_hat / k) {:>4}\n",
+                           c.name, k.size(), mean.mean / k[0], mean.lower / k[0], mean.upper / k[0], k[0], from_series);
+      }
       continue;
     }
     out += fmt::format("{:<24} {:>6}   {:.4f} [{:.4f}, {:.4f}]   {:+.4f} [{:+.4f}, {:+.4f}] {:>10}\n", c.name, fit.n, fit.alpha,

@@ -220,6 +220,20 @@ std::string Ledger::Series(std::int64_t trial) const {
   return q.executeStep() ? q.getColumn(0).getString() : "";
 }
 
+void Ledger::StoreTrialRate(std::int64_t trial, const std::string& channel, double k_hat, double se, double quality,
+                            const std::string& source) {
+  db_->exec("CREATE TABLE IF NOT EXISTS trial_rates (trial INTEGER, channel TEXT, k_hat REAL, k_se REAL, "
+            "rms_log_residual REAL, source TEXT, PRIMARY KEY (trial, channel))");
+  SQLite::Statement q(*db_, "INSERT OR REPLACE INTO trial_rates VALUES (?, ?, ?, ?, ?, ?)");
+  q.bind(1, static_cast<int64_t>(trial));
+  q.bind(2, channel);
+  q.bind(3, k_hat);
+  if (std::isfinite(se)) q.bind(4, se); else q.bind(4);
+  if (std::isfinite(quality)) q.bind(5, quality); else q.bind(5);
+  q.bind(6, source);
+  q.exec();
+}
+
 void Ledger::StoreFit(const std::string& channel, int n, double alpha, double alpha_lower, double alpha_upper, double beta,
                       double beta_lower, double beta_upper) {
   db_->exec("CREATE TABLE IF NOT EXISTS fits (channel TEXT PRIMARY KEY, trials INTEGER, alpha REAL, alpha_lower REAL, "

@@ -58,6 +58,10 @@ class Ledger {
   std::int64_t DeleteFrom(std::int64_t trial);
   /// A retained time series (CSV text), or empty.
   std::string Series(std::int64_t trial) const;
+  /// Stores (replaces) one trial's identified rate for a channel in the table `trial_rates`:
+  /// k_hat [1/s], its standard error and RMS log residual (NaN for a running estimate), and its source.
+  void StoreTrialRate(std::int64_t trial, const std::string& channel, double k_hat, double se, double quality,
+                      const std::string& source);
   /// Stores (replaces) one channel's rate fit k_hat = alpha k + beta in the table `fits`.
   void StoreFit(const std::string& channel, int n, double alpha, double alpha_lower, double alpha_upper, double beta,
                 double beta_lower, double beta_upper);
