@@ -33,7 +33,7 @@ const Channel kChannels[] = {
 };
 
 // The Ceres fit over the same window as the running estimate, from a retained series.
-analysis::RateFit SeriesRate(const std::string& csv, int column, double window_start) {
+analysis::RateFit SeriesRate(const std::string& csv, int column, double window_start, bool with_floor) {
   std::istringstream in(csv);
   std::string line;
   std::getline(in, line);  // header
@@ -44,7 +44,21 @@ analysis::RateFit SeriesRate(const std::string& csv, int column, double window_s
     for (std::string cell; std::getline(cells, cell, ',');) v.push_back(std::stod(cell));
     if (v[0] >= window_start && v[0] < window_start + 0.5) t.push_back(v[0]), e.push_back(v[column]);
   }
-  return analysis::FitDecayRate(t, e);
+  analysis::RateFitOptions options;
+  options.with_floor = with_floor;
+  return analysis::FitDecayRate(t, e, options);
+}
+
+// Measurement noise sets a floor under the error: the plant's noise, as dispersed in this trial.
+bool Noisy(const Campaign& campaign, const nlohmann::json& inputs) {
+  const PlantOptions& p = campaign.base.plant;
+  if (p.base_position_noise > 0 || p.base_attitude_noise > 0 || p.ee_position_noise > 0 || p.ee_attitude_noise > 0) return true;
+  for (const auto& [name, value] : inputs.items()) {
+    if (name.rfind("plant.", 0) == 0 && name.find("noise") != std::string::npos && value.is_number() && value.get<double>() > 0) {
+      return true;
+    }
+  }
+  return false;
 }
 
 // When the trial's last disturbance ended: the base scenario's pulses with the trial's dispersed
@@ -86,7 +100,7 @@ std::string FitCampaignText(const std::string& dir, double confidence) {
       const double start = c.end_effector ? (std::isfinite(r.metrics[singular_end]) ? r.metrics[singular_end] : 0.0) + 0.1
                                           : pulse_end + 0.1;
       if ((c.end_effector || pulse_end >= 0) && ledger.HasSeries(r.trial)) {
-        const analysis::RateFit fitted = SeriesRate(ledger.Series(r.trial), c.csv_column, start);
+        const analysis::RateFit fitted = SeriesRate(ledger.Series(r.trial), c.csv_column, start, Noisy(campaign, inputs));
         if (fitted.converged && fitted.samples >= 10) {
           rate = fitted.k, se = fitted.k_se, quality = fitted.rms_log_residual, source = "ceres";
           ++from_series;
