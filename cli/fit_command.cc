@@ -86,9 +86,9 @@ std::string FitCampaignText(const std::string& dir, double confidence) {
                                 "confidence {:.0f}%\n\n", campaign.name, rows.size(), h, 100 * confidence);
   out += fmt::format("{:<24} {:>6} {:>28} {:>28} {:>10}\n", "channel", "trials", "alpha [interval]", "beta [interval] 1/s",
                      "series fits");
-  const int singular_end = static_cast<int>(FindMetric("singular_end_s") - NumericMetrics().data());
+  const int singular_end = MetricIndex("singular_end_s");
   for (const Channel& c : kChannels) {
-    const int column = static_cast<int>(FindMetric(c.metric) - NumericMetrics().data());
+    const int column = MetricIndex(c.metric);
     const Vector6d& nominal = c.end_effector ? campaign.base.planner.k_e : campaign.base.planner.k_0;
     std::vector<double> k, k_hat;
     int from_series = 0;

@@ -29,8 +29,7 @@ std::string CampaignStatsText(const std::string& dir, double confidence) {
                      pass.lower, pass.upper);
   out += "\nrequirements\n";
   for (const Requirement& req : campaign.requirements) {
-    const MetricDef* def = FindMetric(req.metric);
-    const std::size_t column = static_cast<std::size_t>(def - metrics.data());
+    const int column = MetricIndex(req.metric);
     std::int64_t met = 0;
     for (const Ledger::Row& r : rows) met += req.Holds(r.metrics[column]) ? 1 : 0;
     const analysis::Proportion p = analysis::ClopperPearson(met, n, confidence);

@@ -181,25 +181,38 @@ std::vector<std::int64_t> Ledger::NonPassing() const {
   return out;
 }
 
+std::map<std::string, std::int64_t> Ledger::OutcomeCounts() const {
+  std::map<std::string, std::int64_t> counts;
+  SQLite::Statement q(*db_, "SELECT outcome, COUNT(*) FROM trials GROUP BY outcome");
+  while (q.executeStep()) counts[q.getColumn(0).getString()] = q.getColumn(1).getInt64();
+  return counts;
+}
+
+std::int64_t Ledger::SeriesCount() const { return db_->execAndGet("SELECT COUNT(*) FROM series").getInt64(); }
+
 std::string Ledger::ExportCsv() const {
   std::string names;
   for (const MetricDef& m : NumericMetrics()) names += std::string(",") + m.name;
   std::string out = "trial,outcome,detail,inputs" + names + ",base_hold_end\n";
-  SQLite::Statement q(*db_, "SELECT trial, outcome, detail, inputs" + names.substr(0) + ", base_hold_end FROM trials ORDER BY trial");
+  SQLite::Statement q(*db_, "SELECT trial, outcome, detail, inputs" + names + ", base_hold_end FROM trials ORDER BY trial");
   auto quote = [](const std::string& s) {
     std::string o = "\"";
-    for (char c : s) o += c == '"' ? std::string("\"\"") : std::string(1, c);
-    return o + "\"";
+    for (char c : s) {
+      if (c == '"') o.push_back('"');
+      o.push_back(c);
+    }
+    o.push_back('"');
+    return o;
   };
   const int n_metrics = static_cast<int>(NumericMetrics().size());
   while (q.executeStep()) {
-    out += std::to_string(q.getColumn(0).getInt64()) + "," + q.getColumn(1).getString() + "," +
-           quote(q.getColumn(2).getString()) + "," + quote(q.getColumn(3).getString());
+    out += fmt::format("{},{},{},{}", q.getColumn(0).getInt64(), q.getColumn(1).getString(),
+                       quote(q.getColumn(2).getString()), quote(q.getColumn(3).getString()));
     for (int i = 0; i < n_metrics; ++i) {
       const SQLite::Column c = q.getColumn(4 + i);
       out += c.isNull() ? "," : fmt::format(",{:.17g}", c.getDouble());
     }
-    out += "," + q.getColumn(4 + n_metrics).getString() + "\n";
+    out += fmt::format(",{}\n", q.getColumn(4 + n_metrics).getString());
   }
   return out;
 }

@@ -42,6 +42,9 @@ class Ledger {
   /// Up to `count` trial indices ordered by `metric` (largest first; NULLs last).
   std::vector<std::int64_t> Worst(const std::string& metric, int count) const;
   std::vector<std::int64_t> NonPassing() const;
+  /// How many rows have each outcome.
+  std::map<std::string, std::int64_t> OutcomeCounts() const;
+  std::int64_t SeriesCount() const;
   /// The trial table as CSV (header row; metrics with 17 significant digits), ordered by trial.
   std::string ExportCsv() const;
   /// One stored row's metric values by name (NaN for NULL), its outcome and inputs.

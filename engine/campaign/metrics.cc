@@ -39,4 +39,9 @@ const MetricDef* FindMetric(const std::string& name) {
   return nullptr;
 }
 
+int MetricIndex(const std::string& name) {
+  const MetricDef* m = FindMetric(name);
+  return m == nullptr ? -1 : static_cast<int>(m - NumericMetrics().data());
+}
+
 }  // namespace dasr

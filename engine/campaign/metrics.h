@@ -19,5 +19,7 @@ struct MetricDef {
 const std::vector<MetricDef>& NumericMetrics();
 /// The metric called `name`, or nullptr.
 const MetricDef* FindMetric(const std::string& name);
+/// Its position in NumericMetrics() (the column order of ledger rows), or -1.
+int MetricIndex(const std::string& name);
 
 }  // namespace dasr

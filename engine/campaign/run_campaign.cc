@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cstdio>
 #include <fmt/format.h>
+#include <map>
 #include <set>
 #include <thread>
 #include <unistd.h>
@@ -72,14 +73,14 @@ class StopRule {
   /// The n at which to stop (and why), or -1.
   std::int64_t Check(std::string* reason) {
     while (next_ <= c_.trials) {
-      for (; known_ < next_; ++known_) {
+      for (; known_ < next_; ++known_) {  // extend the complete prefix and its running sums
         if (pass_[known_] < 0) return -1;
+        passed_ += pass_[known_];
+        met_count_ += met_[known_];
       }
-      const std::int64_t n = next_;
+      const std::int64_t n = next_, k = passed_, m = met_count_;
       next_ += c_.early_stop.check_every;
       const EarlyStop& e = c_.early_stop;
-      std::int64_t k = 0, m = 0;
-      for (std::int64_t i = 0; i < n; ++i) k += pass_[i], m += met_[i];
       const analysis::Proportion rate = analysis::ClopperPearson(k, n, e.confidence);
       if (e.pass_rate_width > 0 && rate.upper - rate.lower < e.pass_rate_width) {
         *reason = fmt::format("pass-rate interval [{:.4f}, {:.4f}] narrower than {} after {} trials", rate.lower, rate.upper,
@@ -109,6 +110,7 @@ class StopRule {
   const Campaign& c_;
   std::vector<signed char> pass_, met_;
   std::int64_t next_, known_ = 0;
+  std::int64_t passed_ = 0, met_count_ = 0;  // over trials [0, known_)
 };
 
 bool RequirementMet(const Campaign& c, const ScenarioMetrics& m) {
@@ -136,12 +138,11 @@ CampaignSummary RunCampaign(const Campaign& campaign, const CampaignRunOptions& 
   const std::int64_t trials = stopped_at_text.empty() ? campaign.trials : std::stoll(stopped_at_text);
   StopRule rule(campaign);
   if (early_stop) {
-    const auto& metrics = NumericMetrics();
     for (const Ledger::Row& row : ledger.Rows()) {
       bool met = false;
       if (campaign.early_stop.requirement >= 0) {
         const Requirement& r = campaign.requirements[campaign.early_stop.requirement];
-        met = r.Holds(row.metrics[FindMetric(r.metric) - metrics.data()]);
+        met = r.Holds(row.metrics[MetricIndex(r.metric)]);
       }
       rule.Record(row.trial, row.outcome == "pass", met);
     }
@@ -252,16 +253,13 @@ CampaignSummary RunCampaign(const Campaign& campaign, const CampaignRunOptions& 
   progress.Update(in_shard, failures, /*final=*/true);
 
   // Totals over every recorded row.
-  std::string outcome, inputs;
-  for (std::int64_t i : ledger.DoneTrials()) {
-    ledger.StoredMetrics(i, &outcome, &inputs);
-    ++summary.recorded;
-    if (outcome == "pass") ++summary.passed;
-    else if (outcome == "requirement_violated") ++summary.violated;
-    else if (outcome == "numerical_failure") ++summary.failed;
-    else ++summary.timed_out;
-    if (ledger.HasSeries(i)) ++summary.series_kept;
-  }
+  std::map<std::string, std::int64_t> counts = ledger.OutcomeCounts();
+  summary.passed = counts[ToString(TrialOutcome::kPass)];
+  summary.violated = counts[ToString(TrialOutcome::kRequirementViolated)];
+  summary.failed = counts[ToString(TrialOutcome::kNumericalFailure)];
+  summary.timed_out = counts[ToString(TrialOutcome::kTimedOut)];
+  summary.recorded = summary.passed + summary.violated + summary.failed + summary.timed_out;
+  summary.series_kept = ledger.SeriesCount();
   summary.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   return summary;
 }
