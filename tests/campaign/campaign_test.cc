@@ -125,19 +125,12 @@ TEST(Campaign, EarlyStopIsTheSameForAnyThreadCountAndIsRecorded) {
   EXPECT_EQ(RunInto(c, a, 2).ran, 0);  // a stopped campaign stays stopped
 }
 
-struct BadCampaign {
-  std::string name, from, to;
-  std::vector<std::string> expected;
-};
-void PrintTo(const BadCampaign& c, std::ostream* os) { *os << c.name; }
-class BadCampaignTest : public ::testing::TestWithParam<BadCampaign> {};
+using testing::MalformedCase;
+class BadCampaignTest : public ::testing::TestWithParam<MalformedCase> {};
 
 TEST_P(BadCampaignTest, IsRejectedNamingTheKey) {
-  const BadCampaign& c = GetParam();
-  std::string text = ReadSource(kData + "small.toml");
-  const std::size_t at = text.find(c.from);
-  ASSERT_NE(at, std::string::npos) << c.from;
-  text.replace(at, c.from.size(), c.to);
+  const MalformedCase& c = GetParam();
+  const std::string text = testing::EditOnce(ReadSource(kData + "small.toml"), c);
   const std::string path = kData + "bad_" + c.name + ".toml.tmp";  // beside small.toml: its scenario path resolves
   std::ofstream(path) << text;
   testing::ExpectInputError([&] { LoadCampaign(path); }, c.name, path, c.expected);
@@ -147,21 +140,22 @@ TEST_P(BadCampaignTest, IsRejectedNamingTheKey) {
 INSTANTIATE_TEST_SUITE_P(
     Malformed, BadCampaignTest,
     ::testing::Values(
-        BadCampaign{"unknown_key", "seed = 7", "seed = 7\ncolour = 1", {"colour", "unknown key"}},
-        BadCampaign{"wrong_type", "trials = 40", "trials = \"many\"", {"trials", "expected an integer", "many"}},
-        BadCampaign{"negative_trials", "trials = 40", "trials = -5", {"trials", "positive", "-5"}},
-        BadCampaign{"unbound_parameter", "parameter = \"robot.base.mass_kg\"", "parameter = \"robot.base.colour_kg\"",
+        MalformedCase{"unknown_key", "seed = 7", "seed = 7\ncolour = 1", {"colour", "unknown key"}},
+        MalformedCase{"wrong_type", "trials = 40", "trials = \"many\"", {"trials", "expected an integer", "many"}},
+        MalformedCase{"negative_trials", "trials = 40", "trials = -5", {"trials", "positive", "-5"}},
+        MalformedCase{"unbound_parameter", "parameter = \"robot.base.mass_kg\"", "parameter = \"robot.base.colour_kg\"",
                     {"dispersions[0].parameter", "binds to nothing", "robot.base.colour_kg"}},
-        BadCampaign{"bad_sigma", "sigma = 5.0", "sigma = -5.0", {"dispersions[0].sigma", "> 0", "-5.0"}},
-        BadCampaign{"bad_bounds", "low = -20.0\nhigh = 20.0", "low = 20.0\nhigh = -20.0", {"dispersions[3].high", "exceed low"}},
-        BadCampaign{"bad_unit", "sigma = 1.0\nunit = \"deg\"", "sigma = 1.0\nunit = \"kg\"", {"dispersions[7].unit", "not a unit of angle"}},
-        BadCampaign{"bad_distribution", "distribution = \"normal\"", "distribution = \"gaussian\"",
+        MalformedCase{"bad_sigma", "sigma = 5.0", "sigma = -5.0", {"dispersions[0].sigma", "> 0", "-5.0"}},
+        MalformedCase{"bad_bounds", "low = -20.0\nhigh = 20.0", "low = 20.0\nhigh = -20.0", {"dispersions[3].high", "exceed low"}},
+        MalformedCase{"bad_unit", "sigma = 1.0\nunit = \"deg\"", "sigma = 1.0\nunit = \"kg\"", {"dispersions[7].unit", "not a unit of angle"}},
+        MalformedCase{"bad_distribution", "parameter = \"robot.base.mass_kg\"\ndistribution = \"normal\"",
+                      "parameter = \"robot.base.mass_kg\"\ndistribution = \"gaussian\"",
                     {"dispersions[0].distribution", "expected one of", "gaussian"}},
-        BadCampaign{"bad_requirement", "max_position_error_m < 2e-3", "max_position_error < 2e-3",
+        MalformedCase{"bad_requirement", "max_position_error_m < 2e-3", "max_position_error < 2e-3",
                     {"requirements", "no metric 'max_position_error'"}},
-        BadCampaign{"missing_scenario", "scenario = \"../short_S1.toml\"", "scenario = \"../nothing.toml\"",
+        MalformedCase{"missing_scenario", "scenario = \"../short_S1.toml\"", "scenario = \"../nothing.toml\"",
                     {"nothing.toml", "cannot open"}}),
-    [](const ::testing::TestParamInfo<BadCampaign>& info) { return info.param.name; });
+    [](const ::testing::TestParamInfo<MalformedCase>& info) { return info.param.name; });
 
 }  // namespace
 }  // namespace dasr

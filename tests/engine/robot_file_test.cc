@@ -15,23 +15,7 @@
 namespace dasr {
 namespace {
 
-struct BadFileCase {
-  std::string name;
-  std::string from;  // text of the shipped file to replace (must occur exactly once)
-  std::string to;
-  std::vector<std::string> expected;  // substrings of the error message
-};
-
-void PrintTo(const BadFileCase& c, std::ostream* os) { *os << c.name; }
-
-std::string Edit(const BadFileCase& c) {
-  std::string text = DefaultRobotText();
-  const std::size_t at = text.find(c.from);
-  EXPECT_NE(at, std::string::npos) << c.from;
-  EXPECT_EQ(text.find(c.from, at + 1), std::string::npos) << "not unique: " << c.from;
-  if (at != std::string::npos) text.replace(at, c.from.size(), c.to);
-  return text;
-}
+using testing::MalformedCase;
 
 std::string WriteTemp(const std::string& name, const std::string& text) {
   const std::filesystem::path path = std::filesystem::temp_directory_path() / ("dasr_bad_robot_" + name + ".toml");
@@ -76,11 +60,11 @@ TEST(RobotFile, AnyNumberOfLinksAndAxes) {
   EXPECT_NEAR(robot.params().balance_arm.links[1].axis.y(), std::sqrt(0.5), 1e-15);
 }
 
-class BadRobotFileTest : public ::testing::TestWithParam<BadFileCase> {};
+class BadRobotFileTest : public ::testing::TestWithParam<MalformedCase> {};
 
 TEST_P(BadRobotFileTest, IsRejectedNamingFileKeyAndValue) {
-  const BadFileCase& c = GetParam();
-  const std::string path = WriteTemp(c.name, Edit(c));
+  const MalformedCase& c = GetParam();
+  const std::string path = WriteTemp(c.name, testing::EditOnce(DefaultRobotText(), c));
   testing::ExpectInputError([&] { LoadRobotFile(path); }, c.name, path, c.expected);
   std::filesystem::remove(path);
 }
@@ -90,38 +74,38 @@ const char kB1a[] = "[[mission_arm.links]]  # B1a\nmass_kg = 6.0\naxis = [0.0, 0
 INSTANTIATE_TEST_SUITE_P(
     Malformed, BadRobotFileTest,
     ::testing::Values(
-        BadFileCase{"unknown_key", "[base]\n", "[base]\ncolour = \"red\"\n", {"base.colour", "unknown key", "red"}},
-        BadFileCase{"unknown_top_level_key", "name = \"paper\"", "name = \"paper\"\ngravity = 9.81",
+        MalformedCase{"unknown_key", "[base]\n", "[base]\ncolour = \"red\"\n", {"base.colour", "unknown key", "red"}},
+        MalformedCase{"unknown_top_level_key", "name = \"paper\"", "name = \"paper\"\ngravity = 9.81",
                     {"gravity", "unknown key", "9.81"}},
-        BadFileCase{"missing_field", "mass_kg = 2.0\n", "", {"mission_arm.links[5].mass_kg", "missing required key"}},
-        BadFileCase{"missing_table", "[initial_state]", "[initial_stat]", {"initial_state", "missing required key"}},
-        BadFileCase{"wrong_type", "mass_kg = 400.0", "mass_kg = \"heavy\"", {"base.mass_kg", "expected a number", "heavy"}},
-        BadFileCase{"wrong_type_vector", "b0_m = [0.4, 0.0, 0.4]\n\n[[mission_arm",
+        MalformedCase{"missing_field", "mass_kg = 2.0\n", "", {"mission_arm.links[5].mass_kg", "missing required key"}},
+        MalformedCase{"missing_table", "[initial_state]", "[initial_stat]", {"initial_state", "missing required key"}},
+        MalformedCase{"wrong_type", "mass_kg = 400.0", "mass_kg = \"heavy\"", {"base.mass_kg", "expected a number", "heavy"}},
+        MalformedCase{"wrong_type_vector", "b0_m = [0.4, 0.0, 0.4]\n\n[[mission_arm",
                     "b0_m = \"up\"\n\n[[mission_arm", {"mission_arm.b0_m", "expected an array", "up"}},
-        BadFileCase{"wrong_length", "a_m = [0.0, 0.0, 0.05]", "a_m = [0.0, 0.05]",
+        MalformedCase{"wrong_length", "a_m = [0.0, 0.0, 0.05]", "a_m = [0.0, 0.05]",
                     {"mission_arm.links[5].a_m", "expected 3 numbers", "0.05"}},
-        BadFileCase{"negative_mass", "mass_kg = 3.0", "mass_kg = -3.0", {"mission_arm.links[4].mass_kg", "> 0", "-3"}},
-        BadFileCase{"zero_mass", "mass_kg = 400.0", "mass_kg = 0", {"base.mass_kg", "> 0", "got 0"}},
-        BadFileCase{"not_symmetric",
+        MalformedCase{"negative_mass", "mass_kg = 3.0", "mass_kg = -3.0", {"mission_arm.links[4].mass_kg", "> 0", "-3"}},
+        MalformedCase{"zero_mass", "mass_kg = 400.0", "mass_kg = 0", {"base.mass_kg", "> 0", "got 0"}},
+        MalformedCase{"not_symmetric",
                     "inertia_kgm2 = { xx = 30.0, yy = 28.0, zz = 32.0, xy = 0.26, xz = 0.37, yz = -0.29 }",
                     "inertia_kgm2 = [[30.0, 0.26, 0.37], [0.26, 28.0, -0.29], [0.73, -0.29, 32.0]]",
                     {"base.inertia_kgm2", "not symmetric", "0.73"}},
-        BadFileCase{"not_positive_definite", "xx = 0.2498, yy = 0.2498", "xx = -0.2498, yy = 0.2498",
+        MalformedCase{"not_positive_definite", "xx = 0.2498, yy = 0.2498", "xx = -0.2498, yy = 0.2498",
                     {"mission_arm.links[3].inertia_kgm2", "not positive definite", "-0.2498"}},
-        BadFileCase{"triangle_inequality", "xx = 0.0330, yy = 0.0172, zz = 0.0260", "xx = 0.0530, yy = 0.0172, zz = 0.0260",
+        MalformedCase{"triangle_inequality", "xx = 0.0330, yy = 0.0172, zz = 0.0260", "xx = 0.0530, yy = 0.0172, zz = 0.0260",
                     {"mission_arm.links[4].inertia_kgm2", "triangle inequality", "0.053"}},
-        BadFileCase{"zero_length_axis", kB1a, "[[mission_arm.links]]  # B1a\nmass_kg = 6.0\naxis = [0.0, 0.0, 0.0]\n",
+        MalformedCase{"zero_length_axis", kB1a, "[[mission_arm.links]]  # B1a\nmass_kg = 6.0\naxis = [0.0, 0.0, 0.0]\n",
                     {"mission_arm.links[0].axis", "non-zero length", "[0.0, 0.0, 0.0]"}},
-        BadFileCase{"nan_mass", "mass_kg = 400.0", "mass_kg = nan", {"base.mass_kg", "finite", "nan"}},
-        BadFileCase{"infinite_vector", "base_position_m = [-0.2832, 0.3107, 0.3248]",
+        MalformedCase{"nan_mass", "mass_kg = 400.0", "mass_kg = nan", {"base.mass_kg", "finite", "nan"}},
+        MalformedCase{"infinite_vector", "base_position_m = [-0.2832, 0.3107, 0.3248]",
                     "base_position_m = [-0.2832, inf, 0.3248]", {"initial_state.base_position_m", "finite", "inf"}},
-        BadFileCase{"nan_inertia", "xx = 0.105, yy = 0.105, zz = 0.0294, xy = 0.0, xz = 0.0, yz = 0.0 }\n\n# Reaction",
+        MalformedCase{"nan_inertia", "xx = 0.105, yy = 0.105, zz = 0.0294, xy = 0.0, xz = 0.0, yz = 0.0 }\n\n# Reaction",
                     "xx = 0.105, yy = nan, zz = 0.0294, xy = 0.0, xz = 0.0, yz = 0.0 }\n\n# Reaction",
                     {"balance_arm.links[2].inertia_kgm2.yy", "finite", "nan"}},
-        BadFileCase{"joint_count_mismatch", "balance_arm_joints_rad = [0.0, 0.8, -1.6]",
+        MalformedCase{"joint_count_mismatch", "balance_arm_joints_rad = [0.0, 0.8, -1.6]",
                     "balance_arm_joints_rad = [0.0, 0.8]", {"initial_state.balance_arm_joints_rad", "expected 3 numbers"}},
-        BadFileCase{"not_toml", "name = \"paper\"", "name = \"paper", {"not valid TOML"}}),
-    [](const ::testing::TestParamInfo<BadFileCase>& info) { return info.param.name; });
+        MalformedCase{"not_toml", "name = \"paper\"", "name = \"paper", {"not valid TOML"}}),
+    [](const ::testing::TestParamInfo<MalformedCase>& info) { return info.param.name; });
 
 TEST(RobotFile, MissingFileIsAnInputError) {
   EXPECT_THROW(LoadRobotFile("/nonexistent/robot.toml"), InputError);

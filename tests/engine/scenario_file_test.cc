@@ -50,20 +50,12 @@ TEST(ScenarioFile, FilesOnDiskAndBuiltInsAgree) {
   EXPECT_EQ(disk.robot->params().base_inertia, builtin.robot->params().base_inertia);
 }
 
-struct BadScenario {
-  std::string name, from, to;
-  std::vector<std::string> expected;
-};
-void PrintTo(const BadScenario& c, std::ostream* os) { *os << c.name; }
-
-class BadScenarioTest : public ::testing::TestWithParam<BadScenario> {};
+using testing::MalformedCase;
+class BadScenarioTest : public ::testing::TestWithParam<MalformedCase> {};
 
 TEST_P(BadScenarioTest, IsRejectedNamingFileKeyAndValue) {
-  const BadScenario& c = GetParam();
-  std::string text = ReadSource("builtin:campaigns/scenarios/S2.toml");
-  const std::size_t at = text.find(c.from);
-  ASSERT_NE(at, std::string::npos) << c.from;
-  text.replace(at, c.from.size(), c.to);
+  const MalformedCase& c = GetParam();
+  std::string text = testing::EditOnce(ReadSource("builtin:campaigns/scenarios/S2.toml"), c);
   // Written to a temporary folder, with the robot named by its absolute path.
   const std::string path = (std::filesystem::temp_directory_path() / ("dasr_bad_scenario_" + c.name + ".toml")).string();
   const std::size_t robot = text.find("../robots/paper.toml");
@@ -76,22 +68,22 @@ TEST_P(BadScenarioTest, IsRejectedNamingFileKeyAndValue) {
 INSTANTIATE_TEST_SUITE_P(
     Malformed, BadScenarioTest,
     ::testing::Values(
-        BadScenario{"unknown_key", "horizon_s = 20.0", "horizon_s = 20.0\nhorizon_min = 3", {"horizon_min", "unknown key"}},
-        BadScenario{"unknown_planner", "name = \"pose_feedback\"", "name = \"magic\"",
+        MalformedCase{"unknown_key", "horizon_s = 20.0", "horizon_s = 20.0\nhorizon_min = 3", {"horizon_min", "unknown key"}},
+        MalformedCase{"unknown_planner", "name = \"pose_feedback\"", "name = \"magic\"",
                     {"planner.name", "expected one of", "pose_feedback", "magic"}},
-        BadScenario{"wrong_type_gain", "k_e_per_s = 2.0", "k_e_per_s = \"fast\"", {"planner.k_e_per_s", "fast"}},
-        BadScenario{"negative_gain", "k_0_per_s = 2.0", "k_0_per_s = [2, 2, -2, 2, 2, 2]", {"planner.k_0_per_s", ">= 0"}},
-        BadScenario{"gain_length", "k_0_per_s = 2.0", "k_0_per_s = [2, 2]", {"planner.k_0_per_s", "expected 6 numbers"}},
-        BadScenario{"goal_joints", "mission_arm_joints_rad = [-0.360817, 1.045017, 0.161162, -0.281598, 0.5, -2.476864]",
+        MalformedCase{"wrong_type_gain", "k_e_per_s = 2.0", "k_e_per_s = \"fast\"", {"planner.k_e_per_s", "fast"}},
+        MalformedCase{"negative_gain", "k_0_per_s = 2.0", "k_0_per_s = [2, 2, -2, 2, 2, 2]", {"planner.k_0_per_s", ">= 0"}},
+        MalformedCase{"gain_length", "k_0_per_s = 2.0", "k_0_per_s = [2, 2]", {"planner.k_0_per_s", "expected 6 numbers"}},
+        MalformedCase{"goal_joints", "mission_arm_joints_rad = [-0.360817, 1.045017, 0.161162, -0.281598, 0.5, -2.476864]",
                     "mission_arm_joints_rad = [0.1, 0.2]", {"path.goal.mission_arm_joints_rad", "expected 6"}},
-        BadScenario{"zero_period", "control_period_s = 0.001", "control_period_s = 0.0", {"control_period_s", "> 0"}},
-        BadScenario{"horizon_short", "horizon_s = 20.0", "horizon_s = 0.0001", {"horizon_s", "at least control_period_s"}},
-        BadScenario{"pulse_duration", "duration_s = 0.05", "duration_s = -0.05", {"disturbances[0].duration_s", "> 0", "-0.05"}},
-        BadScenario{"momentum_choice", "momentum = \"estimated\"", "momentum = \"guessed\"",
+        MalformedCase{"zero_period", "control_period_s = 0.001", "control_period_s = 0.0", {"control_period_s", "> 0"}},
+        MalformedCase{"horizon_short", "horizon_s = 20.0", "horizon_s = 0.0001", {"horizon_s", "at least control_period_s"}},
+        MalformedCase{"pulse_duration", "duration_s = 0.05", "duration_s = -0.05", {"disturbances[0].duration_s", "> 0", "-0.05"}},
+        MalformedCase{"momentum_choice", "momentum = \"estimated\"", "momentum = \"guessed\"",
                     {"planner.momentum", "exact, estimated", "guessed"}},
-        BadScenario{"missing_robot", "robot = \"", "robot = \"/nonexistent/robot.toml\" #", {"/nonexistent/robot.toml", "cannot open"}},
-        BadScenario{"missing_path", "[path]\nduration_s = 10.0", "[paths]\nduration_s = 10.0", {"path", "missing required key"}}),
-    [](const ::testing::TestParamInfo<BadScenario>& info) { return info.param.name; });
+        MalformedCase{"missing_robot", "robot = \"", "robot = \"/nonexistent/robot.toml\" #", {"/nonexistent/robot.toml", "cannot open"}},
+        MalformedCase{"missing_path", "[path]\nduration_s = 10.0", "[paths]\nduration_s = 10.0", {"path", "missing required key"}}),
+    [](const ::testing::TestParamInfo<MalformedCase>& info) { return info.param.name; });
 
 }  // namespace
 }  // namespace dasr

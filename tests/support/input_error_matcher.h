@@ -11,6 +11,23 @@
 
 namespace dasr::testing {
 
+/// One malformed-input case: the shipped file with `from` (which must occur exactly once) replaced
+/// by `to`, and the substrings its error message must hold.
+struct MalformedCase {
+  std::string name, from, to;
+  std::vector<std::string> expected;
+};
+inline void PrintTo(const MalformedCase& c, std::ostream* os) { *os << c.name; }
+
+/// `text` with the case's edit applied; a `from` that is missing or not unique fails the test.
+inline std::string EditOnce(std::string text, const MalformedCase& c) {
+  const std::size_t at = text.find(c.from);
+  EXPECT_NE(at, std::string::npos) << c.from;
+  EXPECT_EQ(text.find(c.from, at + 1), std::string::npos) << "not unique: " << c.from;
+  if (at != std::string::npos) text.replace(at, c.from.size(), c.to);
+  return text;
+}
+
 /// Expects `load` to throw InputError whose message contains `path` and every one of `expected`
 /// (the key, the problem, the value); prints the message so that test logs show what users see.
 inline void ExpectInputError(const std::function<void()>& load, const std::string& label, const std::string& path,
