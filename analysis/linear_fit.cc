@@ -25,8 +25,13 @@ LineFit FitLine(const std::vector<double>& x, const std::vector<double>& y, doub
   const double se_beta = f.residual_sd * std::sqrt(1.0 / f.n + mx * mx / sxx);
   f.alpha_lower = f.alpha - t * se_alpha, f.alpha_upper = f.alpha + t * se_alpha;
   f.beta_lower = f.beta - t * se_beta, f.beta_upper = f.beta + t * se_beta;
+  f.x_mean = mx, f.sxx = sxx, f.t_quantile = t;
   f.valid = true;
   return f;
+}
+
+double LineFit::BandHalfWidth(double x) const {
+  return t_quantile * residual_sd * std::sqrt(1.0 / n + (x - x_mean) * (x - x_mean) / sxx);
 }
 
 }  // namespace dasr::analysis

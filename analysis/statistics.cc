@@ -87,6 +87,10 @@ std::vector<double> Ranks(const std::vector<double>& x) {
 
 }  // namespace
 
+double DkwHalfWidth(std::int64_t n, double confidence) {
+  return std::sqrt(std::log(2.0 / (1.0 - confidence)) / (2.0 * static_cast<double>(n)));
+}
+
 double Spearman(const std::vector<double>& x, const std::vector<double>& y) {
   const std::vector<double> a = Ranks(x), b = Ranks(y);
   const double n = static_cast<double>(a.size());

@@ -35,6 +35,11 @@ struct QuantileInterval {
 };
 QuantileInterval OrderStatisticInterval(std::vector<double> x, double q, double confidence);
 
+/// The half-width of the Dvoretzky-Kiefer-Wolfowitz confidence band of an empirical CDF of n
+/// samples (Massart's constant): sup |F_n - F| <= sqrt(ln(2 / (1 - confidence)) / (2 n)) with
+/// probability >= confidence, whatever the distribution.
+double DkwHalfWidth(std::int64_t n, double confidence);
+
 /// Spearman's rank correlation (average ranks for ties); NaN if either side is constant.
 double Spearman(const std::vector<double>& x, const std::vector<double>& y);
 

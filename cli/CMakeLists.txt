@@ -1,6 +1,6 @@
 add_library(dasr_cli_support STATIC fit_command.cc scenario_json.cc stats_command.cc)
 target_include_directories(dasr_cli_support PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(dasr_cli_support PUBLIC dasr::engine dasr::analysis PRIVATE nlohmann_json::nlohmann_json fmt::fmt)
+target_link_libraries(dasr_cli_support PUBLIC dasr::engine dasr::analysis dasr::reports PRIVATE nlohmann_json::nlohmann_json fmt::fmt)
 
 add_executable(dasr main.cc)
 target_link_libraries(dasr PRIVATE dasr_cli_support dasr::reports CLI11::CLI11)

@@ -6,6 +6,7 @@
 #include <map>
 #include <vector>
 #include <exception>
+#include <filesystem>
 #include <string>
 
 #include "campaign/campaign.h"
@@ -17,6 +18,7 @@
 #include "cli/scenario_json.h"
 #include "cli/stats_command.h"
 #include "common/input_error.h"
+#include "reports/campaign_report.h"
 #include "reports/paper_report.h"
 #include "scenario/series_csv.h"
 #include "scenario/run_scenario.h"
@@ -60,8 +62,27 @@ struct RunArgs {
   std::string out;
   int threads = 0;
   bool fresh = false;
+  bool report = true;
   std::string shard;
 };
+
+// This program's own path, so that the report's replay commands can be pasted anywhere.
+std::string ProgramPath() {
+  std::error_code ec;
+  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
+  return ec ? std::string("dasr") : self.string();
+}
+
+int WriteReport(const std::string& dir, const std::string& out, double confidence) {
+  dasr::ReportOptions options;
+  options.out_dir = out;
+  options.confidence = confidence;
+  options.program = ProgramPath();
+  const dasr::ReportSummary report = dasr::WriteCampaignReport(dir, options);
+  std::printf("report: %s\nsummary: %s (%zu figures in %s)\n", report.html.c_str(), report.markdown.c_str(),
+              report.figures.size(), std::filesystem::path(report.html).parent_path().append("figures").c_str());
+  return 0;
+}
 
 int RunCampaignCommand(const RunArgs& args) {
   const dasr::Campaign campaign = dasr::LoadCampaign(args.campaign);  // every input checked before any file is made
@@ -84,6 +105,12 @@ int RunCampaignCommand(const RunArgs& args) {
   std::fflush(stdout);
   const dasr::CampaignSummary summary = dasr::RunCampaign(campaign, options);
   std::printf("%s\n", summary.Brief().c_str());
+  if (options.shard_count > 1) {
+    std::printf("(a shard: join the shards with dasr merge, then write the report with dasr report)\n");
+  } else if (args.report) {
+    std::fflush(stdout);
+    return WriteReport(options.out_dir, "", 0.9);
+  }
   return 0;
 }
 
@@ -161,6 +188,7 @@ int main(int argc, char** argv) {
   run->add_option("--out", run_args.out, "output folder (default: runs/<campaign name>)");
   run->add_option("--threads", run_args.threads, "worker threads (default: every core)")->check(CLI::PositiveNumber);
   run->add_flag("--fresh", run_args.fresh, "delete an existing database of this folder first");
+  run->add_flag("!--no-report", run_args.report, "do not write the report (DIR/report) at the end");
   run->add_option("--shard", run_args.shard, "run only the trials i, i+n, i+2n, ... (i/n), for array jobs");
   std::string ledger_dir, export_output, replay_output;
   long long replay_trial = -1;
@@ -177,6 +205,11 @@ int main(int argc, char** argv) {
   CLI::App* stats = app.add_subcommand("stats", "Pass rates, requirement verdicts, metric statistics and failure drivers");
   stats->add_option("DIR", stats_dir, "the campaign's output folder")->required();
   stats->add_option("--confidence", confidence, "confidence level of every interval")->check(CLI::Range(0.5, 0.9999))->capture_default_str();
+  std::string report_dir, report_out;
+  CLI::App* report = app.add_subcommand("report", "Write a campaign's report: self-contained HTML, Markdown and SVG figures");
+  report->add_option("DIR", report_dir, "the campaign's output folder")->required();
+  report->add_option("--out", report_out, "report folder (default: DIR/report)");
+  report->add_option("--confidence", confidence, "confidence level of every interval")->check(CLI::Range(0.5, 0.9999))->capture_default_str();
   std::string fit_dir;
   CLI::App* fit = app.add_subcommand("fit", "Identify decay rates and fit them against the chosen gains (k_hat = alpha k + beta)");
   fit->add_option("DIR", fit_dir, "the campaign's output folder")->required();
@@ -213,6 +246,7 @@ int main(int argc, char** argv) {
     if (run->parsed()) return RunCampaignCommand(run_args);
     if (export_cmd->parsed()) return ExportCommand(ledger_dir, export_output);
     if (merge->parsed()) return MergeCommand(merge_out, merge_shards);
+    if (report->parsed()) return WriteReport(report_dir, report_out, confidence);
     if (fit->parsed()) return std::printf("%s", dasr::FitCampaignText(fit_dir, confidence).c_str()) < 0;
     if (stats->parsed()) return std::printf("%s", dasr::CampaignStatsText(stats_dir, confidence).c_str()) < 0;
     if (replay->parsed()) return ReplayCommand(ledger_dir, replay_trial, replay_output);

@@ -31,3 +31,11 @@ dasr_add_test(rate_fit_test SOURCES analysis/rate_fit_test.cc DEPS dasr::analysi
 dasr_add_test(cli_test SOURCES cli/cli_test.cc DEPS nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_test PRIVATE DASR_BINARY="$<TARGET_FILE:dasr>")
 add_dependencies(cli_test dasr)
+target_include_directories(cli_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+
+dasr_add_test(report_data_test SOURCES reports/report_data_test.cc DEPS dasr::reports)
+target_include_directories(report_data_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+dasr_add_test(report_test SOURCES reports/report_test.cc DEPS dasr::reports)
+target_include_directories(report_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(report_test PRIVATE DASR_BINARY="$<TARGET_FILE:dasr>")
+add_dependencies(report_test dasr)

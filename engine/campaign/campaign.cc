@@ -58,7 +58,7 @@ Campaign ParseCampaign(const std::string& text, const std::string& source) {
   if (!std::regex_match(c.name, std::regex("^[A-Za-z0-9_.-]+$"))) {
     root.Fail("name", "use letters, digits, '_', '-', '.' only (it names the output folder)");
   }
-  if (root.Has("description")) root.String("description");
+  if (root.Has("description")) c.description = root.String("description");
   c.scenario_source = ResolveSource(source, root.String("scenario"));
   std::string scenario_text;
   try {

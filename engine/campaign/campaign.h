@@ -44,6 +44,7 @@ struct EarlyStop {
 /// A campaign file, loaded and bound: every dispersion's parameter exists in the base scenario.
 struct Campaign {
   std::string name;
+  std::string description;
   std::string source;    ///< where it was read from
   std::string text;      ///< the campaign file as read
   std::string hash;      ///< of the campaign text and its base scenario's text (hex FNV-1a 64)

@@ -4,6 +4,7 @@
 #include <Eigen/Geometry>
 #include <boost/math/distributions/normal.hpp>
 #include <cmath>
+#include <fmt/format.h>
 #include <map>
 #include <numbers>
 
@@ -139,6 +140,31 @@ Eigen::VectorXd Dispersion::Sample(std::uint64_t seed, std::uint64_t trial, cons
     else out[i] = x;
   }
   return out;
+}
+
+std::string Dispersion::Describe() const {
+  const double deg = 180.0 / std::numbers::pi;
+  auto g = [](double x) { return fmt::format("{:g}", x); };
+  switch (kind) {
+    case Kind::kDirection: return fmt::format("direction turned uniformly within a cone of {:g} deg", cone * deg);
+    case Kind::kRotation: return fmt::format("rotation by a uniform random turn of up to {:g} deg", max_angle * deg);
+    case Kind::kInertia:
+      return fmt::format("inertia: principal moments x (1 + N(0, {:g})), principal axes turned by N(0, {:g} deg)", moments_sigma,
+                         rotation_sigma * deg);
+    case Kind::kLogNormal: return fmt::format("nominal x exp(N({}, {}))", g(mean), g(sigma));
+    default: break;
+  }
+  std::string law;
+  if (kind == Kind::kUniform) law = fmt::format("uniform [{}, {}]", g(low), g(high));
+  if (kind == Kind::kNormal) law = fmt::format("normal(mean {}, sd {})", g(mean), g(sigma));
+  if (kind == Kind::kTruncatedNormal) law = fmt::format("normal(mean {}, sd {}) truncated to [{}, {}]", g(mean), g(sigma), g(low), g(high));
+  if (kind == Kind::kChoice) {
+    law = "one of {";
+    for (std::size_t i = 0; i < choices.size(); ++i) law += (i ? ", " : "") + g(choices[i]);
+    law += "}";
+  }
+  const char* how = mode == Mode::kScale ? " as a fraction: nominal x (1 + x)" : mode == Mode::kOffset ? ": nominal + x (SI)" : ": set to x (SI)";
+  return law + how + (per_component ? ", one draw per component" : "");
 }
 
 Dispersion ReadDispersion(TomlReader& t, const std::string& dimension, int size) {

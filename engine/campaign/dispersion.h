@@ -31,6 +31,10 @@ struct Dispersion {
   /// The value for trial `trial` from `nominal` (flat, as parameters.h reads it): a pure function of
   /// (seed, name, trial). Scalar distributions act on every entry with one draw.
   Eigen::VectorXd Sample(std::uint64_t seed, std::uint64_t trial, const Eigen::VectorXd& nominal) const;
+
+  /// The distribution and how it applies, in SI units (angles in degrees), for people:
+  /// "normal(mean 0, sd 0.05) as a fraction: nominal x (1 + x)".
+  std::string Describe() const;
 };
 
 /// Reads one [[dispersions]] table; `dimension` is the bound parameter's (parameters.h), `size` its

@@ -115,6 +115,14 @@ void Ledger::SetManifest(const std::string& key, const std::string& value) {
   q.exec();
 }
 
+void Ledger::RecordRunTime(double seconds) {
+  const std::string before = Manifest("run_seconds");
+  SQLite::Transaction t(*db_);
+  SetManifest("run_seconds", fmt::format("{:.3f}", (before.empty() ? 0.0 : std::stod(before)) + seconds));
+  SetManifest("finish_time", NowUtc());
+  t.commit();
+}
+
 std::string Ledger::Manifest(const std::string& key) const {
   SQLite::Statement q(*db_, "SELECT value FROM manifest WHERE key = ?");
   q.bind(1, key);
@@ -186,6 +194,13 @@ std::map<std::string, std::int64_t> Ledger::OutcomeCounts() const {
   SQLite::Statement q(*db_, "SELECT outcome, COUNT(*) FROM trials GROUP BY outcome");
   while (q.executeStep()) counts[q.getColumn(0).getString()] = q.getColumn(1).getInt64();
   return counts;
+}
+
+std::vector<std::int64_t> Ledger::SeriesTrials() const {
+  std::vector<std::int64_t> out;
+  SQLite::Statement q(*db_, "SELECT trial FROM series ORDER BY trial");
+  while (q.executeStep()) out.push_back(q.getColumn(0).getInt64());
+  return out;
 }
 
 std::int64_t Ledger::SeriesCount() const { return db_->execAndGet("SELECT COUNT(*) FROM series").getInt64(); }

@@ -39,6 +39,8 @@ class Ledger {
   void Insert(const TrialRecord& record);
   void InsertSeries(std::int64_t trial, const std::string& csv);
   bool HasSeries(std::int64_t trial) const;
+  /// The trials whose time series are retained, in order.
+  std::vector<std::int64_t> SeriesTrials() const;
   /// Up to `count` trial indices ordered by `metric` (largest first; NULLs last).
   std::vector<std::int64_t> Worst(const std::string& metric, int count) const;
   std::vector<std::int64_t> NonPassing() const;
@@ -50,6 +52,9 @@ class Ledger {
   /// One stored row's metric values by name (NaN for NULL), its outcome and inputs.
   std::map<std::string, double> StoredMetrics(std::int64_t trial, std::string* outcome, std::string* inputs) const;
   void SetManifest(const std::string& key, const std::string& value);
+  /// Adds a run's wall time to the manifest's `run_seconds` (summed over resumed runs) and sets
+  /// `finish_time` to now (UTC).
+  void RecordRunTime(double seconds);
   /// One stored trial row: metrics by NumericMetrics() order (NaN for NULL).
   struct Row {
     std::int64_t trial = 0;

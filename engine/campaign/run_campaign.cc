@@ -121,6 +121,15 @@ bool RequirementMet(const Campaign& c, const ScenarioMetrics& m) {
 
 }  // namespace
 
+std::vector<std::int64_t> RandomlyRetainedTrials(const Campaign& campaign, std::int64_t effective) {
+  const CounterRng pick(campaign.seed, "retention.random");
+  std::set<std::int64_t> drawn;
+  for (int k = 0; k < campaign.retention.random_count && k < effective; ++k) {
+    drawn.insert(static_cast<std::int64_t>(pick.Bits(static_cast<std::uint64_t>(k)) % static_cast<std::uint64_t>(effective)));
+  }
+  return {drawn.begin(), drawn.end()};
+}
+
 std::string CampaignSummary::Brief() const {
   return (stop_reason.empty() ? "" : "stopped early: " + stop_reason + "\n") + fmt::format("{} of {} trials recorded ({} this run, {:.1f} s): {} pass, {} requirement violated, {} numerical "
                      "failure, {} timed out; {} time series kept; {}",
@@ -222,11 +231,7 @@ CampaignSummary RunCampaign(const Campaign& campaign, const CampaignRunOptions& 
   if (campaign.retention.worst_count > 0) {
     for (std::int64_t i : ledger.Worst(campaign.retention.worst_metric, campaign.retention.worst_count)) keep.insert(i);
   }
-  const CounterRng pick(campaign.seed, "retention.random");
-  const std::int64_t effective = stop_at.load();
-  for (int k = 0; k < campaign.retention.random_count && k < effective; ++k) {
-    keep.insert(static_cast<std::int64_t>(pick.Bits(static_cast<std::uint64_t>(k)) % static_cast<std::uint64_t>(effective)));
-  }
+  for (std::int64_t i : RandomlyRetainedTrials(campaign, stop_at.load())) keep.insert(i);
   std::vector<std::int64_t> to_record;
   for (std::int64_t i : keep) {
     if (i % options.shard_count == options.shard_index && !ledger.HasSeries(i)) to_record.push_back(i);
@@ -261,6 +266,7 @@ CampaignSummary RunCampaign(const Campaign& campaign, const CampaignRunOptions& 
   summary.recorded = summary.passed + summary.violated + summary.failed + summary.timed_out;
   summary.series_kept = ledger.SeriesCount();
   summary.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  ledger.RecordRunTime(summary.seconds);
   return summary;
 }
 

@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "campaign/campaign.h"
 
@@ -27,6 +28,10 @@ struct CampaignSummary {
   std::string stop_reason;  ///< why the campaign stopped early, if it did
   std::string Brief() const;
 };
+
+/// The trials the retention rule draws at random from the first `effective` (those that count:
+/// all, or up to an early stop): a pure function of the campaign's seed, an unbiased sample.
+std::vector<std::int64_t> RandomlyRetainedTrials(const Campaign& campaign, std::int64_t effective);
 
 /// Runs every trial of `campaign` not yet in the ledger of `options.out_dir`, in parallel (oneTBB,
 /// one task per trial, no locks on the trial path), committing each row as it finishes; then keeps

@@ -1,6 +1,9 @@
 #include "scenario/series_csv.h"
 
 #include <cstdio>
+#include <cstdlib>
+#include <sstream>
+#include <stdexcept>
 #include <filesystem>
 #include <fmt/format.h>
 #include <fstream>
@@ -21,6 +24,34 @@ void WriteFileAtomically(const std::string& path, const std::string& text) {
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
   if (ec) throw InputError(path + ": cannot write file (" + ec.message() + ")");
+}
+
+int SeriesTable::Column(const std::string& name) const {
+  for (std::size_t i = 0; i < columns.size(); ++i) {
+    if (columns[i] == name) return static_cast<int>(i);
+  }
+  throw std::out_of_range("series CSV: no column " + name);
+}
+
+SeriesTable ParseSeriesCsv(const std::string& text) {
+  SeriesTable table;
+  std::istringstream in(text);
+  std::string line;
+  if (std::getline(in, line)) {
+    std::stringstream cells(line);
+    for (std::string cell; std::getline(cells, cell, ',');) table.columns.push_back(cell);
+  }
+  while (std::getline(in, line)) {
+    std::vector<double>& row = table.rows.emplace_back();
+    row.reserve(table.columns.size());
+    const char* p = line.c_str();
+    char* end = nullptr;
+    for (double v = std::strtod(p, &end); end != p; v = std::strtod(p, &end)) {
+      row.push_back(v);
+      p = *end == ',' ? end + 1 : end;
+    }
+  }
+  return table;
 }
 
 void WriteSeriesCsv(const std::string& path, const std::vector<SeriesRow>& series) {

@@ -13,6 +13,15 @@ void WriteSeriesCsv(const std::string& path, const std::vector<SeriesRow>& serie
 /// The same CSV as text.
 std::string SeriesCsvText(const std::vector<SeriesRow>& series);
 
+/// A series CSV read back (a retained series of the campaign database): column names and rows.
+struct SeriesTable {
+  std::vector<std::string> columns;
+  std::vector<std::vector<double>> rows;
+  /// The index of column `name`; std::out_of_range if there is none.
+  int Column(const std::string& name) const;
+};
+SeriesTable ParseSeriesCsv(const std::string& text);
+
 /// Writes `text` to `path` atomically (temporary file + rename). Throws InputError if it cannot.
 void WriteFileAtomically(const std::string& path, const std::string& text);
 

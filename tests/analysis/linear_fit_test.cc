@@ -9,7 +9,7 @@ namespace dasr::analysis {
 namespace {
 
 TEST(LineFit, RecoversAKnownLineAndItsIntervalsCoverAtTheStatedRate) {
-  int alpha_covered = 0, beta_covered = 0;
+  int alpha_covered = 0, beta_covered = 0, band_covered = 0;
   const int seeds = 400;
   for (int seed = 0; seed < seeds; ++seed) {
     std::mt19937_64 rng(seed);
@@ -24,10 +24,15 @@ TEST(LineFit, RecoversAKnownLineAndItsIntervalsCoverAtTheStatedRate) {
     ASSERT_TRUE(f.valid);
     alpha_covered += f.alpha_lower <= 0.9 && 0.9 <= f.alpha_upper;
     beta_covered += f.beta_lower <= 0.1 && 0.1 <= f.beta_upper;
+    // The band at x = 0 is beta's interval; at x = 3 it covers the true mean 2.8 like any interval.
+    EXPECT_NEAR(f.BandHalfWidth(0.0), f.beta_upper - f.beta, 1e-12);
+    band_covered += std::abs(f.alpha * 3.0 + f.beta - 2.8) <= f.BandHalfWidth(3.0);
   }
-  std::printf("measured: 90%% intervals covered alpha in %d and beta in %d of %d fits\n", alpha_covered, beta_covered, seeds);
+  std::printf("measured: 90%% intervals covered alpha in %d, beta in %d and the mean at x = 3 in %d of %d fits\n",
+              alpha_covered, beta_covered, band_covered, seeds);
   EXPECT_NEAR(alpha_covered, 0.9 * seeds, 4 * std::sqrt(seeds * 0.09));
   EXPECT_NEAR(beta_covered, 0.9 * seeds, 4 * std::sqrt(seeds * 0.09));
+  EXPECT_NEAR(band_covered, 0.9 * seeds, 4 * std::sqrt(seeds * 0.09));
   EXPECT_FALSE(FitLine({2, 2, 2, 2}, {1, 2, 3, 4}, 0.9).valid);  // x constant: no slope
 }
 

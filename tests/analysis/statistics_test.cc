@@ -3,7 +3,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <random>
+#include <vector>
 
 namespace dasr::analysis {
 namespace {
@@ -48,6 +52,28 @@ TEST(StudentT, IntervalOfAKnownSample) {
   EXPECT_DOUBLE_EQ(r.mean, 5.5);
   EXPECT_NEAR(r.sd, 3.0276504, 1e-6);
   EXPECT_NEAR(r.upper - r.mean, 2.1658506, 1e-6);
+}
+
+TEST(Dkw, BandCoversTheTrueCdfAtLeastAtTheStatedRate) {
+  // Uniform samples: F(x) = x. sup |F_n - F| is reached at a sample, just before or after its step.
+  const int repetitions = 400, n = 64;
+  const double c = 0.9, eps = DkwHalfWidth(n, c);
+  EXPECT_NEAR(eps, std::sqrt(std::log(20.0) / 128.0), 1e-15);
+  int covered = 0;
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int r = 0; r < repetitions; ++r) {
+    std::vector<double> x(n);
+    for (double& v : x) v = u(rng);
+    std::sort(x.begin(), x.end());
+    double sup = 0;
+    for (int i = 0; i < n; ++i) sup = std::max({sup, std::abs((i + 1.0) / n - x[i]), std::abs(1.0 * i / n - x[i])});
+    covered += sup <= eps;
+  }
+  std::printf("measured: the %.0f%% DKW band (half-width %.4f) covered the true CDF in %d of %d samples of %d\n", 100 * c, eps,
+              covered, repetitions, n);
+  // A conservative band: at least the stated rate, less 3 binomial standard deviations.
+  EXPECT_GE(covered, c * repetitions - 3 * std::sqrt(repetitions * c * (1 - c)));
 }
 
 TEST(Spearman, RanksNotValues) {

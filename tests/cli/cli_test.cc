@@ -13,23 +13,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include "support/program.h"
+
 namespace {
 
-struct Result {
-  int exit_code;
-  std::string output;  // stdout and stderr
-};
-
-Result Dasr(const std::string& args) {
-  const std::string command = std::string(DASR_BINARY) + " " + args + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  EXPECT_NE(pipe, nullptr);
-  std::string output;
-  std::array<char, 4096> buffer;
-  while (std::fgets(buffer.data(), buffer.size(), pipe) != nullptr) output += buffer.data();
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
-}
+using dasr::testing::Dasr;
+using dasr::testing::ReadAll;
+using dasr::testing::Result;
+using dasr::testing::TempDir;
 
 TEST(Cli, RobotPrintsTheReferenceRobotSummaryBesideThePaper) {
   const Result run = Dasr("robot");
@@ -131,17 +122,6 @@ TEST(Cli, PaperWritesSeriesFiguresAndTheComparisonTable) {
 }  // namespace
 
 namespace {
-
-std::filesystem::path TempDir(const std::string& name) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("dasr_cli_" + name);
-  std::filesystem::remove_all(dir);
-  return dir;
-}
-
-std::string ReadAll(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
 
 int RowsIn(const std::filesystem::path& dir) {
   const Result r = Dasr("export " + dir.string() + " --output " + (dir / "probe.csv").string());

@@ -1,0 +1,339 @@
+#include "reports/campaign_report.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fmt/format.h>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "campaign/metrics.h"
+#include "campaign/run_campaign.h"
+#include "common/input_error.h"
+#include "reports/escape.h"
+#include "reports/gnuplot.h"
+#include "reports/report_content.h"
+#include "reports/report_figures.h"
+#include "scenario/series_csv.h"
+
+namespace fs = std::filesystem;
+
+namespace dasr {
+namespace {
+
+// The error channels of the envelopes: series column, title, axis label.
+struct SeriesChannel {
+  const char* column;
+  const char* title;
+  const char* ylabel;
+};
+const SeriesChannel kSeriesChannels[] = {
+    {"ee_position_error_m", "end-effector position error", "|e_p| [m]"},
+    {"ee_attitude_error_deg", "end-effector attitude error", "angle [deg]"},
+    {"base_position_error_m", "base position error", "|e_0p| [m]"},
+    {"base_attitude_error_deg", "base attitude error", "angle [deg]"},
+};
+
+std::string Compact(const nlohmann::json& value) {
+  if (value.is_number()) return fmt::format("{:.4g}", value.get<double>());
+  bool equal = true;
+  for (const auto& x : value) equal = equal && x.get<double>() == value[0].get<double>();
+  if (equal && value.size() > 1) return fmt::format("{:.4g} (all {})", value[0].get<double>(), value.size());
+  std::string s = "[";
+  for (std::size_t i = 0; i < value.size(); ++i) s += (i ? ", " : "") + fmt::format("{:.4g}", value[i].get<double>());
+  return s + "]";
+}
+
+const MetricSummary* FindSummary(const CampaignStatistics& s, const std::string& name) {
+  for (const MetricSummary& m : s.metrics) {
+    if (m.name == name) return &m;
+  }
+  return nullptr;
+}
+
+std::vector<Threshold> ThresholdsOf(const Campaign& campaign, const std::string& metric) {
+  std::vector<Threshold> out;
+  for (const Requirement& r : campaign.requirements) {
+    if (r.metric == metric) out.push_back({r.value, fmt::format("{} {:g}", r.op, r.value)});
+  }
+  return out;
+}
+
+// The sentences at the top of the report.
+std::vector<std::string> Findings(const ReportContent& c) {
+  std::vector<std::string> out;
+  const CampaignStatistics& s = c.stats;
+  const double conf = 100 * s.confidence;
+  if (s.n == 0) return {"No trials are recorded yet."};
+  out.push_back(fmt::format("{} of {} trials pass every requirement: pass rate {:.1f}%, {:.0f}% interval [{:.1f}%, {:.1f}%].",
+                            s.passed, s.n, 100 * s.pass.estimate, conf, 100 * s.pass.lower, 100 * s.pass.upper));
+  const RequirementVerdict* weakest = nullptr;
+  for (const RequirementVerdict& v : s.requirements) {
+    if (weakest == nullptr || v.lower_bound < weakest->lower_bound) weakest = &v;
+  }
+  if (weakest != nullptr) {
+    out.push_back(fmt::format("Weakest requirement: \"{}\", met in {} of {}: in at least {:.2f}% of cases at {:.0f}% confidence.",
+                              weakest->text, weakest->met, weakest->n, 100 * weakest->lower_bound, conf));
+  }
+  for (const Requirement& r : c.campaign.requirements) {
+    const MetricSummary* m = FindSummary(s, r.metric);
+    if (m == nullptr || r.op[0] != '<' || !(r.value > 0)) continue;
+    const double worst = *std::max_element(m->values.begin(), m->values.end());
+    if (worst > 0 && worst < r.value) {
+      out.push_back(fmt::format("Margin: the largest {} is {:.3g} {}, {:.1f} decades under the requirement \"{}\".", r.metric,
+                                worst, MetricUnit(r.metric), std::log10(r.value / worst), r.text));
+    }
+  }
+  if (!c.drivers.empty()) {
+    const InputLink& d = c.drivers.front();
+    out.push_back(c.drivers_target == "failure"
+                      ? fmt::format("Failures rise with {} most (Spearman rho = {:+.3f}).", d.input, d.rho)
+                      : fmt::format("No trial fails; the input that moves {} most is {} (Spearman rho = {:+.3f}).", d.target,
+                                    d.input, d.rho));
+  }
+  for (const ChannelRates& ch : c.rates) {
+    if (!ch.fit.valid) continue;
+    out.push_back(fmt::format("The {} error decays at alpha = {:.3f} [{:.3f}, {:.3f}] times the chosen gain (beta {:+.3f} 1/s, "
+                              "{} trials): the ideal is alpha = 1, beta = 0.",
+                              ch.channel, ch.fit.alpha, ch.fit.alpha_lower, ch.fit.alpha_upper, ch.fit.beta, ch.fit.n));
+  }
+  if (!c.manifest.at("stop_reason").empty()) out.push_back("The campaign stopped early: " + c.manifest.at("stop_reason") + ".");
+  return out;
+}
+
+// Correlations to show: with failure when trials fail, else with the requirements' metrics.
+void ChooseDrivers(ReportContent* c) {
+  const bool failures = c->stats.passed < c->stats.n;
+  std::set<std::string> targets;
+  if (failures) {
+    targets.insert("failure");
+  } else {
+    for (const Requirement& r : c->campaign.requirements) targets.insert(r.metric);
+    targets.insert(c->key_metric);
+  }
+  c->drivers_target = failures ? "failure" : "the requirements' metrics";
+  for (const InputLink& l : c->stats.links) {
+    if (targets.count(l.target) && c->drivers.size() < 10) c->drivers.push_back(l);
+  }
+}
+
+void GatherWorst(const Ledger& ledger, const std::vector<Ledger::Row>& rows, ReportContent* c) {
+  std::vector<std::int64_t> order = ledger.NonPassing();
+  for (std::int64_t t : ledger.Worst(c->key_metric, c->options.worst_trials)) {
+    if (std::find(order.begin(), order.end(), t) == order.end()) order.push_back(t);
+  }
+  if (static_cast<int>(order.size()) > c->options.worst_trials) order.resize(c->options.worst_trials);
+  std::vector<std::string> shown = {c->key_metric};
+  for (const Requirement& r : c->campaign.requirements) {
+    if (std::find(shown.begin(), shown.end(), r.metric) == shown.end()) shown.push_back(r.metric);
+  }
+  const std::string dir = fs::absolute(c->dir).lexically_normal().string();
+  for (std::int64_t t : order) {
+    const auto row = std::find_if(rows.begin(), rows.end(), [&](const Ledger::Row& r) { return r.trial == t; });
+    if (row == rows.end()) continue;
+    WorstTrial w;
+    w.trial = t;
+    w.outcome = row->outcome;
+    w.detail = row->detail;
+    const nlohmann::json inputs = nlohmann::json::parse(row->inputs);  // outlives the loop over its items
+    for (const auto& [name, value] : inputs.items()) {
+      w.inputs += (w.inputs.empty() ? "" : "; ") + name + " = " + Compact(value);
+    }
+    for (const std::string& m : shown) w.metrics.emplace_back(m, row->metrics[MetricIndex(m)]);
+    w.replay = ShellQuote(c->options.program) + " replay " + ShellQuote(dir) + " " + std::to_string(t);
+    c->worst.push_back(std::move(w));
+  }
+}
+
+// Traces of one series column for the given trials.
+std::vector<Trace> Traces(const std::map<std::int64_t, SeriesTable>& series, const std::vector<std::int64_t>& trials,
+                          const std::string& column) {
+  std::vector<Trace> out;
+  for (std::int64_t t : trials) {
+    const SeriesTable& table = series.at(t);
+    const int col = table.Column(column);
+    Trace& tr = out.emplace_back();
+    for (const std::vector<double>& row : table.rows) {
+      if (static_cast<int>(row.size()) > col && std::isfinite(row[col])) tr.t.push_back(row[0]), tr.y.push_back(row[col]);
+    }
+  }
+  return out;
+}
+
+std::string ReadText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace
+
+ReportSummary WriteCampaignReport(const std::string& dir, const ReportOptions& options) {
+  const Ledger ledger(dir);
+  ReportContent c;
+  c.options = options;
+  c.dir = dir;
+  c.campaign = StoredCampaign(ledger);
+  for (const char* key : {"campaign_name", "campaign_source", "campaign_hash", "seed", "trials", "program_version",
+                          "start_time", "finish_time", "run_seconds", "host", "stopped_at", "stop_reason"}) {
+    c.manifest[key] = ledger.Manifest(key);
+  }
+  const std::vector<Ledger::Row> rows = ledger.Rows();
+  c.stats = ComputeCampaignStatistics(c.campaign, rows, options.confidence);
+  c.rates = IdentifyCampaignRates(ledger, c.campaign, options.confidence);
+  c.key_metric = FindMetric(c.campaign.retention.worst_metric) != nullptr ? c.campaign.retention.worst_metric
+                 : !c.campaign.requirements.empty()                        ? c.campaign.requirements.front().metric
+                                                                           : "max_position_error_m";
+  ChooseDrivers(&c);
+  GatherWorst(ledger, rows, &c);
+  c.findings = Findings(c);
+
+  const fs::path out = options.out_dir.empty() ? fs::path(dir) / "report" : fs::path(options.out_dir);
+  const fs::path partial = out.string() + ".partial";
+  std::error_code ec;
+  fs::remove_all(partial, ec);
+  fs::create_directories(partial / "figures", ec);
+  if (ec) throw InputError(partial.string() + ": cannot create the report folder (" + ec.message() + ")");
+  auto svg_path = [&](const std::string& name) { return (partial / "figures" / name).string(); };
+  std::string script;
+  auto add = [&](const std::string& file, const std::string& title, const std::string& caption, const std::string& section,
+                 const std::string& figure_script) {
+    c.figures.push_back({file, title, caption, section});
+    script += figure_script;
+  };
+
+  // Distributions: the requirements' metrics and the largest errors first, every other varying metric after.
+  std::vector<std::string> primary;
+  for (const Requirement& r : c.campaign.requirements) primary.push_back(r.metric);
+  for (const char* m : {c.key_metric.c_str(), "max_position_error_m", "max_attitude_error_deg", "max_base_position_error_m",
+                        "max_base_attitude_error_deg"}) {
+    primary.push_back(m);
+  }
+  std::vector<std::string> order;
+  for (const std::string& m : primary) {
+    if (std::find(order.begin(), order.end(), m) == order.end()) order.push_back(m);
+  }
+  for (const MetricSummary& m : c.stats.metrics) {
+    if (std::find(order.begin(), order.end(), m.name) == order.end()) order.push_back(m.name);
+  }
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    const MetricSummary* m = FindSummary(c.stats, order[i]);
+    if (m == nullptr) continue;
+    const auto [lo, hi] = std::minmax_element(m->values.begin(), m->values.end());
+    if (!(*hi - *lo > 1e-9 * std::max(std::abs(*hi), std::abs(*lo)))) continue;  // constant to rounding: the table says it
+    const bool is_primary = i < primary.size() && std::find(primary.begin(), primary.end(), m->name) != primary.end();
+    const std::vector<Threshold> thresholds = ThresholdsOf(c.campaign, m->name);
+    add("dist_" + m->name + ".svg", m->name,
+        fmt::format("{} trials. Left: histogram{}. Right: empirical CDF with its {:.0f}% Dvoretzky-Kiefer-Wolfowitz band (the "
+                    "true CDF lies inside it with {:.0f}% confidence).{}",
+                    m->values.size(), WantsLogAxis(m->values) ? " (bins equal in log x)" : "", 100 * options.confidence,
+                    100 * options.confidence, thresholds.empty() ? "" : " Dashed red: the requirement."),
+        is_primary ? "metrics" : "other_metrics",
+        DistributionFigure(svg_path("dist_" + m->name + ".svg"), m->name, m->values, thresholds, options.confidence));
+  }
+
+  // Envelopes from the retained traces: the random sample where there is one (unbiased), the worst overlaid.
+  const std::vector<std::int64_t> kept = ledger.SeriesTrials();
+  std::map<std::int64_t, SeriesTable> series;
+  for (std::int64_t t : kept) series.emplace(t, ParseSeriesCsv(ledger.Series(t)));
+  const std::int64_t effective = c.manifest["stopped_at"].empty() ? c.campaign.trials : std::stoll(c.manifest["stopped_at"]);
+  std::vector<std::int64_t> sample;
+  for (std::int64_t t : RandomlyRetainedTrials(c.campaign, effective)) {
+    if (series.count(t)) sample.push_back(t);
+  }
+  c.envelope_unbiased = sample.size() >= 3;
+  if (!c.envelope_unbiased) sample = kept;
+  c.envelope_traces = static_cast<int>(sample.size());
+  std::vector<std::int64_t> overlay;
+  for (std::int64_t t : ledger.Worst(c.key_metric, static_cast<int>(rows.size()))) {
+    if (series.count(t) && overlay.size() < 3) overlay.push_back(t);
+  }
+  std::vector<EnvelopePanel> panels;
+  for (const SeriesChannel& ch : kSeriesChannels) {
+    if (sample.empty()) break;
+    EnvelopePanel panel{ch.title, ch.ylabel, MakeEnvelope(Traces(series, sample, ch.column), 400), {}};
+    if (panel.envelope.t.size() < 2) continue;  // traces of trials that failed at once: nothing over time
+    const std::vector<Trace> worst = Traces(series, overlay, ch.column);
+    for (std::size_t k = 0; k < overlay.size(); ++k) {
+      if (worst[k].t.size() < 2) continue;
+      panel.overlays.emplace_back(fmt::format("trial {} (worst {} #{})", overlay[k], c.key_metric, k + 1), worst[k]);
+    }
+    panels.push_back(std::move(panel));
+  }
+  if (!panels.empty()) {
+    add("envelopes.svg", "Errors over time",
+        fmt::format("Median and 5-95% band over time of {} {} trials' retained traces (every {}th sample), log scale; the {} "
+                    "trials worst by {} drawn over them.",
+                    sample.size(), c.envelope_unbiased ? "randomly chosen" : "retained (failures and worst first: biased)",
+                    c.campaign.retention.stride, overlay.size(), c.key_metric),
+        "envelopes", EnvelopeFigure(svg_path("envelopes.svg"), panels));
+  }
+
+  // Rates against gains.
+  std::vector<const ChannelRates*> fitted;
+  for (const ChannelRates& ch : c.rates) {
+    if (ch.k.size() >= 3) fitted.push_back(&ch);
+  }
+  if (!fitted.empty()) {
+    add("rates.svg", "Identified rate against chosen gain",
+        fmt::format("Each point is one trial: its identified decay rate, expressed as the gain a zero-order hold of {:g} s "
+                    "needs for it, against the gain it was given. Solid: least-squares line with its {:.0f}% band; dashed: "
+                    "k_hat = k, a loop that decays exactly as designed.",
+                    c.campaign.base.control_period, 100 * options.confidence),
+        "rates", RateFigure(svg_path("rates.svg"), fitted, options.confidence));
+  }
+
+  // Scatter plots of the strongest drivers (distinct inputs), against the key metric when the target is failure.
+  std::vector<ScatterPanel> scatter;
+  std::set<std::string> used;
+  std::vector<bool> failed;
+  for (const Ledger::Row& r : rows) failed.push_back(r.outcome != "pass");
+  for (const InputLink& l : c.drivers) {
+    if (scatter.size() == 3 || used.count(l.input)) continue;
+    used.insert(l.input);
+    const std::string metric = l.target == "failure" ? c.key_metric : l.target;
+    const int column = MetricIndex(metric);
+    ScatterPanel panel{l.input, metric, {}, {}, {}, std::nullopt, l.rho};
+    const std::vector<double>& x = c.stats.inputs.at(l.input);
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      if (!std::isfinite(rows[i].metrics[column])) continue;
+      panel.x.push_back(x[i]), panel.y.push_back(rows[i].metrics[column]), panel.failed.push_back(failed[i]);
+    }
+    const std::vector<Threshold> t = ThresholdsOf(c.campaign, metric);
+    if (!t.empty()) panel.threshold = t.front();
+    if (panel.x.size() >= 2) scatter.push_back(std::move(panel));
+  }
+  if (!scatter.empty()) {
+    add("drivers.svg", "Strongest drivers",
+        "The dispersed inputs most rank-correlated with " + c.drivers_target + ", one trial per point (red: trials that did not pass).",
+        "drivers", ScatterFigure(svg_path("drivers.svg"), scatter));
+  }
+
+  if (!script.empty()) RunGnuplot(script);
+  std::map<std::string, std::string> svg;
+  ReportSummary summary;
+  for (const ReportFigure& f : c.figures) {
+    svg[f.file] = ReadText(svg_path(f.file));
+    if (svg[f.file].find("<svg") == std::string::npos) throw std::runtime_error("gnuplot wrote no SVG to " + svg_path(f.file));
+    summary.figures.push_back((out / "figures" / f.file).string());
+  }
+  WriteFileAtomically((partial / "report.html").string(), ReportHtml(c, svg));
+  WriteFileAtomically((partial / "report.md").string(), ReportMarkdown(c));
+
+  // Into place whole: the old report (if any) aside, the new one in, the old one gone.
+  const fs::path old = out.string() + ".old";
+  fs::remove_all(old, ec);
+  if (fs::exists(out)) fs::rename(out, old, ec);
+  if (ec) throw InputError(out.string() + ": cannot replace the old report (" + ec.message() + ")");
+  fs::rename(partial, out, ec);
+  if (ec) throw InputError(out.string() + ": cannot write the report (" + ec.message() + ")");
+  fs::remove_all(old, ec);
+  summary.html = (out / "report.html").string();
+  summary.markdown = (out / "report.md").string();
+  return summary;
+}
+
+}  // namespace dasr

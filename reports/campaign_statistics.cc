@@ -1,0 +1,87 @@
+#include "reports/campaign_statistics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <nlohmann/json.hpp>
+
+#include "campaign/metrics.h"
+
+namespace dasr {
+
+Campaign StoredCampaign(const Ledger& ledger) {
+  return ParseCampaign(ledger.Manifest("campaign_text"), ledger.Manifest("campaign_source"));
+}
+
+CampaignStatistics ComputeCampaignStatistics(const Campaign& campaign, const std::vector<Ledger::Row>& rows,
+                                             double confidence) {
+  CampaignStatistics s;
+  s.confidence = confidence;
+  s.n = static_cast<std::int64_t>(rows.size());
+  if (s.n == 0) return s;
+  s.passed = std::count_if(rows.begin(), rows.end(), [](const Ledger::Row& r) { return r.outcome == "pass"; });
+  s.pass = analysis::ClopperPearson(s.passed, s.n, confidence);
+  for (const Requirement& req : campaign.requirements) {
+    const int column = MetricIndex(req.metric);
+    RequirementVerdict v{req.text, 0, s.n, {}, 0.0};
+    for (const Ledger::Row& r : rows) v.met += req.Holds(r.metrics[column]) ? 1 : 0;
+    v.rate = analysis::ClopperPearson(v.met, s.n, confidence);
+    v.lower_bound = analysis::LowerBound(v.met, s.n, confidence);
+    s.requirements.push_back(v);
+  }
+
+  const auto& metrics = NumericMetrics();
+  for (std::size_t m = 0; m < metrics.size(); ++m) {
+    MetricSummary summary;
+    summary.name = metrics[m].name;
+    for (const Ledger::Row& r : rows) {
+      if (std::isfinite(r.metrics[m])) summary.values.push_back(r.metrics[m]);
+    }
+    if (summary.values.empty()) continue;
+    summary.mean = analysis::StudentT(summary.values, confidence);
+    summary.median = analysis::OrderStatisticInterval(summary.values, 0.5, confidence);
+    summary.p95 = analysis::OrderStatisticInterval(summary.values, 0.95, confidence);
+    s.metrics.push_back(std::move(summary));
+  }
+
+  // A vector input whose entries are equal in every trial (one draw for all, as gains usually are)
+  // is that value; any other vector is its norm.
+  std::map<std::string, std::vector<std::vector<double>>> raw;
+  for (const Ledger::Row& r : rows) {
+    const nlohmann::json parsed = nlohmann::json::parse(r.inputs);  // outlives the loop over its items
+    for (const auto& [name, value] : parsed.items()) {
+      std::vector<double>& v = raw[name].emplace_back();
+      if (value.is_number()) v.push_back(value.get<double>());
+      else for (const auto& x : value) v.push_back(x.get<double>());
+    }
+  }
+  for (const auto& [name, values] : raw) {
+    const bool uniform = std::all_of(values.begin(), values.end(), [](const std::vector<double>& v) {
+      return std::all_of(v.begin(), v.end(), [&](double x) { return x == v.front(); });
+    });
+    std::vector<double>& column = s.inputs[uniform ? name : name + " (norm)"];
+    for (const std::vector<double>& v : values) {
+      column.push_back(uniform ? v.front() : std::sqrt(std::inner_product(v.begin(), v.end(), v.begin(), 0.0)));
+    }
+  }
+  std::vector<double> failed;
+  for (const Ledger::Row& r : rows) failed.push_back(r.outcome == "pass" ? 0.0 : 1.0);
+  for (const auto& [name, x] : s.inputs) {
+    if (x.size() != rows.size()) continue;
+    s.links.push_back({analysis::Spearman(x, failed), name, "failure"});
+    for (std::size_t m = 0; m < metrics.size(); ++m) {
+      std::vector<double> a, b;
+      for (std::size_t i = 0; i < rows.size(); ++i) {
+        if (std::isfinite(rows[i].metrics[m])) a.push_back(x[i]), b.push_back(rows[i].metrics[m]);
+      }
+      if (a.size() >= 3) s.links.push_back({analysis::Spearman(a, b), name, metrics[m].name});
+    }
+  }
+  s.links.erase(std::remove_if(s.links.begin(), s.links.end(), [](const InputLink& l) { return !std::isfinite(l.rho); }),
+                s.links.end());
+  std::stable_sort(s.links.begin(), s.links.end(),
+                   [](const InputLink& a, const InputLink& b) { return std::abs(a.rho) > std::abs(b.rho); });
+  return s;
+}
+
+}  // namespace dasr

@@ -1,0 +1,225 @@
+#include "reports/report_figures.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+
+#include "reports/gnuplot.h"
+
+namespace dasr {
+namespace {
+
+constexpr const char* kBlue = "#2b6cb0";
+constexpr const char* kLightBlue = "#bcd4ee";
+constexpr const char* kRed = "#c53030";
+const char* const kOverlayColours[] = {"#c53030", "#dd6b20", "#805ad5", "#2f855a", "#b7791f"};
+
+std::string Label(const std::string& text) { return GnuplotQuote(text) + " noenhanced"; }
+
+std::string Header(const std::string& svg, int width, int height) {
+  return fmt::format(
+      "reset\nset terminal svg size {},{} fixed enhanced font 'Helvetica,13' background rgb 'white'\n"
+      "set output {}\nset grid lc rgb '#dddddd'\nset border lc rgb '#444444'\n"
+      "set key top left opaque box lc rgb '#cccccc' samplen 2\n",
+      width, height, GnuplotQuote(svg));
+}
+
+std::string Axis(char axis, bool log) {
+  return log ? fmt::format("set logscale {0}\nset format {0} '10^{{%L}}'\n", axis)
+             : fmt::format("unset logscale {0}\nset format {0} '%g'\n", axis);
+}
+
+// A data block: one row per entry of the columns given.
+std::string Block(const std::string& name, const std::vector<std::vector<double>>& columns) {
+  std::string s = "$" + name + " << EOD\n";
+  const std::size_t rows = columns.empty() ? 0 : columns[0].size();
+  for (std::size_t i = 0; i < rows; ++i) {
+    for (std::size_t c = 0; c < columns.size(); ++c) s += fmt::format("{}{:.9g}", c ? " " : "", columns[c][i]);
+    s += "\n";
+  }
+  return s + "EOD\n";
+}
+
+// [lo, hi] of `values` and the extra points, padded by 5% (of the decades on a log axis).
+std::pair<double, double> Range(std::vector<double> values, bool log) {
+  const auto [a, b] = std::minmax_element(values.begin(), values.end());
+  double lo = *a, hi = *b;
+  if (log) {
+    const double pad = std::max(0.05 * std::log10(hi / lo), 0.05);
+    return {lo / std::pow(10.0, pad), hi * std::pow(10.0, pad)};
+  }
+  // At least a millionth of the values' size: gnuplot takes a narrower range for an empty one.
+  const double pad = std::max({0.05 * (hi - lo), 1e-6 * std::max(std::abs(lo), std::abs(hi)), 1e-300});
+  return {lo - pad, hi + pad};
+}
+
+std::string AxisLabel(const std::string& name) {
+  const std::string unit = MetricUnit(name);
+  return unit.empty() ? name : name + " [" + unit + "]";
+}
+
+}  // namespace
+
+std::string MetricUnit(const std::string& metric) {
+  auto ends = [&](const std::string& suffix) {
+    return metric.size() > suffix.size() && metric.compare(metric.size() - suffix.size(), suffix.size(), suffix) == 0;
+  };
+  if (ends("_per_s")) return "1/s";
+  if (ends("_rad_s")) return "rad/s";
+  if (ends("_Ns")) return "N s";
+  if (ends("_deg")) return "deg";
+  if (ends("_m")) return "m";
+  if (ends("_s")) return "s";
+  return "";
+}
+
+std::string DistributionFigure(const std::string& svg, const std::string& metric, const std::vector<double>& values,
+                               const std::vector<Threshold>& thresholds, double confidence) {
+  std::vector<double> span = values;
+  for (const Threshold& t : thresholds) span.push_back(t.value);
+  const bool log = WantsLogAxis(span);
+  const auto [lo, hi] = Range(span, log);
+  const Histogram h = MakeHistogram(values, log);
+  std::vector<std::vector<double>> bars(6);
+  for (std::size_t i = 0; i < h.counts.size(); ++i) {
+    const double centre = log ? std::sqrt(h.edges[i] * h.edges[i + 1]) : 0.5 * (h.edges[i] + h.edges[i + 1]);
+    bars[0].push_back(centre), bars[1].push_back(static_cast<double>(h.counts[i])), bars[2].push_back(h.edges[i]);
+    bars[3].push_back(h.edges[i + 1]), bars[4].push_back(0.0), bars[5].push_back(static_cast<double>(h.counts[i]));
+  }
+  std::vector<std::vector<double>> cdf(4);
+  for (const EcdfVertex& v : EmpiricalCdf(values, confidence)) {
+    cdf[0].push_back(v.x), cdf[1].push_back(v.f), cdf[2].push_back(v.lower), cdf[3].push_back(v.upper);
+  }
+  std::string s = Header(svg, 1000, 400) + Block("bars", bars) + Block("cdf", cdf);
+  s += "set multiplot layout 1,2\n" + Axis('x', log) + fmt::format("set xrange [{:.9g}:{:.9g}]\n", lo, hi);
+  s += "set xlabel " + Label(AxisLabel(metric)) + "\n";
+  std::string requirement_keys;  // the dashed lines' legend entries
+  for (std::size_t i = 0; i < thresholds.size(); ++i) {
+    s += fmt::format("set arrow {} from {:.9g}, graph 0 to {:.9g}, graph 1 nohead lw 2 dt 2 lc rgb '{}' front\n", i + 1,
+                     thresholds[i].value, thresholds[i].value, kRed);
+    requirement_keys += fmt::format(", NaN with lines lw 2 dt 2 lc rgb '{}' title {}", kRed, Label("requirement " + thresholds[i].text));
+  }
+  s += "set key outside below horizontal\nset bmargin 9\n";
+  s += fmt::format("set title {}\nset ylabel 'trials'\nset yrange [0:*]\n", Label(fmt::format("histogram of {} trials", values.size())));
+  s += fmt::format("set style fill solid 0.85 border lc rgb '{}'\n", kBlue);
+  s += fmt::format("plot $bars using 1:2:3:4:5:6 with boxxyerror lc rgb '{}' title 'trials per bin'{}\n", kLightBlue, requirement_keys);
+  s += fmt::format("set title {}\nset ylabel 'fraction of trials <= x'\nset yrange [0:1.02]\n",
+                   Label(fmt::format("empirical CDF, {:.0f}% DKW band", 100 * confidence)));
+  s += "set style fill solid 1.0 noborder\n";
+  s += fmt::format("plot $cdf using 1:3:4 with filledcurves fc rgb '{}' title {}, $cdf using 1:2 with lines lw 2 lc rgb '{}' title 'ECDF'{}\n",
+                   kLightBlue, Label(fmt::format("{:.0f}% band", 100 * confidence)), kBlue, requirement_keys);
+  return s + "unset multiplot\n";
+}
+
+std::string EnvelopeFigure(const std::string& svg, const std::vector<EnvelopePanel>& panels) {
+  const int rows = static_cast<int>((panels.size() + 1) / 2);
+  std::string s = Header(svg, 1100, 440 * rows);
+  std::string plots;
+  for (std::size_t p = 0; p < panels.size(); ++p) {
+    const EnvelopePanel& panel = panels[p];
+    // A floor twelve decades under the largest value keeps numerical zeros off the log axis.
+    double top = 0.0;
+    for (const double v : panel.envelope.p95) top = std::max(top, v);
+    for (const auto& [label, trace] : panel.overlays) {
+      for (const double v : trace.y) top = std::max(top, v);
+    }
+    const double floor = top > 0 ? top * 1e-12 : 1e-300;
+    auto clamp = [&](std::vector<double> v) {
+      for (double& x : v) x = std::max(x, floor);
+      return v;
+    };
+    s += Block(fmt::format("env{}", p), {panel.envelope.t, clamp(panel.envelope.p05), clamp(panel.envelope.median),
+                                         clamp(panel.envelope.p95)});
+    for (std::size_t k = 0; k < panel.overlays.size(); ++k) {
+      s += Block(fmt::format("trace{}_{}", p, k), {panel.overlays[k].second.t, clamp(panel.overlays[k].second.y)});
+    }
+    plots += fmt::format("set title {}\nset ylabel {}\nset xlabel 't [s]'\n", Label(panel.title), Label(panel.ylabel));
+    plots += Axis('y', true) + fmt::format("set yrange [{:.9g}:*]\nset key outside below horizontal maxcols 2\nset bmargin 9\nset style fill solid 1.0 noborder\n", floor);
+    plots += fmt::format("plot $env{0} using 1:2:4 with filledcurves fc rgb '{1}' title '5-95% of the sample', "
+                         "$env{0} using 1:3 with lines lw 2 lc rgb '{2}' title 'median'",
+                         p, kLightBlue, kBlue);
+    for (std::size_t k = 0; k < panel.overlays.size(); ++k) {
+      plots += fmt::format(", $trace{}_{} using 1:2 with lines lw 1.2 lc rgb '{}' title {}", p, k, kOverlayColours[k % 5],
+                           Label(panel.overlays[k].first));
+    }
+    plots += "\n";
+  }
+  return s + fmt::format("set multiplot layout {},2\n", rows) + plots + "unset multiplot\n";
+}
+
+std::string RateFigure(const std::string& svg, const std::vector<const ChannelRates*>& channels, double confidence) {
+  std::string s = Header(svg, 520 * static_cast<int>(channels.size()), 440);
+  std::string plots;
+  for (std::size_t c = 0; c < channels.size(); ++c) {
+    const ChannelRates& ch = *channels[c];
+    const analysis::LineFit& f = ch.fit;
+    s += Block(fmt::format("points{}", c), {ch.k, ch.k_hat});
+    const auto [k_lo, k_hi] = std::minmax_element(ch.k.begin(), ch.k.end());
+    std::vector<double> all = ch.k;
+    all.insert(all.end(), ch.k_hat.begin(), ch.k_hat.end());
+    const auto [lo, hi] = Range(all, false);
+    std::string title;
+    if (f.valid) {
+      std::vector<std::vector<double>> line(4);
+      for (int i = 0; i <= 50; ++i) {
+        const double x = *k_lo + (*k_hi - *k_lo) * i / 50.0, y = f.alpha * x + f.beta, w = f.BandHalfWidth(x);
+        line[0].push_back(x), line[1].push_back(y), line[2].push_back(y - w), line[3].push_back(y + w);
+      }
+      s += Block(fmt::format("line{}", c), line);
+      title = fmt::format("{}: alpha {:.4f} [{:.4f}, {:.4f}], beta {:+.3f} 1/s", ch.channel, f.alpha, f.alpha_lower,
+                          f.alpha_upper, f.beta);
+    } else {
+      title = fmt::format("{}: one gain, mean k_hat / k = {:.4f}", ch.channel, ch.k_hat_mean.mean / ch.k[0]);
+    }
+    plots += fmt::format("set title {}\nset xlabel 'chosen gain k [1/s]'\nset ylabel 'identified rate as a ZOH gain, k_hat [1/s]' noenhanced\n",
+                         Label(title));
+    plots += fmt::format("set xrange [{0:.9g}:{1:.9g}]\nset yrange [{0:.9g}:{1:.9g}]\nset key top left\nset style fill solid 1.0 noborder\n",
+                         lo, hi);
+    plots += "plot ";
+    if (f.valid) {
+      plots += fmt::format("$line{0} using 1:3:4 with filledcurves fc rgb '{1}' title {2}, $line{0} using 1:2 with lines lw 2 lc rgb '{3}' "
+                           "title 'fit k_hat = alpha k + beta' noenhanced, ",
+                           c, kLightBlue, Label(fmt::format("{:.0f}% band of the line", 100 * confidence)), kBlue);
+    }
+    plots += fmt::format("x with lines dt 2 lc rgb '#555555' title 'k_hat = k' noenhanced, $points{} using 1:2 with points pt 7 ps 0.6 "
+                         "lc rgb '#1a202c' title {}\n",
+                         c, Label(fmt::format("{} trials", ch.k.size())));
+  }
+  return s + fmt::format("set multiplot layout 1,{}\n", channels.size()) + plots + "unset multiplot\n";
+}
+
+std::string ScatterFigure(const std::string& svg, const std::vector<ScatterPanel>& panels) {
+  std::string s = Header(svg, 480 * static_cast<int>(panels.size()), 500);
+  std::string plots;
+  for (std::size_t p = 0; p < panels.size(); ++p) {
+    const ScatterPanel& panel = panels[p];
+    std::vector<std::vector<double>> pass(2), fail(2);
+    // At most about 3000 passing points (every k-th, in trial order); every failing one.
+    const std::size_t stride = std::max<std::size_t>(1, panel.x.size() / 3000);
+    for (std::size_t i = 0; i < panel.x.size(); ++i) {
+      if (panel.failed[i]) fail[0].push_back(panel.x[i]), fail[1].push_back(panel.y[i]);
+      else if (i % stride == 0) pass[0].push_back(panel.x[i]), pass[1].push_back(panel.y[i]);
+    }
+    std::vector<double> ys = panel.y;
+    if (panel.threshold) ys.push_back(panel.threshold->value);
+    const bool log = WantsLogAxis(ys);
+    const auto [lo, hi] = Range(ys, log);
+    s += Block(fmt::format("pass{}", p), pass) + Block(fmt::format("fail{}", p), fail);
+    plots += fmt::format("set title {}\nset xlabel {}\nset ylabel {}\n", Label(fmt::format("Spearman rho = {:+.3f}", panel.rho)),
+                         Label(panel.x_label), Label(AxisLabel(panel.y_label)));
+    plots += Axis('y', log) + fmt::format("set yrange [{:.9g}:{:.9g}]\nset key outside below vertical\nset bmargin 9\n", lo, hi);
+    std::vector<std::string> parts;
+    if (!pass[0].empty()) parts.push_back(fmt::format("$pass{} using 1:2 with points pt 7 ps 0.5 lc rgb '{}' title 'pass'", p, kBlue));
+    if (!fail[0].empty()) parts.push_back(fmt::format("$fail{} using 1:2 with points pt 2 ps 1.0 lw 2 lc rgb '{}' title 'not pass'", p, kRed));
+    if (panel.threshold) {
+      parts.push_back(fmt::format("{:.9g} with lines lw 2 dt 2 lc rgb '{}' title {}", panel.threshold->value, kRed,
+                                  Label("requirement " + panel.threshold->text)));
+    }
+    plots += "plot ";
+    for (std::size_t k = 0; k < parts.size(); ++k) plots += (k ? ", " : "") + parts[k];
+    plots += "\n";
+  }
+  return s + fmt::format("set multiplot layout 1,{}\n", panels.size()) + plots + "unset multiplot\n";
+}
+
+}  // namespace dasr

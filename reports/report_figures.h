@@ -1,0 +1,51 @@
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "reports/campaign_rates.h"
+#include "reports/report_data.h"
+
+namespace dasr {
+
+// gnuplot scripts (reports/gnuplot.h runs them) for the campaign report's SVG figures. Data go in
+// inline data blocks of numbers only; every label passes through GnuplotQuote and is drawn
+// noenhanced, so names with _ ^ { } @ print as written.
+
+/// The unit a metric's name ends in ("m", "deg", "s", "1/s", "N s", "rad/s"), or "".
+std::string MetricUnit(const std::string& metric);
+
+/// A threshold drawn on a figure (a requirement's value), with its text ("< 1e-06").
+struct Threshold {
+  double value = 0.0;
+  std::string text;
+};
+
+/// Histogram (left) and empirical CDF with its DKW band (right) of one metric's values.
+std::string DistributionFigure(const std::string& svg, const std::string& metric, const std::vector<double>& values,
+                               const std::vector<Threshold>& thresholds, double confidence);
+
+/// One panel of time-series envelopes: median and 5-95% band, with a few trials overlaid.
+struct EnvelopePanel {
+  std::string title, ylabel;
+  Envelope envelope;
+  std::vector<std::pair<std::string, Trace>> overlays;  ///< label, trace
+};
+std::string EnvelopeFigure(const std::string& svg, const std::vector<EnvelopePanel>& panels);
+
+/// Identified rate against chosen gain per channel, with the fitted line, its band at
+/// `confidence` and the line k_hat = k.
+std::string RateFigure(const std::string& svg, const std::vector<const ChannelRates*>& channels, double confidence);
+
+/// One scatter panel: an input against a metric, failing trials marked.
+struct ScatterPanel {
+  std::string x_label, y_label;
+  std::vector<double> x, y;
+  std::vector<bool> failed;
+  std::optional<Threshold> threshold;  ///< horizontal line at a requirement's value
+  double rho = 0.0;
+};
+std::string ScatterFigure(const std::string& svg, const std::vector<ScatterPanel>& panels);
+
+}  // namespace dasr

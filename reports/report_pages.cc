@@ -1,0 +1,239 @@
+// The campaign report as an HTML page and as Markdown, from the content gathered in
+// campaign_report.cc. Every piece of user text (campaign name, description, file text, paths,
+// requirement text, inputs, details) passes through HtmlEscape / MarkdownEscape.
+#include <cmath>
+#include <fmt/format.h>
+
+#include "campaign/metrics.h"
+#include "reports/escape.h"
+#include "reports/report_content.h"
+#include "reports/report_figures.h"
+
+namespace dasr {
+namespace {
+
+std::string Num(double x) { return std::isfinite(x) ? fmt::format("{:.4g}", x) : std::string("-"); }
+std::string Percent(double p) { return fmt::format("{:.2f}%", 100 * p); }
+
+const char* kStyle = R"(
+body { font-family: "DejaVu Sans", Helvetica, Arial, sans-serif; color: #1a202c; background: #f7f8fa; margin: 0; }
+main { max-width: 1120px; margin: 0 auto; padding: 24px 32px 48px; background: white; }
+h1 { font-size: 28px; margin: 8px 0 4px; } h2 { font-size: 21px; margin-top: 36px; border-bottom: 2px solid #e2e8f0; padding-bottom: 4px; }
+h3 { font-size: 16px; margin: 22px 0 6px; }
+.desc { color: #4a5568; margin: 0 0 14px; }
+.banner { padding: 12px 16px; border-radius: 6px; font-size: 17px; font-weight: bold; }
+.banner.pass { background: #e6f4ea; color: #1e6b34; border: 1px solid #a7d7b4; }
+.banner.fail { background: #fdecea; color: #9b2c2c; border: 1px solid #f1b0aa; }
+table { border-collapse: collapse; margin: 8px 0; font-size: 14px; }
+th, td { border: 1px solid #e2e8f0; padding: 4px 8px; text-align: left; vertical-align: top; }
+th { background: #edf2f7; } tr:nth-child(even) td { background: #fafbfc; }
+td.num { text-align: right; font-variant-numeric: tabular-nums; white-space: nowrap; }
+.badge { display: inline-block; padding: 1px 8px; border-radius: 10px; font-size: 12px; font-weight: bold; }
+.badge.pass { background: #c6f6d5; color: #22543d; } .badge.fail { background: #fed7d7; color: #822727; }
+figure { margin: 18px 0; } figure img { max-width: 100%; height: auto; border: 1px solid #e2e8f0; }
+figcaption { font-size: 13px; color: #4a5568; margin-top: 4px; }
+code, pre { font-family: "DejaVu Sans Mono", monospace; font-size: 12.5px; }
+pre { background: #f4f5f7; padding: 10px; overflow-x: auto; }
+td code { white-space: nowrap; } code.command { white-space: pre-wrap; word-break: break-all; background: #f4f5f7; }
+table.worst tr.more td { border-top: none; background: white; } table.worst tr:not(.more) td { border-bottom: none; }
+.small { font-size: 12px; color: #4a5568; }
+footer { margin-top: 40px; font-size: 12px; color: #718096; }
+)";
+
+std::string Row(const std::vector<std::string>& cells, bool header = false) {
+  std::string s = "<tr>";
+  for (const std::string& c : cells) s += (header ? "<th>" : "<td>") + c + (header ? "</th>" : "</td>");
+  return s + "</tr>\n";
+}
+
+std::string Figures(const ReportContent& c, const std::map<std::string, std::string>& svg, const std::string& section) {
+  std::string s;
+  for (const ReportFigure& f : c.figures) {
+    if (f.section != section) continue;
+    s += fmt::format("<figure id=\"fig-{0}\"><h3>{1}</h3><img alt=\"{1}\" src=\"data:image/svg+xml;base64,{2}\">"
+                     "<figcaption>{3} <a href=\"figures/{0}\">SVG file</a></figcaption></figure>\n",
+                     HtmlEscape(f.file), HtmlEscape(f.title), Base64(svg.at(f.file)), HtmlEscape(f.caption));
+  }
+  return s;
+}
+
+std::string Manifest(const ReportContent& c) {
+  const auto& m = c.manifest;
+  std::string s = "<table>\n";
+  auto item = [&](const std::string& k, const std::string& v) { s += "<tr><th>" + k + "</th><td>" + HtmlEscape(v) + "</td></tr>\n"; };
+  item("campaign", c.campaign.name);
+  item("campaign file", m.at("campaign_source"));
+  item("base scenario", c.campaign.base.name + " (" + c.campaign.scenario_source + ")");
+  item("seed", m.at("seed"));
+  item("trials", fmt::format("{} recorded of {}{}", c.stats.n, m.at("trials"),
+                             m.at("stopped_at").empty() ? "" : ", stopped early at " + m.at("stopped_at")));
+  item("program", m.at("program_version"));
+  item("run", m.at("start_time") + " to " + (m.at("finish_time").empty() ? "?" : m.at("finish_time")) +
+                  (m.at("run_seconds").empty() ? "" : fmt::format(" ({} s of running)", m.at("run_seconds"))));
+  item("host", m.at("host"));
+  item("campaign hash", m.at("campaign_hash"));
+  s += "</table>\n<h3>What was varied</h3>\n<table>\n" + Row({"parameter", "stream", "distribution"}, true);
+  for (const Dispersion& d : c.campaign.dispersions) {
+    s += Row({"<code>" + HtmlEscape(d.parameter) + "</code>", HtmlEscape(d.name == d.parameter ? "" : d.name), HtmlEscape(d.Describe())});
+  }
+  s += "</table>\n<details><summary>The campaign file as run</summary><pre>" + HtmlEscape(c.campaign.text) + "</pre></details>\n";
+  return s;
+}
+
+std::string Verdicts(const ReportContent& c) {
+  const CampaignStatistics& s = c.stats;
+  const std::string conf = fmt::format("{:.0f}%", 100 * s.confidence);
+  std::string out = "<table>\n" + Row({"requirement", "met", "claim at " + conf + " confidence", "failure rate [" + conf + " interval]", ""}, true);
+  auto line = [&](const std::string& text, std::int64_t met, std::int64_t n, double lower_bound, const analysis::Proportion& rate) {
+    out += Row({HtmlEscape(text), fmt::format("{} / {}", met, n), "met in &ge; " + Percent(lower_bound) + " of cases",
+                fmt::format("{} [{}, {}]", Percent(1 - rate.estimate), Percent(1 - rate.upper), Percent(1 - rate.lower)),
+                met == n ? "<span class=\"badge pass\">met in every trial</span>"
+                         : fmt::format("<span class=\"badge fail\">{} violations</span>", n - met)});
+  };
+  for (const RequirementVerdict& v : s.requirements) line(v.text, v.met, v.n, v.lower_bound, v.rate);
+  line("every requirement (trial passes)", s.passed, s.n, analysis::LowerBound(s.passed, s.n, s.confidence), s.pass);
+  out += "</table>\n";
+  out += fmt::format("<p class=\"small\">The claim is the one-sided Clopper-Pearson bound; the failure-rate interval is two-sided "
+                     "Clopper-Pearson. With no failures, {} trials prove &ldquo;met in &ge; 99%&rdquo; at {} confidence.</p>\n",
+                     analysis::TrialsNeeded(0.99, s.confidence), conf);
+  return out;
+}
+
+std::string MetricTable(const ReportContent& c) {
+  const std::string conf = fmt::format("{:.0f}%", 100 * c.stats.confidence);
+  std::string s = "<table>\n" + Row({"metric", "unit", "mean [" + conf + "]", "median [" + conf + "]", "95th percentile [" + conf + "]", "min", "max"}, true);
+  for (const MetricSummary& m : c.stats.metrics) {
+    const auto [lo, hi] = std::minmax_element(m.values.begin(), m.values.end());
+    auto iv = [](double e, double a, double b) { return Num(e) + " <span class=\"small\">[" + Num(a) + ", " + Num(b) + "]</span>"; };
+    s += "<tr><td><code>" + m.name + "</code></td><td>" + MetricUnit(m.name) + "</td><td class=\"num\">" +
+         iv(m.mean.mean, m.mean.lower, m.mean.upper) + "</td><td class=\"num\">" + iv(m.median.estimate, m.median.lower, m.median.upper) +
+         "</td><td class=\"num\">" + iv(m.p95.estimate, m.p95.lower, m.p95.upper) + "</td><td class=\"num\">" + Num(*lo) +
+         "</td><td class=\"num\">" + Num(*hi) + "</td></tr>\n";
+  }
+  return s + "</table>\n<p class=\"small\">Mean: Student-t interval; median and 95th percentile: distribution-free order-statistic bounds "
+             "(&plusmn;inf where the sample is too small).</p>\n";
+}
+
+std::string RateTable(const ReportContent& c) {
+  std::string s = "<table>\n" + Row({"channel", "trials", "alpha [interval]", "beta [interval] 1/s", "rates from series fits"}, true);
+  for (const ChannelRates& ch : c.rates) {
+    if (ch.fit.valid) {
+      s += Row({ch.channel, std::to_string(ch.fit.n), fmt::format("{:.4f} [{:.4f}, {:.4f}]", ch.fit.alpha, ch.fit.alpha_lower, ch.fit.alpha_upper),
+                fmt::format("{:+.4f} [{:+.4f}, {:+.4f}]", ch.fit.beta, ch.fit.beta_lower, ch.fit.beta_upper), std::to_string(ch.from_series)});
+    } else if (ch.k.size() >= 3) {
+      const double k = ch.k[0];
+      s += Row({ch.channel, std::to_string(ch.k.size()),
+                fmt::format("{:.4f} [{:.4f}, {:.4f}] (one gain k = {:g}: mean k_hat / k)", ch.k_hat_mean.mean / k, ch.k_hat_mean.lower / k,
+                            ch.k_hat_mean.upper / k, k),
+                "-", std::to_string(ch.from_series)});
+    } else {
+      s += Row({ch.channel, std::to_string(ch.k.size()), "no decay windows (nothing to recover from)", "-", "-"});
+    }
+  }
+  return s + "</table>\n";
+}
+
+std::string DriverTable(const ReportContent& c) {
+  if (c.drivers.empty()) return "<p>No dispersed input varies with " + HtmlEscape(c.drivers_target) + ".</p>\n";
+  std::string s = "<table>\n" + Row({"input", "with", "Spearman rho"}, true);
+  for (const InputLink& l : c.drivers) {
+    s += Row({"<code>" + HtmlEscape(l.input) + "</code>", HtmlEscape(l.target), fmt::format("{:+.3f}", l.rho)});
+  }
+  return s + "</table>\n";
+}
+
+std::string WorstTable(const ReportContent& c) {
+  if (c.worst.empty()) return "<p>No trials recorded.</p>\n";
+  std::vector<std::string> head = {"trial", "outcome"};
+  for (const auto& [name, v] : c.worst.front().metrics) head.push_back("<code>" + name + "</code>");
+  std::string s = "<table class=\"worst\">\n" + Row(head, true);
+  for (const WorstTrial& w : c.worst) {
+    std::vector<std::string> cells = {"<b>" + std::to_string(w.trial) + "</b>",
+                                      HtmlEscape(w.outcome) + (w.detail.empty() ? "" : "<br><span class=\"small\">" + HtmlEscape(w.detail) + "</span>")};
+    for (const auto& [name, v] : w.metrics) cells.push_back(Num(v));
+    s += Row(cells);
+    s += fmt::format("<tr class=\"more\"><td></td><td colspan=\"{}\"><span class=\"small\">{}</span><br><code class=\"command\">{}</code></td></tr>\n",
+                     cells.size() - 1, HtmlEscape(w.inputs), HtmlEscape(w.replay));
+  }
+  return s + "</table>\n";
+}
+
+}  // namespace
+
+std::string ReportHtml(const ReportContent& c, const std::map<std::string, std::string>& svg) {
+  const CampaignStatistics& s = c.stats;
+  const bool all_pass = s.n > 0 && s.passed == s.n;
+  std::string h = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>dasr report: " +
+                  HtmlEscape(c.campaign.name) + "</title>\n<style>" + kStyle + "</style>\n</head>\n<body>\n<main>\n";
+  h += "<h1>Campaign " + HtmlEscape(c.campaign.name) + "</h1>\n";
+  h += "<p class=\"desc\">" + HtmlEscape(c.campaign.description) +
+       fmt::format(" &mdash; {} trials of scenario ", c.campaign.trials) + HtmlEscape(c.campaign.base.name) + "</p>\n";
+  h += fmt::format("<div class=\"banner {}\">{}</div>\n", all_pass ? "pass" : "fail",
+                   HtmlEscape(c.findings.empty() ? "" : c.findings.front()));
+  h += "<h2 id=\"findings\">What this campaign shows</h2>\n<ul>\n";
+  for (const std::string& f : c.findings) h += "<li>" + HtmlEscape(f) + "</li>\n";
+  h += "</ul>\n<h2 id=\"verdicts\">Requirement verdicts</h2>\n" + Verdicts(c);
+  h += "<h2 id=\"manifest\">What was run</h2>\n" + Manifest(c);
+  h += "<h2 id=\"distributions\">Metric distributions</h2>\n" + Figures(c, svg, "metrics");
+  h += "<h3>Every metric</h3>\n" + MetricTable(c);
+  const std::string others = Figures(c, svg, "other_metrics");
+  if (!others.empty()) h += "<details><summary>Distributions of the other metrics</summary>\n" + others + "</details>\n";
+  h += "<h2 id=\"envelopes\">Errors over time</h2>\n";
+  const std::string env = Figures(c, svg, "envelopes");
+  h += env.empty() ? "<p>No time series were retained (see [retention] in the campaign file).</p>\n" : env;
+  h += "<h2 id=\"rates\">Convergence rate against gain</h2>\n" + Figures(c, svg, "rates") + RateTable(c);
+  h += "<h2 id=\"drivers\">What drives " + HtmlEscape(c.drivers_target) + "</h2>\n" + DriverTable(c) + Figures(c, svg, "drivers");
+  h += "<h2 id=\"worst\">Worst trials</h2>\n<p>Trials that did not pass, then the largest <code>" + HtmlEscape(c.key_metric) +
+       "</code>. Each command reruns the trial bit for bit and writes its full time series.</p>\n" + WorstTable(c);
+  h += "<footer>Written by " + HtmlEscape(c.manifest.at("program_version")) + " <code>dasr report</code> from " +
+       HtmlEscape(c.dir) + ". Figures: gnuplot; intervals at " + fmt::format("{:.0f}%", 100 * s.confidence) + " confidence.</footer>\n";
+  return h + "</main>\n</body>\n</html>\n";
+}
+
+std::string ReportMarkdown(const ReportContent& c) {
+  const CampaignStatistics& s = c.stats;
+  const std::string conf = fmt::format("{:.0f}%", 100 * s.confidence);
+  auto e = MarkdownEscape;
+  std::string m = "# Campaign " + e(c.campaign.name) + "\n\n";
+  for (const std::string& f : c.findings) m += "- " + e(f) + "\n";
+  m += "\n## Requirement verdicts\n\n| requirement | met | claim at " + conf + " confidence | failure rate [" + conf + " interval] |\n|---|---|---|---|\n";
+  auto line = [&](const std::string& text, std::int64_t met, std::int64_t n, double lb, const analysis::Proportion& r) {
+    m += fmt::format("| {} | {} / {} | met in >= {} of cases | {} [{}, {}] |\n", e(text), met, n, Percent(lb), Percent(1 - r.estimate),
+                     Percent(1 - r.upper), Percent(1 - r.lower));
+  };
+  for (const RequirementVerdict& v : s.requirements) line(v.text, v.met, v.n, v.lower_bound, v.rate);
+  line("every requirement (trial passes)", s.passed, s.n, analysis::LowerBound(s.passed, s.n, s.confidence), s.pass);
+  m += "\n## What was run\n\n| | |\n|---|---|\n";
+  for (const char* key : {"campaign_name", "campaign_source", "seed", "trials", "stopped_at", "program_version", "start_time",
+                          "finish_time", "run_seconds", "host", "campaign_hash"}) {
+    if (!c.manifest.at(key).empty()) m += fmt::format("| {} | {} |\n", key, e(c.manifest.at(key)));
+  }
+  m += "\n| parameter | distribution |\n|---|---|\n";
+  for (const Dispersion& d : c.campaign.dispersions) m += "| " + e(d.parameter) + " | " + e(d.Describe()) + " |\n";
+  m += "\n## Metrics\n\n| metric | mean [" + conf + "] | median [" + conf + "] | 95th percentile [" + conf + "] |\n|---|---|---|---|\n";
+  for (const MetricSummary& x : s.metrics) {
+    m += fmt::format("| {} | {} [{}, {}] | {} [{}, {}] | {} [{}, {}] |\n", e(x.name), Num(x.mean.mean), Num(x.mean.lower), Num(x.mean.upper),
+                     Num(x.median.estimate), Num(x.median.lower), Num(x.median.upper), Num(x.p95.estimate), Num(x.p95.lower), Num(x.p95.upper));
+  }
+  m += "\n## Convergence rate against gain (k_hat = alpha k + beta)\n\n| channel | trials | alpha | beta [1/s] |\n|---|---|---|---|\n";
+  for (const ChannelRates& ch : c.rates) {
+    if (ch.fit.valid) {
+      m += fmt::format("| {} | {} | {:.4f} [{:.4f}, {:.4f}] | {:+.4f} [{:+.4f}, {:+.4f}] |\n", ch.channel, ch.fit.n, ch.fit.alpha,
+                       ch.fit.alpha_lower, ch.fit.alpha_upper, ch.fit.beta, ch.fit.beta_lower, ch.fit.beta_upper);
+    } else {
+      m += fmt::format("| {} | {} | {} | - |\n", ch.channel, ch.k.size(), ch.k.size() >= 3 ? "one gain" : "no decay windows");
+    }
+  }
+  m += "\n## What drives " + e(c.drivers_target) + "\n\n| input | with | Spearman rho |\n|---|---|---|\n";
+  for (const InputLink& l : c.drivers) m += fmt::format("| {} | {} | {:+.3f} |\n", e(l.input), e(l.target), l.rho);
+  m += "\n## Worst trials\n\n| trial | outcome | " + e(c.key_metric) + " | reproduce with |\n|---|---|---|---|\n";
+  for (const WorstTrial& w : c.worst) {
+    m += fmt::format("| {} | {} | {} | `` {} `` |\n", w.trial, e(w.outcome + (w.detail.empty() ? "" : ": " + w.detail)),
+                     Num(w.metrics.front().second), w.replay);
+  }
+  m += "\n## Figures\n\n";
+  for (const ReportFigure& f : c.figures) m += "![" + e(f.title) + "](figures/" + f.file + ")\n\n" + e(f.caption) + "\n\n";
+  return m;
+}
+
+}  // namespace dasr

@@ -1,0 +1,49 @@
+#pragma once
+
+// Running the dasr program (or any command) from a test, as a user would.
+
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+
+namespace dasr::testing {
+
+struct Result {
+  int exit_code;
+  std::string output;  // stdout and stderr
+};
+
+/// Runs `command` through /bin/sh; its stdout and stderr together.
+inline Result RunCommand(const std::string& command) {
+  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
+  if (pipe == nullptr) return {-1, "popen failed"};
+  std::string output;
+  std::array<char, 4096> buffer;
+  while (std::fgets(buffer.data(), buffer.size(), pipe) != nullptr) output += buffer.data();
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+}
+
+#ifdef DASR_BINARY
+/// The dasr program under test with `args` (already shell-quoted where needed).
+inline Result Dasr(const std::string& args) { return RunCommand(std::string(DASR_BINARY) + " " + args); }
+#endif
+
+/// An empty path under the temporary directory, named for the test.
+inline std::filesystem::path TempDir(const std::string& name) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("dasr_test_" + name);
+  std::filesystem::remove_all(dir);
+  return dir;
+}
+
+inline std::string ReadAll(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+}  // namespace dasr::testing
