@@ -15,6 +15,7 @@ dasr_embed_files(${CMAKE_CURRENT_BINARY_DIR}/builtin_files_data.cc ${PROJECT_SOU
 
 add_library(dasr_engine STATIC
   campaign/campaign.cc
+  campaign/coordinator.cc
   campaign/dispersion.cc
   campaign/ledger.cc
   campaign/metrics.cc

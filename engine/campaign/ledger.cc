@@ -136,7 +136,15 @@ std::vector<std::int64_t> Ledger::DoneTrials() const {
   return out;
 }
 
-void Ledger::Insert(const TrialRecord& r) {
+Ledger::Row Ledger::RowOf(const TrialRecord& r) {
+  Row row{r.index, ToString(r.outcome), r.detail, r.inputs_json, {}, r.metrics.base_hold_end};
+  for (const MetricDef& m : NumericMetrics()) row.metrics.push_back(m.get(r.metrics));
+  return row;
+}
+
+void Ledger::Insert(const TrialRecord& r) { InsertRow(RowOf(r)); }
+
+void Ledger::InsertRow(const Row& r) {
   const auto& metrics = NumericMetrics();
   std::string names, marks;
   for (const MetricDef& m : metrics) {
@@ -146,16 +154,15 @@ void Ledger::Insert(const TrialRecord& r) {
   SQLite::Statement q(*db_, "INSERT OR REPLACE INTO trials (trial, outcome, detail, inputs" + names +
                                 ", base_hold_end) VALUES (?, ?, ?, ?" + marks + ", ?)");
   int k = 1;
-  q.bind(k++, static_cast<int64_t>(r.index));
-  q.bind(k++, ToString(r.outcome));
+  q.bind(k++, static_cast<int64_t>(r.trial));
+  q.bind(k++, r.outcome);
   q.bind(k++, r.detail);
-  q.bind(k++, r.inputs_json);
-  for (const MetricDef& m : metrics) {
-    const double x = m.get(r.metrics);
+  q.bind(k++, r.inputs);
+  for (const double x : r.metrics) {
     if (std::isfinite(x)) q.bind(k++, x);
     else q.bind(k++);  // NULL: no such value (no singular interval, or a failed trial)
   }
-  q.bind(k++, r.metrics.base_hold_end);
+  q.bind(k++, r.base_hold_end);
   q.exec();
 }
 
@@ -281,15 +288,16 @@ void Ledger::StoreFit(const std::string& channel, int n, double alpha, double al
 std::vector<Ledger::Row> Ledger::Rows() const {
   std::string names;
   for (const MetricDef& m : NumericMetrics()) names += std::string(", ") + m.name;
-  SQLite::Statement q(*db_, "SELECT trial, outcome, detail, inputs" + names + " FROM trials ORDER BY trial");
+  SQLite::Statement q(*db_, "SELECT trial, outcome, detail, inputs" + names + ", base_hold_end FROM trials ORDER BY trial");
   std::vector<Row> rows;
   const int n = static_cast<int>(NumericMetrics().size());
   while (q.executeStep()) {
-    Row r{q.getColumn(0).getInt64(), q.getColumn(1).getString(), q.getColumn(2).getString(), q.getColumn(3).getString(), {}};
+    Row r{q.getColumn(0).getInt64(), q.getColumn(1).getString(), q.getColumn(2).getString(), q.getColumn(3).getString(), {}, {}};
     for (int i = 0; i < n; ++i) {
       const SQLite::Column c = q.getColumn(4 + i);
       r.metrics.push_back(c.isNull() ? std::numeric_limits<double>::quiet_NaN() : c.getDouble());
     }
+    r.base_hold_end = q.getColumn(4 + n).getString();
     rows.push_back(std::move(r));
   }
   return rows;

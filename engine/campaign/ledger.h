@@ -55,12 +55,17 @@ class Ledger {
   /// Adds a run's wall time to the manifest's `run_seconds` (summed over resumed runs) and sets
   /// `finish_time` to now (UTC).
   void RecordRunTime(double seconds);
-  /// One stored trial row: metrics by NumericMetrics() order (NaN for NULL).
+  /// One stored trial row: metrics by NumericMetrics() order (NaN for NULL). What travels between
+  /// processes (MPI ranks) for a finished trial.
   struct Row {
     std::int64_t trial = 0;
     std::string outcome, detail, inputs;
     std::vector<double> metrics;
+    std::string base_hold_end;
   };
+  /// The row a finished trial stores.
+  static Row RowOf(const TrialRecord& record);
+  void InsertRow(const Row& row);
   std::vector<Row> Rows() const;
   /// Deletes the rows (and series) of trials >= `trial`; returns how many rows went.
   std::int64_t DeleteFrom(std::int64_t trial);

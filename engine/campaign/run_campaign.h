@@ -33,6 +33,9 @@ struct CampaignSummary {
 /// all, or up to an early stop): a pure function of the campaign's seed, an unbiased sample.
 std::vector<std::int64_t> RandomlyRetainedTrials(const Campaign& campaign, std::int64_t effective);
 
+/// `requested` worker threads, or every core for 0.
+int ThreadCount(int requested);
+
 /// Runs every trial of `campaign` not yet in the ledger of `options.out_dir`, in parallel (oneTBB,
 /// one task per trial, no locks on the trial path), committing each row as it finishes; then keeps
 /// the time series that the retention rule names. Killed at any moment, it loses at most the trials

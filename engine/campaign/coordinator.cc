@@ -1,0 +1,198 @@
+#include "campaign/coordinator.h"
+
+#include <chrono>
+#include <cstdio>
+#include <fmt/format.h>
+#include <set>
+#include <unistd.h>
+
+#include "analysis/statistics.h"
+#include "campaign/metrics.h"
+
+namespace dasr {
+
+using Clock = std::chrono::steady_clock;
+
+// Trials/s, ETA and a bar on a terminal (redrawn in place); a plain line every 5 s otherwise.
+class Progress {
+ public:
+  Progress(bool enabled, std::int64_t total, std::int64_t already)
+      : enabled_(enabled), total_(total), start_done_(already), tty_(isatty(fileno(stderr)) != 0), start_(Clock::now()),
+        last_(start_) {}
+  void Update(std::int64_t done, std::int64_t failures, bool final = false) {
+    if (!enabled_) return;
+    const auto now = Clock::now();
+    const double since = std::chrono::duration<double>(now - last_).count();
+    if (!final && since < (tty_ ? 0.2 : 5.0)) return;
+    last_ = now;
+    const double elapsed = std::chrono::duration<double>(now - start_).count();
+    const double rate = elapsed > 0 ? static_cast<double>(done - start_done_) / elapsed : 0.0;
+    const double eta = rate > 0 ? static_cast<double>(total_ - done) / rate : 0.0;
+    const double fraction = total_ > 0 ? static_cast<double>(done) / static_cast<double>(total_) : 1.0;
+    if (tty_) {
+      const int width = 30, filled = static_cast<int>(fraction * width);
+      std::fprintf(stderr, "\r[%s%s] %lld/%lld trials, %lld failures, %.1f trials/s, ETA %.0f s   ",
+                   std::string(filled, '#').c_str(), std::string(width - filled, '.').c_str(),
+                   static_cast<long long>(done), static_cast<long long>(total_), static_cast<long long>(failures), rate, eta);
+      if (final) std::fputc('\n', stderr);
+    } else {
+      std::fprintf(stderr, "progress: %lld/%lld trials, %lld failures, %.1f trials/s, ETA %.0f s\n",
+                   static_cast<long long>(done), static_cast<long long>(total_), static_cast<long long>(failures), rate, eta);
+    }
+    std::fflush(stderr);
+  }
+
+ private:
+  bool enabled_;
+  std::int64_t total_, start_done_;
+  bool tty_;
+  Clock::time_point start_, last_;
+};
+
+// The early-stop rule over the first n trials, n = check_every, 2 check_every, ...: only complete
+// prefixes count, so the stopping point is the same for any thread count or order.
+class StopRule {
+ public:
+  StopRule(const Campaign& c) : c_(c), pass_(c.trials, -1), met_(c.trials, -1), next_(c.early_stop.check_every) {}
+  void Record(std::int64_t index, bool pass, bool met) {
+    pass_[index] = pass;
+    met_[index] = met;
+  }
+  /// The n at which to stop (and why), or -1.
+  std::int64_t Check(std::string* reason) {
+    while (next_ <= c_.trials) {
+      for (; known_ < next_; ++known_) {  // extend the complete prefix and its running sums
+        if (pass_[known_] < 0) return -1;
+        passed_ += pass_[known_];
+        met_count_ += met_[known_];
+      }
+      const std::int64_t n = next_, k = passed_, m = met_count_;
+      next_ += c_.early_stop.check_every;
+      const EarlyStop& e = c_.early_stop;
+      const analysis::Proportion rate = analysis::ClopperPearson(k, n, e.confidence);
+      if (e.pass_rate_width > 0 && rate.upper - rate.lower < e.pass_rate_width) {
+        *reason = fmt::format("pass-rate interval [{:.4f}, {:.4f}] narrower than {} after {} trials", rate.lower, rate.upper,
+                              e.pass_rate_width, n);
+        return n;
+      }
+      if (e.requirement >= 0) {
+        const std::string& text = c_.requirements[e.requirement].text;
+        const double lower = analysis::LowerBound(m, n, e.confidence);
+        const double upper = analysis::ClopperPearson(m, n, 2 * e.confidence - 1).upper;  // one-sided at confidence
+        if (lower >= e.at_least) {
+          *reason = fmt::format("proved after {} trials: '{}' met in at least {:.4f} of cases at {:.0f}% confidence", n, text,
+                                lower, 100 * e.confidence);
+          return n;
+        }
+        if (upper < e.at_least) {
+          *reason = fmt::format("refuted after {} trials: '{}' met in at most {:.4f} of cases at {:.0f}% confidence", n, text,
+                                upper, 100 * e.confidence);
+          return n;
+        }
+      }
+    }
+    return -1;
+  }
+
+ private:
+  const Campaign& c_;
+  std::vector<signed char> pass_, met_;
+  std::int64_t next_, known_ = 0;
+  std::int64_t passed_ = 0, met_count_ = 0;  // over trials [0, known_)
+};
+
+
+namespace {
+
+// Whether a row meets the requirement the early-stop rule watches.
+bool RequirementMet(const Campaign& c, const Ledger::Row& row) {
+  if (c.early_stop.requirement < 0) return false;
+  const Requirement& r = c.requirements[c.early_stop.requirement];
+  return r.Holds(row.metrics[MetricIndex(r.metric)]);
+}
+
+}  // namespace
+
+CampaignCoordinator::CampaignCoordinator(const Campaign& campaign, const CampaignRunOptions& options)
+    : campaign_(campaign), options_(options), start_(Clock::now()), ledger_(options.out_dir, campaign, options.fresh) {
+  const std::vector<std::int64_t> done_list = ledger_.DoneTrials();
+  const std::set<std::int64_t> done(done_list.begin(), done_list.end());
+  // Early stop works on the whole campaign in one ledger (not on shards).
+  early_stop_ = campaign.early_stop.enabled && options.shard_count == 1;
+  const std::string stopped_at_text = ledger_.Manifest("stopped_at");
+  stop_at_ = stopped_at_text.empty() ? campaign.trials : std::stoll(stopped_at_text);
+  rule_ = std::make_unique<StopRule>(campaign);
+  if (early_stop_) {
+    for (const Ledger::Row& row : ledger_.Rows()) rule_->Record(row.trial, row.outcome == "pass", RequirementMet(campaign, row));
+    if (stopped_at_text.empty()) {
+      const std::int64_t n = rule_->Check(&stop_reason_);
+      if (n >= 0) stop_at_ = n;
+    }
+  }
+  for (std::int64_t i = 0; i < stop_at_.load(); ++i) {
+    if (i % options.shard_count != options.shard_index) continue;
+    ++in_shard_;
+    if (done.count(i) == 0) todo_.push_back(i);
+  }
+  progress_ = std::make_unique<Progress>(options.progress, in_shard_, in_shard_ - static_cast<std::int64_t>(todo_.size()));
+  summary_.trials = campaign.trials;
+  summary_.database = ledger_.path();
+}
+
+CampaignCoordinator::~CampaignCoordinator() = default;
+
+void CampaignCoordinator::Record(const Ledger::Row& row) {
+  ledger_.InsertRow(row);  // autocommit: one durable row per finished trial
+  ++recorded_now_;
+  if (row.outcome != "pass") ++failures_;
+  if (early_stop_ && stop_reason_.empty()) {
+    rule_->Record(row.trial, row.outcome == "pass", RequirementMet(campaign_, row));
+    const std::int64_t n = rule_->Check(&stop_reason_);
+    if (n >= 0) stop_at_ = n;
+  }
+  progress_->Update(in_shard_ - static_cast<std::int64_t>(todo_.size()) + recorded_now_, failures_);
+}
+
+std::vector<std::int64_t> CampaignCoordinator::EndRows() {
+  summary_.ran = recorded_now_;
+  if (!stop_reason_.empty()) {
+    // Rows past the stopping point (computed in parallel before it was known) are not part of it.
+    summary_.ran -= ledger_.DeleteFrom(stop_at_.load());
+    ledger_.SetManifest("stopped_at", std::to_string(stop_at_.load()));
+    ledger_.SetManifest("stop_reason", stop_reason_);
+  }
+  summary_.stop_reason = ledger_.Manifest("stop_reason");
+  // Retention: failures, the worst k and a seeded random sample keep their series; a trial is a pure
+  // function of its index, so they are rerun with recording on (and already kept ones skipped).
+  std::set<std::int64_t> keep;
+  if (campaign_.retention.failures) {
+    for (std::int64_t i : ledger_.NonPassing()) keep.insert(i);
+  }
+  if (campaign_.retention.worst_count > 0) {
+    for (std::int64_t i : ledger_.Worst(campaign_.retention.worst_metric, campaign_.retention.worst_count)) keep.insert(i);
+  }
+  for (std::int64_t i : RandomlyRetainedTrials(campaign_, stop_at_.load())) keep.insert(i);
+  std::vector<std::int64_t> to_record;
+  for (std::int64_t i : keep) {
+    if (i % options_.shard_count == options_.shard_index && !ledger_.HasSeries(i)) to_record.push_back(i);
+  }
+  return to_record;
+}
+
+void CampaignCoordinator::RecordSeries(std::int64_t trial, const std::string& csv) { ledger_.InsertSeries(trial, csv); }
+
+CampaignSummary CampaignCoordinator::Finish() {
+  progress_->Update(in_shard_, failures_, /*final=*/true);
+  std::map<std::string, std::int64_t> counts = ledger_.OutcomeCounts();
+  summary_.passed = counts[ToString(TrialOutcome::kPass)];
+  summary_.violated = counts[ToString(TrialOutcome::kRequirementViolated)];
+  summary_.failed = counts[ToString(TrialOutcome::kNumericalFailure)];
+  summary_.timed_out = counts[ToString(TrialOutcome::kTimedOut)];
+  summary_.recorded = summary_.passed + summary_.violated + summary_.failed + summary_.timed_out;
+  summary_.series_kept = ledger_.SeriesCount();
+  summary_.seconds = std::chrono::duration<double>(Clock::now() - start_).count();
+  ledger_.RecordRunTime(summary_.seconds);
+  return summary_;
+}
+
+}  // namespace dasr

@@ -1,0 +1,55 @@
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "campaign/ledger.h"
+#include "campaign/run_campaign.h"
+
+namespace dasr {
+
+class Progress;
+class StopRule;
+
+/// The bookkeeping of one campaign run, shared by the local runner and the MPI one: the ledger,
+/// the trials still to run, the early-stop rule, the progress display, retention and totals.
+/// Used from one thread (the writer); StopAt() may be read from any.
+class CampaignCoordinator {
+ public:
+  /// Opens (or creates) the ledger of options.out_dir; throws InputError as Ledger does.
+  CampaignCoordinator(const Campaign& campaign, const CampaignRunOptions& options);
+  ~CampaignCoordinator();
+
+  /// The trials of this shard still to run, in index order.
+  const std::vector<std::int64_t>& Todo() const { return todo_; }
+  /// Trials at or past this index are not part of the campaign (it stopped early); any thread.
+  std::int64_t StopAt() const { return stop_at_.load(std::memory_order_relaxed); }
+  /// Commits one finished trial's row, durably, and advances the stop rule and the progress display.
+  void Record(const Ledger::Row& row);
+  /// After the last row: drops rows past an early stop and returns the trials of this shard whose
+  /// series the retention rule keeps and the ledger lacks (failures, the worst, a seeded sample).
+  std::vector<std::int64_t> EndRows();
+  void RecordSeries(std::int64_t trial, const std::string& csv);
+  /// Totals over every recorded row; adds this run's time to the manifest.
+  CampaignSummary Finish();
+
+ private:
+  const Campaign& campaign_;
+  CampaignRunOptions options_;
+  std::chrono::steady_clock::time_point start_;
+  Ledger ledger_;
+  std::vector<std::int64_t> todo_;
+  std::int64_t in_shard_ = 0, recorded_now_ = 0, failures_ = 0;
+  bool early_stop_ = false;
+  std::string stop_reason_;
+  std::atomic<std::int64_t> stop_at_{0};
+  std::unique_ptr<StopRule> rule_;
+  std::unique_ptr<Progress> progress_;
+  CampaignSummary summary_;
+};
+
+}  // namespace dasr

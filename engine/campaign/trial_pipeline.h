@@ -1,0 +1,50 @@
+#pragma once
+
+#include <oneapi/tbb/parallel_pipeline.h>
+#include <oneapi/tbb/task_arena.h>
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "campaign/ledger.h"
+
+namespace dasr {
+
+/// What one computed trial sends to the ledger: its row, and its retained series (CSV, every
+/// stride-th sample) when it was run for retention.
+struct TrialOutput {
+  Ledger::Row row;
+  std::string series;
+};
+
+/// Runs trial `index` of `campaign`: the row, and with `record_series` the retained series.
+TrialOutput ComputeTrial(const Campaign& campaign, std::int64_t index, bool record_series);
+
+/// Computes trials on `arena`, at most `in_flight` at once: indices come from `next` (called
+/// serially; it may block; std::nullopt ends the stream), each is computed by ComputeTrial in
+/// parallel, and each output goes to `emit` (called serially, in completion order). Returns when
+/// `next` has ended and every output is emitted. Trials of unequal cost balance themselves: a
+/// thread takes the next index as soon as it is free.
+inline void RunTrialPipeline(tbb::task_arena& arena, int in_flight, const Campaign& campaign, bool record_series,
+                             const std::function<std::optional<std::int64_t>()>& next,
+                             const std::function<void(TrialOutput&&)>& emit) {
+  arena.execute([&] {
+    tbb::parallel_pipeline(
+        static_cast<std::size_t>(in_flight),
+        tbb::make_filter<void, std::int64_t>(tbb::filter_mode::serial_in_order,
+                                             [&](tbb::flow_control& fc) -> std::int64_t {
+                                               const std::optional<std::int64_t> i = next();
+                                               if (!i) fc.stop();
+                                               return i.value_or(-1);
+                                             }) &
+            tbb::make_filter<std::int64_t, TrialOutput>(
+                tbb::filter_mode::parallel,
+                [&](std::int64_t index) { return ComputeTrial(campaign, index, record_series); }) &
+            tbb::make_filter<TrialOutput, void>(tbb::filter_mode::serial_out_of_order,
+                                                [&](TrialOutput output) { emit(std::move(output)); }));
+  });
+}
+
+}  // namespace dasr
