@@ -25,12 +25,14 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(SQLiteCpp REQUIRED)
 find_package(Ceres REQUIRED)
+find_package(MPI REQUIRED COMPONENTS CXX)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
 add_subdirectory(engine)
 add_subdirectory(reports)
 add_subdirectory(analysis)
+add_subdirectory(cluster)
 add_subdirectory(cli)
 
 if(DASR_BUILD_TESTS)

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <memory>
 #include <vector>
 #include <exception>
 #include <filesystem>
@@ -15,6 +16,7 @@
 #include "campaign/run_campaign.h"
 #include "campaign/trial.h"
 #include "cli/fit_command.h"
+#include "cluster/mpi_campaign.h"
 #include "cli/scenario_json.h"
 #include "cli/stats_command.h"
 #include "common/input_error.h"
@@ -29,6 +31,10 @@
 namespace {
 
 constexpr int kExitInputError = 2;
+
+// Set when an MPI launcher started this process (mpirun -n N dasr run ...).
+std::unique_ptr<dasr::cluster::MpiSession> mpi;
+bool IsRoot() { return mpi == nullptr || mpi->rank() == 0; }
 
 int PrintRobot(const std::string& path) {
   if (path.empty()) {
@@ -99,11 +105,18 @@ int RunCampaignCommand(const RunArgs& args) {
     options.shard_index = i;
     options.shard_count = n;
   }
-  std::printf("campaign %s: %lld trials of scenario %s, seed %llu -> %s\n", campaign.name.c_str(),
-              static_cast<long long>(campaign.trials), campaign.base.name.c_str(),
-              static_cast<unsigned long long>(campaign.seed), options.out_dir.c_str());
-  std::fflush(stdout);
-  const dasr::CampaignSummary summary = dasr::RunCampaign(campaign, options);
+  const bool distributed = mpi != nullptr && mpi->size() > 1;
+  if (IsRoot()) {
+    std::printf("campaign %s: %lld trials of scenario %s, seed %llu -> %s%s\n", campaign.name.c_str(),
+                static_cast<long long>(campaign.trials), campaign.base.name.c_str(),
+                static_cast<unsigned long long>(campaign.seed), options.out_dir.c_str(),
+                distributed ? (" on " + std::to_string(mpi->size()) + " MPI ranks").c_str() : "");
+    std::fflush(stdout);
+  }
+  options.progress = IsRoot();
+  const dasr::CampaignSummary summary =
+      distributed ? dasr::cluster::RunCampaignMpi(campaign, options, *mpi) : dasr::RunCampaign(campaign, options);
+  if (!IsRoot()) return 0;
   std::printf("%s\n", summary.Brief().c_str());
   if (options.shard_count > 1) {
     std::printf("(a shard: join the shards with dasr merge, then write the report with dasr report)\n");
@@ -235,15 +248,17 @@ int main(int argc, char** argv) {
   CLI::App* paper = app.add_subcommand("paper", "Run S1 and S2 with both planners; write CSVs, SVG figures and comparison.md");
   paper->add_option("OUTDIR", paper_dir, "output folder (created if missing)")->required();
 
+  if (dasr::cluster::LaunchedByMpi()) mpi = std::make_unique<dasr::cluster::MpiSession>(&argc, &argv);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
+    const int code = IsRoot() ? app.exit(e) : (e.get_exit_code() == 0 ? 0 : 1);
     return code == 0 ? 0 : kExitInputError;
   }
 
   try {
     if (run->parsed()) return RunCampaignCommand(run_args);
+    if (!IsRoot()) return 0;  // every other command is one process's work: rank 0 does it
     if (export_cmd->parsed()) return ExportCommand(ledger_dir, export_output);
     if (merge->parsed()) return MergeCommand(merge_out, merge_shards);
     if (report->parsed()) return WriteReport(report_dir, report_out, confidence);
@@ -254,7 +269,7 @@ int main(int argc, char** argv) {
     if (scenario->parsed()) return RunOneScenario(scenario_arg, planner_name, json, series_path);
     if (paper->parsed()) return WritePaper(paper_dir);
   } catch (const dasr::InputError& e) {
-    std::fprintf(stderr, "dasr: error: %s\n", e.what());
+    if (IsRoot()) std::fprintf(stderr, "dasr: error: %s\n", e.what());
     return kExitInputError;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "dasr: failed: %s\n", e.what());

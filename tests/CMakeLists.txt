@@ -39,3 +39,8 @@ dasr_add_test(report_test SOURCES reports/report_test.cc DEPS dasr::reports)
 target_include_directories(report_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(report_test PRIVATE DASR_BINARY="$<TARGET_FILE:dasr>")
 add_dependencies(report_test dasr)
+
+dasr_add_test(mpi_test SOURCES cluster/mpi_test.cc DEPS dasr::engine)
+target_include_directories(mpi_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(mpi_test PRIVATE DASR_BINARY="$<TARGET_FILE:dasr>")
+add_dependencies(mpi_test dasr)

@@ -40,9 +40,13 @@ std::vector<std::int64_t> RandomlyRetainedTrials(const Campaign& campaign, std::
 }
 
 std::string CampaignSummary::Brief() const {
-  return (stop_reason.empty() ? "" : "stopped early: " + stop_reason + "\n") + fmt::format("{} of {} trials recorded ({} this run, {:.1f} s): {} pass, {} requirement violated, {} numerical "
+  std::string ranks;
+  for (std::size_t r = 0; r < per_rank.size(); ++r) ranks += fmt::format("{}{}", r ? ", " : "\ntrials computed per MPI rank: ", per_rank[r]);
+  return (stop_reason.empty() ? "" : "stopped early: " + stop_reason + "\n") +
+         fmt::format("{} of {} trials recorded ({} this run, {:.1f} s): {} pass, {} requirement violated, {} numerical "
                      "failure, {} timed out; {} time series kept; {}",
-                     recorded, trials, ran, seconds, passed, violated, failed, timed_out, series_kept, database);
+                     recorded, trials, ran, seconds, passed, violated, failed, timed_out, series_kept, database) +
+         ranks;
 }
 
 int ThreadCount(int requested) {

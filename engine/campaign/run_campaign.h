@@ -26,6 +26,7 @@ struct CampaignSummary {
   double seconds = 0.0;
   std::string database;
   std::string stop_reason;  ///< why the campaign stopped early, if it did
+  std::vector<std::int64_t> per_rank;  ///< under MPI: the trials each rank computed this run
   std::string Brief() const;
 };
 

@@ -1,0 +1,5 @@
+# dasr::cluster — campaigns across machines with Open MPI (mpirun / srun).
+add_library(dasr_cluster STATIC mpi_campaign.cc wire.cc)
+add_library(dasr::cluster ALIAS dasr_cluster)
+target_include_directories(dasr_cluster PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(dasr_cluster PUBLIC dasr::engine PRIVATE MPI::MPI_CXX TBB::tbb)

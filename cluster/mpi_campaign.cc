@@ -1,0 +1,262 @@
+#include "cluster/mpi_campaign.h"
+
+#include <mpi.h>
+#include <oneapi/tbb/concurrent_queue.h>
+#include <oneapi/tbb/global_control.h>
+#include <oneapi/tbb/task_arena.h>
+
+#include <algorithm>
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <deque>
+#include <limits>
+#include <mutex>
+#include <optional>
+#include <stdexcept>
+#include <thread>
+
+#include "campaign/coordinator.h"
+#include "campaign/trial_pipeline.h"
+#include "cluster/wire.h"
+#include "common/input_error.h"
+
+namespace dasr::cluster {
+namespace {
+
+// Message tags, one set per phase (rows, then retained series), so that a rank already asking for
+// the next phase's work is not answered by the previous one.
+int TagRequest(int phase) { return 10 * phase + 1; }  // worker -> 0: int, how many indices it wants
+int TagWork(int phase) { return 10 * phase + 2; }     // 0 -> worker: int64 indices; none: the phase is over
+int TagResult(int phase) { return 10 * phase + 3; }   // worker -> 0: one encoded TrialOutput
+
+void Idle() { std::this_thread::sleep_for(std::chrono::microseconds(200)); }
+
+bool Probe(int source, int tag, MPI_Status* status) {
+  int flag = 0;
+  MPI_Iprobe(source, tag, MPI_COMM_WORLD, &flag, status);
+  return flag != 0;
+}
+
+std::string ReceiveBytes(const MPI_Status& probed) {
+  int count = 0;
+  MPI_Get_count(&probed, MPI_BYTE, &count);
+  std::string bytes(static_cast<std::size_t>(count), '\0');
+  MPI_Recv(bytes.data(), count, MPI_BYTE, probed.MPI_SOURCE, probed.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+  return bytes;
+}
+
+// The trials of one phase, handed out in index order to whoever asks first (rank 0's own threads
+// or a worker rank), never past the early-stop point.
+class Dispenser {
+ public:
+  Dispenser(const std::vector<std::int64_t>& indices, std::function<std::int64_t()> stop_at)
+      : indices_(indices), stop_at_(std::move(stop_at)) {}
+  std::vector<std::int64_t> Take(std::size_t k) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::vector<std::int64_t> out;
+    while (out.size() < k && next_ < indices_.size() && indices_[next_] < stop_at_()) out.push_back(indices_[next_++]);
+    return out;
+  }
+
+ private:
+  const std::vector<std::int64_t>& indices_;
+  std::function<std::int64_t()> stop_at_;
+  std::mutex mutex_;
+  std::size_t next_ = 0;
+};
+
+// Rank 0's side of a phase: serve requests, take results, and compute on its own threads too.
+void RootPhase(int phase, const MpiSession& mpi, tbb::task_arena& arena, int threads, const Campaign& campaign,
+               const std::vector<std::int64_t>& indices, bool record_series, std::function<std::int64_t()> stop_at,
+               const std::function<void(const TrialOutput&)>& write, std::vector<std::int64_t>* per_rank) {
+  per_rank->assign(static_cast<std::size_t>(mpi.size()), 0);
+  Dispenser dispenser(indices, std::move(stop_at));
+  tbb::concurrent_bounded_queue<std::optional<TrialOutput>> local;
+  local.set_capacity(1024);
+  std::thread computing([&] {
+    RunTrialPipeline(
+        arena, threads, campaign, record_series,
+        [&]() -> std::optional<std::int64_t> {
+          const std::vector<std::int64_t> one = dispenser.Take(1);
+          return one.empty() ? std::nullopt : std::optional<std::int64_t>(one[0]);
+        },
+        [&](TrialOutput&& out) { local.push(std::move(out)); });
+    local.push(std::nullopt);
+  });
+  int open_workers = mpi.size() - 1;
+  std::int64_t outstanding = 0;  // handed to workers, not yet back
+  bool local_done = false;
+  while (!(local_done && open_workers == 0 && outstanding == 0)) {
+    bool busy = false;
+    MPI_Status status;
+    if (Probe(MPI_ANY_SOURCE, TagRequest(phase), &status)) {
+      int wanted = 0;
+      MPI_Recv(&wanted, 1, MPI_INT, status.MPI_SOURCE, status.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+      const std::vector<std::int64_t> work = dispenser.Take(static_cast<std::size_t>(std::max(wanted, 1)));
+      MPI_Send(work.data(), static_cast<int>(work.size()), MPI_INT64_T, status.MPI_SOURCE, TagWork(phase), MPI_COMM_WORLD);
+      if (work.empty()) --open_workers;
+      outstanding += static_cast<std::int64_t>(work.size());
+      busy = true;
+    }
+    if (Probe(MPI_ANY_SOURCE, TagResult(phase), &status)) {
+      write(Decode(ReceiveBytes(status)));
+      ++(*per_rank)[static_cast<std::size_t>(status.MPI_SOURCE)];
+      --outstanding;
+      busy = true;
+    }
+    for (std::optional<TrialOutput> out; local.try_pop(out); busy = true) {
+      if (!out) {
+        local_done = true;
+      } else {
+        write(*out);
+        ++(*per_rank)[0];
+      }
+    }
+    if (!busy) Idle();
+  }
+  computing.join();
+}
+
+// A worker rank's side: keep `threads + 1` trials queued or running, send each result back.
+std::int64_t WorkerPhase(int phase, tbb::task_arena& arena, int threads, const Campaign& campaign, bool record_series) {
+  std::mutex mutex;
+  std::condition_variable ready;
+  std::deque<std::int64_t> queued;
+  bool closed = false;
+  tbb::concurrent_bounded_queue<std::optional<TrialOutput>> results;
+  results.set_capacity(1024);
+  std::thread computing([&] {
+    RunTrialPipeline(
+        arena, threads, campaign, record_series,
+        [&]() -> std::optional<std::int64_t> {
+          std::unique_lock<std::mutex> lock(mutex);
+          ready.wait(lock, [&] { return !queued.empty() || closed; });
+          if (queued.empty()) return std::nullopt;
+          const std::int64_t i = queued.front();
+          queued.pop_front();
+          return i;
+        },
+        [&](TrialOutput&& out) { results.push(std::move(out)); });
+    results.push(std::nullopt);
+  });
+  const int room = threads + 1;
+  std::int64_t received = 0, sent = 0;
+  bool asking = false, is_closed = false, finished = false;
+  while (!finished) {
+    bool busy = false;
+    if (!is_closed && !asking && received - sent < room) {
+      const int wanted = static_cast<int>(room - (received - sent));
+      MPI_Send(&wanted, 1, MPI_INT, 0, TagRequest(phase), MPI_COMM_WORLD);
+      asking = true;
+    }
+    MPI_Status status;
+    if (asking && Probe(0, TagWork(phase), &status)) {
+      int count = 0;
+      MPI_Get_count(&status, MPI_INT64_T, &count);
+      std::vector<std::int64_t> work(static_cast<std::size_t>(count));
+      MPI_Recv(work.data(), count, MPI_INT64_T, 0, TagWork(phase), MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (work.empty()) closed = is_closed = true;
+        queued.insert(queued.end(), work.begin(), work.end());
+      }
+      ready.notify_all();
+      received += count;
+      asking = false;
+      busy = true;
+    }
+    for (std::optional<TrialOutput> out; results.try_pop(out); busy = true) {
+      if (!out) {
+        finished = true;
+        break;
+      }
+      const std::string bytes = Encode(*out);
+      MPI_Send(bytes.data(), static_cast<int>(bytes.size()), MPI_BYTE, 0, TagResult(phase), MPI_COMM_WORLD);
+      ++sent;
+    }
+    if (!busy) Idle();
+  }
+  computing.join();
+  return sent;
+}
+
+}  // namespace
+
+bool LaunchedByMpi() {
+  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK", "PMI_SIZE"}) {
+    if (std::getenv(name) != nullptr) return true;
+  }
+  return false;
+}
+
+MpiSession::MpiSession(int* argc, char*** argv) {
+  int provided = 0;
+  MPI_Init_thread(argc, argv, MPI_THREAD_FUNNELED, &provided);
+  if (provided < MPI_THREAD_FUNNELED) {
+    std::fprintf(stderr, "dasr: failed: this MPI library does not allow threads beside the MPI thread\n");
+    MPI_Abort(MPI_COMM_WORLD, 1);
+  }
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
+  MPI_Comm_size(MPI_COMM_WORLD, &size_);
+  MPI_Comm local;
+  MPI_Comm_split_type(MPI_COMM_WORLD, MPI_COMM_TYPE_SHARED, rank_, MPI_INFO_NULL, &local);
+  MPI_Comm_size(local, &local_size_);
+  MPI_Comm_free(&local);
+}
+
+MpiSession::~MpiSession() { MPI_Finalize(); }
+
+void MpiSession::Abort(int code) const {
+  MPI_Abort(MPI_COMM_WORLD, code);
+  std::exit(code);
+}
+
+CampaignSummary RunCampaignMpi(const Campaign& campaign, const CampaignRunOptions& options, const MpiSession& mpi) {
+  const int threads = options.threads > 0
+                          ? options.threads
+                          : std::max(1, static_cast<int>(std::thread::hardware_concurrency()) / mpi.local_size());
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
+  tbb::task_arena arena(threads);
+
+  // Rank 0 opens the ledger; every rank learns whether it could, so none waits for work that never comes.
+  std::unique_ptr<CampaignCoordinator> coordinator;
+  std::string error;
+  if (mpi.rank() == 0) {
+    try {
+      coordinator = std::make_unique<CampaignCoordinator>(campaign, options);
+    } catch (const InputError& e) {
+      error = e.what();
+    }
+  }
+  int error_size = static_cast<int>(error.size());
+  MPI_Bcast(&error_size, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  error.resize(static_cast<std::size_t>(error_size));
+  MPI_Bcast(error.data(), error_size, MPI_CHAR, 0, MPI_COMM_WORLD);
+  if (!error.empty()) throw InputError(error);
+
+  try {
+    if (mpi.rank() != 0) {
+      CampaignSummary share;
+      share.ran = WorkerPhase(1, arena, threads, campaign, false);
+      WorkerPhase(2, arena, threads, campaign, true);
+      return share;
+    }
+    std::vector<std::int64_t> per_rank, series_per_rank;
+    RootPhase(1, mpi, arena, threads, campaign, coordinator->Todo(), false, [&] { return coordinator->StopAt(); },
+              [&](const TrialOutput& out) { coordinator->Record(out.row); }, &per_rank);
+    const std::vector<std::int64_t> keep = coordinator->EndRows();
+    RootPhase(2, mpi, arena, threads, campaign, keep, true, [] { return std::numeric_limits<std::int64_t>::max(); },
+              [&](const TrialOutput& out) { coordinator->RecordSeries(out.row.trial, out.series); }, &series_per_rank);
+    CampaignSummary summary = coordinator->Finish();
+    summary.per_rank = per_rank;
+    return summary;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "dasr: failed on rank %d: %s\n", mpi.rank(), e.what());
+    mpi.Abort(1);
+  }
+}
+
+}  // namespace dasr::cluster

@@ -1,0 +1,73 @@
+#include "cluster/wire.h"
+
+#include <cstdint>
+#include <cstring>
+#include <stdexcept>
+
+namespace dasr::cluster {
+namespace {
+
+template <class T>
+void Put(std::string* out, const T& value) {
+  out->append(reinterpret_cast<const char*>(&value), sizeof(T));
+}
+void PutString(std::string* out, const std::string& s) {
+  Put<std::uint64_t>(out, s.size());
+  out->append(s);
+}
+
+struct Reader {
+  const std::string& bytes;
+  std::size_t at = 0;
+  template <class T>
+  T Get() {
+    if (at + sizeof(T) > bytes.size()) throw std::runtime_error("MPI message truncated");
+    T value;
+    std::memcpy(&value, bytes.data() + at, sizeof(T));
+    at += sizeof(T);
+    return value;
+  }
+  std::string GetString() {
+    const std::uint64_t n = Get<std::uint64_t>();
+    if (at + n > bytes.size()) throw std::runtime_error("MPI message truncated");
+    std::string s = bytes.substr(at, n);
+    at += n;
+    return s;
+  }
+};
+
+}  // namespace
+
+std::string Encode(const TrialOutput& output) {
+  const Ledger::Row& r = output.row;
+  std::string out;
+  out.reserve(256 + r.inputs.size() + output.series.size() + 8 * r.metrics.size());
+  Put<std::int64_t>(&out, r.trial);
+  PutString(&out, r.outcome);
+  PutString(&out, r.detail);
+  PutString(&out, r.inputs);
+  PutString(&out, r.base_hold_end);
+  Put<std::uint64_t>(&out, r.metrics.size());
+  for (const double x : r.metrics) Put<double>(&out, x);
+  PutString(&out, output.series);
+  return out;
+}
+
+TrialOutput Decode(const std::string& bytes) {
+  Reader in{bytes};
+  TrialOutput output;
+  Ledger::Row& r = output.row;
+  r.trial = in.Get<std::int64_t>();
+  r.outcome = in.GetString();
+  r.detail = in.GetString();
+  r.inputs = in.GetString();
+  r.base_hold_end = in.GetString();
+  const std::uint64_t n = in.Get<std::uint64_t>();
+  if (n > bytes.size()) throw std::runtime_error("MPI message malformed");
+  for (std::uint64_t i = 0; i < n; ++i) r.metrics.push_back(in.Get<double>());
+  output.series = in.GetString();
+  if (in.at != bytes.size()) throw std::runtime_error("MPI message has trailing bytes");
+  return output;
+}
+
+}  // namespace dasr::cluster

@@ -1,0 +1,15 @@
+#pragma once
+
+#include <string>
+
+#include "campaign/trial_pipeline.h"
+
+namespace dasr::cluster {
+
+/// A finished trial as bytes for an MPI message, and back. Doubles travel as their bit patterns,
+/// so a row written by rank 0 is bit-identical to the row the computing rank produced.
+std::string Encode(const TrialOutput& output);
+/// Throws std::runtime_error for a truncated or malformed message.
+TrialOutput Decode(const std::string& bytes);
+
+}  // namespace dasr::cluster
