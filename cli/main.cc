@@ -91,7 +91,10 @@ int WriteReport(const std::string& dir, const std::string& out, double confidenc
 }
 
 int RunCampaignCommand(const RunArgs& args) {
-  const dasr::Campaign campaign = dasr::LoadCampaign(args.campaign);  // every input checked before any file is made
+  const bool distributed = mpi != nullptr && mpi->size() > 1;
+  // Every input checked before any file is made; under MPI only rank 0 reads the files.
+  const dasr::Campaign campaign =
+      distributed ? dasr::cluster::LoadCampaignEverywhere(args.campaign, *mpi) : dasr::LoadCampaign(args.campaign);
   dasr::CampaignRunOptions options;
   options.out_dir = args.out.empty() ? "runs/" + campaign.name : args.out;
   options.threads = args.threads;
@@ -105,7 +108,6 @@ int RunCampaignCommand(const RunArgs& args) {
     options.shard_index = i;
     options.shard_count = n;
   }
-  const bool distributed = mpi != nullptr && mpi->size() > 1;
   if (IsRoot()) {
     std::printf("campaign %s: %lld trials of scenario %s, seed %llu -> %s%s\n", campaign.name.c_str(),
                 static_cast<long long>(campaign.trials), campaign.base.name.c_str(),

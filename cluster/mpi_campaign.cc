@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <condition_variable>
 #include <cstdint>
 #include <cstdio>
@@ -21,6 +22,7 @@
 #include "campaign/coordinator.h"
 #include "campaign/trial_pipeline.h"
 #include "cluster/wire.h"
+#include "common/builtin_files.h"
 #include "common/input_error.h"
 
 namespace dasr::cluster {
@@ -30,9 +32,21 @@ namespace {
 // the next phase's work is not answered by the previous one.
 int TagRequest(int phase) { return 10 * phase + 1; }  // worker -> 0: int, how many indices it wants
 int TagWork(int phase) { return 10 * phase + 2; }     // 0 -> worker: int64 indices; none: the phase is over
-int TagResult(int phase) { return 10 * phase + 3; }   // worker -> 0: one encoded TrialOutput
+int TagResult(int phase) { return 10 * phase + 3; }   // worker -> 0: a batch of encoded TrialOutputs
 
-void Idle() { std::this_thread::sleep_for(std::chrono::microseconds(200)); }
+// Polling MPI costs CPU the trials need: after each round the polling thread sleeps, 100 us after
+// a round that found something, doubling to 1 ms while nothing happens.
+class Backoff {
+ public:
+  void Wait(bool busy) {
+    wait_us_ = busy ? kBusyUs : std::min(wait_us_ * 2, 1000);
+    std::this_thread::sleep_for(std::chrono::microseconds(wait_us_));
+  }
+
+ private:
+  static constexpr int kBusyUs = 100;
+  int wait_us_ = kBusyUs;
+};
 
 bool Probe(int source, int tag, MPI_Status* status) {
   int flag = 0;
@@ -46,6 +60,15 @@ std::string ReceiveBytes(const MPI_Status& probed) {
   std::string bytes(static_cast<std::size_t>(count), '\0');
   MPI_Recv(bytes.data(), count, MPI_BYTE, probed.MPI_SOURCE, probed.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
   return bytes;
+}
+
+// `text` as rank 0 has it, on every rank.
+std::string Broadcast(std::string text) {
+  std::uint64_t size = text.size();
+  MPI_Bcast(&size, 1, MPI_UINT64_T, 0, MPI_COMM_WORLD);
+  text.resize(size);
+  MPI_Bcast(text.data(), static_cast<int>(size), MPI_BYTE, 0, MPI_COMM_WORLD);
+  return text;
 }
 
 // The trials of one phase, handed out in index order to whoever asks first (rank 0's own threads
@@ -89,6 +112,7 @@ void RootPhase(int phase, const MpiSession& mpi, tbb::task_arena& arena, int thr
   int open_workers = mpi.size() - 1;
   std::int64_t outstanding = 0;  // handed to workers, not yet back
   bool local_done = false;
+  Backoff backoff;
   while (!(local_done && open_workers == 0 && outstanding == 0)) {
     bool busy = false;
     MPI_Status status;
@@ -102,9 +126,11 @@ void RootPhase(int phase, const MpiSession& mpi, tbb::task_arena& arena, int thr
       busy = true;
     }
     if (Probe(MPI_ANY_SOURCE, TagResult(phase), &status)) {
-      write(Decode(ReceiveBytes(status)));
-      ++(*per_rank)[static_cast<std::size_t>(status.MPI_SOURCE)];
-      --outstanding;
+      for (const TrialOutput& out : DecodeBatch(ReceiveBytes(status))) {
+        write(out);
+        ++(*per_rank)[static_cast<std::size_t>(status.MPI_SOURCE)];
+        --outstanding;
+      }
       busy = true;
     }
     for (std::optional<TrialOutput> out; local.try_pop(out); busy = true) {
@@ -115,7 +141,7 @@ void RootPhase(int phase, const MpiSession& mpi, tbb::task_arena& arena, int thr
         ++(*per_rank)[0];
       }
     }
-    if (!busy) Idle();
+    backoff.Wait(busy);
   }
   computing.join();
 }
@@ -142,14 +168,22 @@ std::int64_t WorkerPhase(int phase, tbb::task_arena& arena, int threads, const C
         [&](TrialOutput&& out) { results.push(std::move(out)); });
     results.push(std::nullopt);
   });
-  const int room = threads + 1;
+  // Room for the trials running and enough queued to cover about 5 ms of asking: one more per
+  // thread for slow trials, more for fast ones (measured as they finish).
+  const auto start = std::chrono::steady_clock::now();
   std::int64_t received = 0, sent = 0;
+  auto room = [&] {
+    if (sent == 0) return std::int64_t{threads + 1};
+    const double per_trial = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() * threads / sent;
+    return threads + std::clamp<std::int64_t>(static_cast<std::int64_t>(std::ceil(0.005 * threads / per_trial)), 1, 256);
+  };
   bool asking = false, is_closed = false, finished = false;
+  Backoff backoff;
   while (!finished) {
     bool busy = false;
-    if (!is_closed && !asking && received - sent < room) {
-      const int wanted = static_cast<int>(room - (received - sent));
-      MPI_Send(&wanted, 1, MPI_INT, 0, TagRequest(phase), MPI_COMM_WORLD);
+    if (const std::int64_t wanted = room() - (received - sent); !is_closed && !asking && wanted > 0) {
+      const int count = static_cast<int>(wanted);
+      MPI_Send(&count, 1, MPI_INT, 0, TagRequest(phase), MPI_COMM_WORLD);
       asking = true;
     }
     MPI_Status status;
@@ -168,16 +202,20 @@ std::int64_t WorkerPhase(int phase, tbb::task_arena& arena, int threads, const C
       asking = false;
       busy = true;
     }
+    std::vector<TrialOutput> batch;  // every result ready now, in one message
     for (std::optional<TrialOutput> out; results.try_pop(out); busy = true) {
       if (!out) {
         finished = true;
         break;
       }
-      const std::string bytes = Encode(*out);
-      MPI_Send(bytes.data(), static_cast<int>(bytes.size()), MPI_BYTE, 0, TagResult(phase), MPI_COMM_WORLD);
-      ++sent;
+      batch.push_back(std::move(*out));
     }
-    if (!busy) Idle();
+    if (!batch.empty()) {
+      const std::string bytes = EncodeBatch(batch);
+      MPI_Send(bytes.data(), static_cast<int>(bytes.size()), MPI_BYTE, 0, TagResult(phase), MPI_COMM_WORLD);
+      sent += static_cast<std::int64_t>(batch.size());
+    }
+    backoff.Wait(busy);
   }
   computing.join();
   return sent;
@@ -214,6 +252,27 @@ void MpiSession::Abort(int code) const {
   std::exit(code);
 }
 
+Campaign LoadCampaignEverywhere(const std::string& path_or_name, const MpiSession& mpi) {
+  std::string error, texts;
+  Campaign campaign;
+  if (mpi.rank() == 0) {
+    try {
+      campaign = LoadCampaign(path_or_name);
+      texts = EncodeTexts(SourcesRead());
+    } catch (const InputError& e) {
+      error = e.what();
+    }
+  }
+  error = Broadcast(error);
+  if (!error.empty()) throw InputError(error);
+  texts = Broadcast(texts);
+  if (mpi.rank() != 0) {
+    ProvideSources(DecodeTexts(texts));
+    campaign = LoadCampaign(path_or_name);
+  }
+  return campaign;
+}
+
 CampaignSummary RunCampaignMpi(const Campaign& campaign, const CampaignRunOptions& options, const MpiSession& mpi) {
   const int threads = options.threads > 0
                           ? options.threads
@@ -231,10 +290,7 @@ CampaignSummary RunCampaignMpi(const Campaign& campaign, const CampaignRunOption
       error = e.what();
     }
   }
-  int error_size = static_cast<int>(error.size());
-  MPI_Bcast(&error_size, 1, MPI_INT, 0, MPI_COMM_WORLD);
-  error.resize(static_cast<std::size_t>(error_size));
-  MPI_Bcast(error.data(), error_size, MPI_CHAR, 0, MPI_COMM_WORLD);
+  error = Broadcast(error);
   if (!error.empty()) throw InputError(error);
 
   try {

@@ -26,6 +26,11 @@ class MpiSession {
   int rank_ = 0, size_ = 1, local_size_ = 1;
 };
 
+/// Loads a campaign on every rank from what rank 0 reads: rank 0 loads it from its disk (or the
+/// built-in files) and sends the texts of every file it read, so the campaign, scenario and robot
+/// files need exist only on rank 0's machine. Throws the same InputError on every rank.
+Campaign LoadCampaignEverywhere(const std::string& path_or_name, const MpiSession& mpi);
+
 /// `mpirun -n N dasr run CAMPAIGN`: collective over every rank. Rank 0 owns the ledger (the only
 /// process that touches the file system, so ranks on machines without a shared one work) and
 /// hands out trial indices on request; every rank, rank 0 included, computes trials on its own

@@ -70,4 +70,38 @@ TrialOutput Decode(const std::string& bytes) {
   return output;
 }
 
+std::string EncodeBatch(const std::vector<TrialOutput>& outputs) {
+  std::string out;
+  Put<std::uint64_t>(&out, outputs.size());
+  for (const TrialOutput& o : outputs) PutString(&out, Encode(o));
+  return out;
+}
+
+std::vector<TrialOutput> DecodeBatch(const std::string& bytes) {
+  Reader in{bytes};
+  std::vector<TrialOutput> outputs;
+  const std::uint64_t n = in.Get<std::uint64_t>();
+  for (std::uint64_t i = 0; i < n; ++i) outputs.push_back(Decode(in.GetString()));
+  if (in.at != bytes.size()) throw std::runtime_error("MPI message has trailing bytes");
+  return outputs;
+}
+
+std::string EncodeTexts(const std::map<std::string, std::string>& texts) {
+  std::string out;
+  Put<std::uint64_t>(&out, texts.size());
+  for (const auto& [name, text] : texts) PutString(&out, name), PutString(&out, text);
+  return out;
+}
+
+std::map<std::string, std::string> DecodeTexts(const std::string& bytes) {
+  Reader in{bytes};
+  std::map<std::string, std::string> texts;
+  const std::uint64_t n = in.Get<std::uint64_t>();
+  for (std::uint64_t i = 0; i < n; ++i) {
+    std::string name = in.GetString();
+    texts[name] = in.GetString();
+  }
+  return texts;
+}
+
 }  // namespace dasr::cluster

@@ -1,6 +1,8 @@
 #pragma once
 
+#include <map>
 #include <string>
+#include <vector>
 
 #include "campaign/trial_pipeline.h"
 
@@ -11,5 +13,13 @@ namespace dasr::cluster {
 std::string Encode(const TrialOutput& output);
 /// Throws std::runtime_error for a truncated or malformed message.
 TrialOutput Decode(const std::string& bytes);
+
+/// Several finished trials in one message, and back.
+std::string EncodeBatch(const std::vector<TrialOutput>& outputs);
+std::vector<TrialOutput> DecodeBatch(const std::string& bytes);
+
+/// Named texts (source -> file text) as bytes, and back.
+std::string EncodeTexts(const std::map<std::string, std::string>& texts);
+std::map<std::string, std::string> DecodeTexts(const std::string& bytes);
 
 }  // namespace dasr::cluster

@@ -43,7 +43,7 @@ std::string CampaignSummary::Brief() const {
   std::string ranks;
   for (std::size_t r = 0; r < per_rank.size(); ++r) ranks += fmt::format("{}{}", r ? ", " : "\ntrials computed per MPI rank: ", per_rank[r]);
   return (stop_reason.empty() ? "" : "stopped early: " + stop_reason + "\n") +
-         fmt::format("{} of {} trials recorded ({} this run, {:.1f} s): {} pass, {} requirement violated, {} numerical "
+         fmt::format("{} of {} trials recorded ({} this run, {:.2f} s): {} pass, {} requirement violated, {} numerical "
                      "failure, {} timed out; {} time series kept; {}",
                      recorded, trials, ran, seconds, passed, violated, failed, timed_out, series_kept, database) +
          ranks;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <map>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -19,6 +20,12 @@ inline constexpr std::string_view kBuiltinPrefix = "builtin:";
 
 /// The text of `source`; throws InputError naming it if it cannot be read.
 std::string ReadSource(const std::string& source);
+
+/// Texts that stand in for files on disk (a process on another machine loading what a first one
+/// read): ReadSource returns them before looking at the disk.
+void ProvideSources(const std::map<std::string, std::string>& texts);
+/// Every file on disk ReadSource has read so far, by source, to pass on to such a process.
+std::map<std::string, std::string> SourcesRead();
 
 /// `relative` resolved against the folder of `base_source` (disk or built-in); an absolute path or
 /// a "builtin:" source is returned as it is.

@@ -4,12 +4,14 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <map>
 #include <fstream>
 
 #include "campaign/campaign.h"
 #include "campaign/ledger.h"
 #include "campaign/trial.h"
 #include "common/builtin_files.h"
+#include "common/input_error.h"
 #include "support/input_error_matcher.h"
 
 namespace dasr {
@@ -40,6 +42,25 @@ TEST(Campaign, ShippedCampaignsLoadAndBind) {
     EXPECT_FALSE(c.dispersions.empty()) << name;
     EXPECT_FALSE(c.requirements.empty()) << name;
   }
+}
+
+TEST(Campaign, LoadsFromProvidedTextsAloneAsAnMpiRankDoes) {
+  // What one process read from disk, handed to another: no file at those paths needed.
+  const std::string small = std::string(DASR_SOURCE_DIR) + "/tests/data/campaigns/small.toml";
+  const Campaign original = LoadCampaign(small);
+  const std::map<std::string, std::string> read = SourcesRead();
+  ASSERT_TRUE(read.count(small));
+  const std::string scenario = std::string(DASR_SOURCE_DIR) + "/tests/data/short_S1.toml";
+  ASSERT_TRUE(read.count(scenario));
+  const std::string robot = std::string(DASR_SOURCE_DIR) + "/campaigns/robots/paper.toml";  // the scenario's robot file
+  ASSERT_TRUE(read.count(robot));
+  ProvideSources({{"/nonexistent/dir/small.toml", read.at(small)},
+                  {"/nonexistent/short_S1.toml", read.at(scenario)},
+                  {"/campaigns/robots/paper.toml", read.at(robot)}});
+  const Campaign elsewhere = LoadCampaign("/nonexistent/dir/small.toml");
+  EXPECT_EQ(elsewhere.hash, original.hash);
+  EXPECT_EQ(RunTrial(elsewhere, 3, false).inputs_json, RunTrial(original, 3, false).inputs_json);
+  EXPECT_THROW(LoadCampaign("/nonexistent/dir/other.toml"), InputError);
 }
 
 TEST(Campaign, OneAndTwoThreadsGiveIdenticalRows) {
