@@ -82,8 +82,9 @@ std::vector<std::string> Findings(const ReportContent& c) {
     if (m == nullptr || r.op[0] != '<' || !(r.value > 0)) continue;
     const double worst = *std::max_element(m->values.begin(), m->values.end());
     if (worst > 0 && worst < r.value) {
-      out.push_back(fmt::format("Margin: the largest {} is {:.3g} {}, {:.1f} decades under the requirement \"{}\".", r.metric,
-                                worst, MetricUnit(r.metric), std::log10(r.value / worst), r.text));
+      const std::string unit = MetricUnit(r.metric);
+      out.push_back(fmt::format("Margin: the largest {} is {:.3g}{}, {:.1f} decades under the requirement \"{}\".", r.metric,
+                                worst, unit.empty() ? "" : " " + unit, std::log10(r.value / worst), r.text));
     }
   }
   if (!c.drivers.empty()) {

@@ -148,7 +148,9 @@ std::string EnvelopeFigure(const std::string& svg, const std::vector<EnvelopePan
 }
 
 std::string RateFigure(const std::string& svg, const std::vector<const ChannelRates*>& channels, double confidence) {
-  std::string s = Header(svg, 520 * static_cast<int>(channels.size()), 440);
+  const int columns = std::min<int>(2, static_cast<int>(channels.size()));
+  const int rows = (static_cast<int>(channels.size()) + 1) / 2;
+  std::string s = Header(svg, 540 * columns, 460 * rows);
   std::string plots;
   for (std::size_t c = 0; c < channels.size(); ++c) {
     const ChannelRates& ch = *channels[c];
@@ -185,7 +187,7 @@ std::string RateFigure(const std::string& svg, const std::vector<const ChannelRa
                          "lc rgb '#1a202c' title {}\n",
                          c, Label(fmt::format("{} trials", ch.k.size())));
   }
-  return s + fmt::format("set multiplot layout 1,{}\n", channels.size()) + plots + "unset multiplot\n";
+  return s + fmt::format("set multiplot layout {},{}\n", rows, columns) + plots + "unset multiplot\n";
 }
 
 std::string ScatterFigure(const std::string& svg, const std::vector<ScatterPanel>& panels) {
