@@ -97,17 +97,9 @@ void RootPhase(int phase, const MpiSession& mpi, tbb::task_arena& arena, int thr
                const std::function<void(const TrialOutput&)>& write, std::vector<std::int64_t>* per_rank) {
   per_rank->assign(static_cast<std::size_t>(mpi.size()), 0);
   Dispenser dispenser(indices, std::move(stop_at));
-  tbb::concurrent_bounded_queue<std::optional<TrialOutput>> local;
-  local.set_capacity(1024);
-  std::thread computing([&] {
-    RunTrialPipeline(
-        arena, threads, campaign, record_series,
-        [&]() -> std::optional<std::int64_t> {
-          const std::vector<std::int64_t> one = dispenser.Take(1);
-          return one.empty() ? std::nullopt : std::optional<std::int64_t>(one[0]);
-        },
-        [&](TrialOutput&& out) { local.push(std::move(out)); });
-    local.push(std::nullopt);
+  BackgroundTrials local(arena, threads, campaign, record_series, [&]() -> std::optional<std::int64_t> {
+    const std::vector<std::int64_t> one = dispenser.Take(1);
+    return one.empty() ? std::nullopt : std::optional<std::int64_t>(one[0]);
   });
   int open_workers = mpi.size() - 1;
   std::int64_t outstanding = 0;  // handed to workers, not yet back
@@ -133,17 +125,17 @@ void RootPhase(int phase, const MpiSession& mpi, tbb::task_arena& arena, int thr
       }
       busy = true;
     }
-    for (std::optional<TrialOutput> out; local.try_pop(out); busy = true) {
-      if (!out) {
+    TrialOutput out;
+    for (BackgroundTrials::Poll p; !local_done && (p = local.TryPop(&out)) != BackgroundTrials::Poll::kNoneYet; busy = true) {
+      if (p == BackgroundTrials::Poll::kAllTaken) {
         local_done = true;
       } else {
-        write(*out);
+        write(out);
         ++(*per_rank)[0];
       }
     }
     backoff.Wait(busy);
   }
-  computing.join();
 }
 
 // A worker rank's side: keep `threads + 1` trials queued or running, send each result back.
@@ -152,22 +144,27 @@ std::int64_t WorkerPhase(int phase, tbb::task_arena& arena, int threads, const C
   std::condition_variable ready;
   std::deque<std::int64_t> queued;
   bool closed = false;
-  tbb::concurrent_bounded_queue<std::optional<TrialOutput>> results;
-  results.set_capacity(1024);
-  std::thread computing([&] {
-    RunTrialPipeline(
-        arena, threads, campaign, record_series,
-        [&]() -> std::optional<std::int64_t> {
-          std::unique_lock<std::mutex> lock(mutex);
-          ready.wait(lock, [&] { return !queued.empty() || closed; });
-          if (queued.empty()) return std::nullopt;
-          const std::int64_t i = queued.front();
-          queued.pop_front();
-          return i;
-        },
-        [&](TrialOutput&& out) { results.push(std::move(out)); });
-    results.push(std::nullopt);
+  BackgroundTrials results(arena, threads, campaign, record_series, [&]() -> std::optional<std::int64_t> {
+    std::unique_lock<std::mutex> lock(mutex);
+    ready.wait(lock, [&] { return !queued.empty() || closed; });
+    if (queued.empty()) return std::nullopt;
+    const std::int64_t i = queued.front();
+    queued.pop_front();
+    return i;
   });
+  // Leaving early (an exception) must not leave the pipeline waiting for indices: close first.
+  struct Close {
+    std::mutex& mutex;
+    std::condition_variable& ready;
+    bool& closed;
+    ~Close() {
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        closed = true;
+      }
+      ready.notify_all();
+    }
+  } close{mutex, ready, closed};
   // Room for the trials running and enough queued to cover about 5 ms of asking: one more per
   // thread for slow trials, more for fast ones (measured as they finish).
   const auto start = std::chrono::steady_clock::now();
@@ -203,12 +200,10 @@ std::int64_t WorkerPhase(int phase, tbb::task_arena& arena, int threads, const C
       busy = true;
     }
     std::vector<TrialOutput> batch;  // every result ready now, in one message
-    for (std::optional<TrialOutput> out; results.try_pop(out); busy = true) {
-      if (!out) {
-        finished = true;
-        break;
-      }
-      batch.push_back(std::move(*out));
+    TrialOutput out;
+    for (BackgroundTrials::Poll p; !finished && (p = results.TryPop(&out)) != BackgroundTrials::Poll::kNoneYet; busy = true) {
+      if (p == BackgroundTrials::Poll::kAllTaken) finished = true;
+      else batch.push_back(std::move(out));
     }
     if (!batch.empty()) {
       const std::string bytes = EncodeBatch(batch);
@@ -217,7 +212,6 @@ std::int64_t WorkerPhase(int phase, tbb::task_arena& arena, int threads, const C
     }
     backoff.Wait(busy);
   }
-  computing.join();
   return sent;
 }
 

@@ -1,6 +1,5 @@
 #include "campaign/run_campaign.h"
 
-#include <oneapi/tbb/concurrent_queue.h>
 #include <oneapi/tbb/global_control.h>
 #include <oneapi/tbb/task_arena.h>
 
@@ -53,27 +52,56 @@ int ThreadCount(int requested) {
   return requested > 0 ? requested : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
 }
 
+BackgroundTrials::BackgroundTrials(tbb::task_arena& arena, int in_flight, const Campaign& campaign, bool record_series,
+                                   std::function<std::optional<std::int64_t>()> next)
+    : next_(std::move(next)) {
+  queue_.set_capacity(1024);
+  thread_ = std::thread([this, &arena, in_flight, &campaign, record_series] {
+    RunTrialPipeline(
+        arena, in_flight, campaign, record_series,
+        [this]() -> std::optional<std::int64_t> { return stopping_ ? std::nullopt : next_(); },
+        [this](TrialOutput&& out) { queue_.push(std::move(out)); });
+    queue_.push(std::nullopt);  // the end
+  });
+}
+
+BackgroundTrials::~BackgroundTrials() {
+  stopping_ = true;
+  for (TrialOutput discarded; Pop(&discarded);) {
+  }
+  thread_.join();
+}
+
+bool BackgroundTrials::Pop(TrialOutput* out) {
+  if (ended_) return false;
+  std::optional<TrialOutput> item;
+  queue_.pop(item);
+  ended_ = !item.has_value();
+  if (item) *out = std::move(*item);
+  return !ended_;
+}
+
+BackgroundTrials::Poll BackgroundTrials::TryPop(TrialOutput* out) {
+  if (ended_) return Poll::kAllTaken;
+  std::optional<TrialOutput> item;
+  if (!queue_.try_pop(item)) return Poll::kNoneYet;
+  ended_ = !item.has_value();
+  if (item) *out = std::move(*item);
+  return ended_ ? Poll::kAllTaken : Poll::kGot;
+}
+
 namespace {
 
-// Computes `indices` on the arena while this thread hands each output to `write` as it arrives.
+// Computes `indices` (those before stop_at()) on the arena while this thread writes each output.
 void ComputeAndWrite(tbb::task_arena& arena, int threads, const Campaign& campaign, const std::vector<std::int64_t>& indices,
                      bool record_series, const std::function<std::int64_t()>& stop_at,
                      const std::function<void(const TrialOutput&)>& write) {
-  tbb::concurrent_bounded_queue<std::optional<TrialOutput>> finished;
-  finished.set_capacity(1024);  // memory stays flat however many trials there are
   std::size_t cursor = 0;
-  std::thread computing([&] {
-    RunTrialPipeline(
-        arena, 2 * threads, campaign, record_series,
-        [&]() -> std::optional<std::int64_t> {
-          if (cursor == indices.size() || indices[cursor] >= stop_at()) return std::nullopt;  // done, or stopped early
-          return indices[cursor++];
-        },
-        [&](TrialOutput&& out) { finished.push(std::move(out)); });
-    finished.push(std::nullopt);  // the end
+  BackgroundTrials trials(arena, 2 * threads, campaign, record_series, [&]() -> std::optional<std::int64_t> {
+    if (cursor == indices.size() || indices[cursor] >= stop_at()) return std::nullopt;  // done, or stopped early
+    return indices[cursor++];
   });
-  for (std::optional<TrialOutput> out; finished.pop(out), out.has_value();) write(*out);
-  computing.join();
+  for (TrialOutput out; trials.Pop(&out);) write(out);
 }
 
 }  // namespace

@@ -1,12 +1,15 @@
 #pragma once
 
+#include <oneapi/tbb/concurrent_queue.h>
 #include <oneapi/tbb/parallel_pipeline.h>
 #include <oneapi/tbb/task_arena.h>
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
+#include <thread>
 
 #include "campaign/ledger.h"
 
@@ -46,5 +49,30 @@ inline void RunTrialPipeline(tbb::task_arena& arena, int in_flight, const Campai
                                                 [&](TrialOutput output) { emit(std::move(output)); }));
   });
 }
+
+/// RunTrialPipeline on a background thread, its outputs in a bounded queue that the owning thread
+/// drains (memory stays flat however many trials there are). The destructor (also when the owner
+/// leaves early, by an exception) stops taking indices, discards what is still coming, and waits
+/// for the thread.
+class BackgroundTrials {
+ public:
+  BackgroundTrials(tbb::task_arena& arena, int in_flight, const Campaign& campaign, bool record_series,
+                   std::function<std::optional<std::int64_t>()> next);
+  ~BackgroundTrials();
+  BackgroundTrials(const BackgroundTrials&) = delete;
+  BackgroundTrials& operator=(const BackgroundTrials&) = delete;
+  /// Waits for the next output; false once every output has been taken.
+  bool Pop(TrialOutput* out);
+  enum class Poll { kGot, kNoneYet, kAllTaken };
+  /// The next output if one is ready.
+  Poll TryPop(TrialOutput* out);
+
+ private:
+  std::function<std::optional<std::int64_t>()> next_;
+  std::atomic<bool> stopping_{false};
+  tbb::concurrent_bounded_queue<std::optional<TrialOutput>> queue_;
+  bool ended_ = false;
+  std::thread thread_;
+};
 
 }  // namespace dasr
