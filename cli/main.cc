@@ -139,10 +139,7 @@ int ExportCommand(const std::string& dir, const std::string& output) {
 
 int ReplayCommand(const std::string& dir, long long trial, const std::string& output) {
   const dasr::Ledger ledger(dir);
-  const dasr::Campaign campaign = dasr::ParseCampaign(ledger.Manifest("campaign_text"), ledger.Manifest("campaign_source"));
-  if (campaign.hash != ledger.Manifest("campaign_hash")) {
-    throw dasr::InputError(ledger.path() + ": the campaign's scenario has changed since it ran; a replay would differ");
-  }
+  const dasr::Campaign campaign = dasr::StoredCampaign(ledger);
   if (trial < 0 || trial >= campaign.trials) {
     throw dasr::InputError("TRIAL " + std::to_string(trial) + ": the campaign has trials 0 to " + std::to_string(campaign.trials - 1));
   }

@@ -12,8 +12,10 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
 #include <deque>
 #include <limits>
+#include <list>
 #include <mutex>
 #include <optional>
 #include <stdexcept>
@@ -71,6 +73,26 @@ std::string Broadcast(std::string text) {
   return text;
 }
 
+// Runs `f` on rank 0: "" if it succeeded, else the error as "I<message>" for an InputError (exit
+// code 2) or "E<message>" for any other failure (exit code 1), to broadcast.
+std::string Attempt(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return std::string("I") + e.what();
+  } catch (const std::exception& e) {
+    return std::string("E") + e.what();
+  }
+  return "";
+}
+
+// Throws on every rank what Attempt caught on rank 0.
+void RethrowEverywhere(const std::string& error) {
+  if (error.empty()) return;
+  if (error[0] == 'I') throw InputError(error.substr(1));
+  throw std::runtime_error(error.substr(1));
+}
+
 // The trials of one phase, handed out in index order to whoever asks first (rank 0's own threads
 // or a worker rank), never past the early-stop point.
 class Dispenser {
@@ -101,6 +123,11 @@ void RootPhase(int phase, const MpiSession& mpi, tbb::task_arena& arena, int thr
     const std::vector<std::int64_t> one = dispenser.Take(1);
     return one.empty() ? std::nullopt : std::optional<std::int64_t>(one[0]);
   });
+  struct Pending {
+    std::vector<std::int64_t> work;
+    MPI_Request request;
+  };
+  std::list<Pending> pending;  // work messages on their way (a list: buffers stay put)
   int open_workers = mpi.size() - 1;
   std::int64_t outstanding = 0;  // handed to workers, not yet back
   bool local_done = false;
@@ -111,10 +138,13 @@ void RootPhase(int phase, const MpiSession& mpi, tbb::task_arena& arena, int thr
     if (Probe(MPI_ANY_SOURCE, TagRequest(phase), &status)) {
       int wanted = 0;
       MPI_Recv(&wanted, 1, MPI_INT, status.MPI_SOURCE, status.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-      const std::vector<std::int64_t> work = dispenser.Take(static_cast<std::size_t>(std::max(wanted, 1)));
-      MPI_Send(work.data(), static_cast<int>(work.size()), MPI_INT64_T, status.MPI_SOURCE, TagWork(phase), MPI_COMM_WORLD);
-      if (work.empty()) --open_workers;
-      outstanding += static_cast<std::int64_t>(work.size());
+      // Sent without waiting (a worker may itself be sending results), its buffer kept until done.
+      Pending& p = pending.emplace_back();
+      p.work = dispenser.Take(static_cast<std::size_t>(std::max(wanted, 1)));
+      MPI_Isend(p.work.data(), static_cast<int>(p.work.size()), MPI_INT64_T, status.MPI_SOURCE, TagWork(phase), MPI_COMM_WORLD,
+                &p.request);
+      if (p.work.empty()) --open_workers;
+      outstanding += static_cast<std::int64_t>(p.work.size());
       busy = true;
     }
     if (Probe(MPI_ANY_SOURCE, TagResult(phase), &status)) {
@@ -134,8 +164,14 @@ void RootPhase(int phase, const MpiSession& mpi, tbb::task_arena& arena, int thr
         ++(*per_rank)[0];
       }
     }
+    pending.remove_if([](Pending& p) {
+      int done = 0;
+      MPI_Test(&p.request, &done, MPI_STATUS_IGNORE);
+      return done != 0;
+    });
     backoff.Wait(busy);
   }
+  for (Pending& p : pending) MPI_Wait(&p.request, MPI_STATUS_IGNORE);
 }
 
 // A worker rank's side: keep `threads + 1` trials queued or running, send each result back.
@@ -250,15 +286,12 @@ Campaign LoadCampaignEverywhere(const std::string& path_or_name, const MpiSessio
   std::string error, texts;
   Campaign campaign;
   if (mpi.rank() == 0) {
-    try {
+    error = Attempt([&] {
       campaign = LoadCampaign(path_or_name);
       texts = EncodeTexts(SourcesRead());
-    } catch (const InputError& e) {
-      error = e.what();
-    }
+    });
   }
-  error = Broadcast(error);
-  if (!error.empty()) throw InputError(error);
+  RethrowEverywhere(Broadcast(error));
   texts = Broadcast(texts);
   if (mpi.rank() != 0) {
     ProvideSources(DecodeTexts(texts));
@@ -277,15 +310,8 @@ CampaignSummary RunCampaignMpi(const Campaign& campaign, const CampaignRunOption
   // Rank 0 opens the ledger; every rank learns whether it could, so none waits for work that never comes.
   std::unique_ptr<CampaignCoordinator> coordinator;
   std::string error;
-  if (mpi.rank() == 0) {
-    try {
-      coordinator = std::make_unique<CampaignCoordinator>(campaign, options);
-    } catch (const InputError& e) {
-      error = e.what();
-    }
-  }
-  error = Broadcast(error);
-  if (!error.empty()) throw InputError(error);
+  if (mpi.rank() == 0) error = Attempt([&] { coordinator = std::make_unique<CampaignCoordinator>(campaign, options); });
+  RethrowEverywhere(Broadcast(error));
 
   try {
     if (mpi.rank() != 0) {

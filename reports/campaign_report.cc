@@ -77,9 +77,11 @@ std::vector<std::string> Findings(const ReportContent& c) {
     out.push_back(fmt::format("Weakest requirement: \"{}\", met in {} of {}: in at least {:.2f}% of cases at {:.0f}% confidence.",
                               weakest->text, weakest->met, weakest->n, 100 * weakest->lower_bound, conf));
   }
-  for (const Requirement& r : c.campaign.requirements) {
+  for (std::size_t k = 0; k < c.campaign.requirements.size(); ++k) {
+    const Requirement& r = c.campaign.requirements[k];
     const MetricSummary* m = FindSummary(s, r.metric);
-    if (m == nullptr || r.op[0] != '<' || !(r.value > 0)) continue;
+    // A margin only for a requirement every trial met (non-finite values are not in the summary).
+    if (m == nullptr || r.op[0] != '<' || !(r.value > 0) || s.requirements[k].met != s.n) continue;
     const double worst = *std::max_element(m->values.begin(), m->values.end());
     if (worst > 0 && worst < r.value) {
       const std::string unit = MetricUnit(r.metric);
@@ -170,6 +172,24 @@ std::string ReadText(const std::string& path) {
   return s.str();
 }
 
+// Where the report goes: OUT without a trailing separator. An existing OUT is replaced whole, so it
+// must be a report folder (report.html, report.md, figures/ and nothing else), never the campaign's.
+fs::path ReportFolder(const std::string& dir, const std::string& out_dir) {
+  fs::path out = (out_dir.empty() ? fs::path(dir) / "report" : fs::path(out_dir)).lexically_normal();
+  if (!out.has_filename()) out = out.parent_path();
+  std::error_code ec;
+  if (!fs::exists(out, ec)) return out;
+  if (!fs::is_directory(out, ec)) throw InputError(out.string() + ": exists and is not a report folder; choose another --out");
+  for (const auto& entry : fs::directory_iterator(out, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name != "report.html" && name != "report.md" && name != "figures") {
+      throw InputError(out.string() + ": holds " + name + ", so it is not a report folder and will not be replaced; choose another --out");
+    }
+  }
+  if (ec) throw InputError(out.string() + ": cannot read the folder (" + ec.message() + ")");
+  return out;
+}
+
 }  // namespace
 
 ReportSummary WriteCampaignReport(const std::string& dir, const ReportOptions& options) {
@@ -192,13 +212,14 @@ ReportSummary WriteCampaignReport(const std::string& dir, const ReportOptions& o
   GatherWorst(ledger, rows, &c);
   c.findings = Findings(c);
 
-  const fs::path out = options.out_dir.empty() ? fs::path(dir) / "report" : fs::path(options.out_dir);
+  const fs::path out = ReportFolder(dir, options.out_dir);
   const fs::path partial = out.string() + ".partial";
   std::error_code ec;
   fs::remove_all(partial, ec);
   fs::create_directories(partial / "figures", ec);
   if (ec) throw InputError(partial.string() + ": cannot create the report folder (" + ec.message() + ")");
-  auto svg_path = [&](const std::string& name) { return (partial / "figures" / name).string(); };
+  // Absolute: an output name gnuplot reads as "|command" can then not occur.
+  auto svg_path = [&](const std::string& name) { return fs::absolute(partial / "figures" / name).string(); };
   std::string script;
   auto add = [&](const std::string& file, const std::string& title, const std::string& caption, const std::string& section,
                  const std::string& figure_script) {
@@ -324,13 +345,18 @@ ReportSummary WriteCampaignReport(const std::string& dir, const ReportOptions& o
   WriteFileAtomically((partial / "report.html").string(), ReportHtml(c, svg));
   WriteFileAtomically((partial / "report.md").string(), ReportMarkdown(c));
 
-  // Into place whole: the old report (if any) aside, the new one in, the old one gone.
+  // Into place whole: the old report (if any) aside, the new one in, the old one gone (or back).
   const fs::path old = out.string() + ".old";
   fs::remove_all(old, ec);
-  if (fs::exists(out)) fs::rename(out, old, ec);
+  const bool replacing = fs::exists(out, ec);
+  if (replacing) fs::rename(out, old, ec);
   if (ec) throw InputError(out.string() + ": cannot replace the old report (" + ec.message() + ")");
   fs::rename(partial, out, ec);
-  if (ec) throw InputError(out.string() + ": cannot write the report (" + ec.message() + ")");
+  if (ec) {
+    std::error_code ignored;
+    if (replacing) fs::rename(old, out, ignored);
+    throw InputError(out.string() + ": cannot write the report (" + ec.message() + ")");
+  }
   fs::remove_all(old, ec);
   summary.html = (out / "report.html").string();
   summary.markdown = (out / "report.md").string();

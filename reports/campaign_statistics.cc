@@ -9,10 +9,6 @@
 
 namespace dasr {
 
-Campaign StoredCampaign(const Ledger& ledger) {
-  return ParseCampaign(ledger.Manifest("campaign_text"), ledger.Manifest("campaign_source"));
-}
-
 CampaignStatistics ComputeCampaignStatistics(const Campaign& campaign, const std::vector<Ledger::Row>& rows,
                                              double confidence) {
   CampaignStatistics s;
@@ -51,13 +47,17 @@ CampaignStatistics ComputeCampaignStatistics(const Campaign& campaign, const std
     const nlohmann::json parsed = nlohmann::json::parse(r.inputs);  // outlives the loop over its items
     for (const auto& [name, value] : parsed.items()) {
       std::vector<double>& v = raw[name].emplace_back();
-      if (value.is_number()) v.push_back(value.get<double>());
-      else for (const auto& x : value) v.push_back(x.get<double>());
+      auto number = [](const nlohmann::json& x) { return x.is_number() ? x.get<double>() : std::nan(""); };  // null: non-finite
+      if (value.is_array()) {
+        for (const auto& x : value) v.push_back(number(x));
+      } else {
+        v.push_back(number(value));
+      }
     }
   }
   for (const auto& [name, values] : raw) {
     const bool uniform = std::all_of(values.begin(), values.end(), [](const std::vector<double>& v) {
-      return std::all_of(v.begin(), v.end(), [&](double x) { return x == v.front(); });
+      return !v.empty() && std::all_of(v.begin(), v.end(), [&](double x) { return x == v.front(); });
     });
     std::vector<double>& column = s.inputs[uniform ? name : name + " (norm)"];
     for (const std::vector<double>& v : values) {

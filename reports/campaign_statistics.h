@@ -51,7 +51,4 @@ struct CampaignStatistics {
 CampaignStatistics ComputeCampaignStatistics(const Campaign& campaign, const std::vector<Ledger::Row>& rows,
                                              double confidence);
 
-/// The campaign a ledger holds, as it was run (its stored text and source).
-Campaign StoredCampaign(const Ledger& ledger);
-
 }  // namespace dasr

@@ -76,7 +76,9 @@ double SettlingTime(const std::vector<SeriesRow>& series, double fraction) {
   return series.empty() ? -1.0 : series.front().t;
 }
 
-PaperReport WritePaperReport(const std::string& outdir) {
+PaperReport WritePaperReport(const std::string& outdir_as_given) {
+  // Absolute: an output name gnuplot reads as "|command" can then not occur.
+  const std::string outdir = std::filesystem::absolute(outdir_as_given).string();
   std::error_code ec;
   std::filesystem::create_directories(outdir, ec);
   if (ec) throw InputError(outdir + ": cannot create directory (" + ec.message() + ")");

@@ -228,8 +228,10 @@ std::string ReportMarkdown(const ReportContent& c) {
   for (const InputLink& l : c.drivers) m += fmt::format("| {} | {} | {:+.3f} |\n", e(l.input), e(l.target), l.rho);
   m += "\n## Worst trials\n\n| trial | outcome | " + e(c.key_metric) + " | reproduce with |\n|---|---|---|---|\n";
   for (const WorstTrial& w : c.worst) {
+    std::string command;  // in a code span a table still needs its pipes escaped
+    for (const char ch : w.replay) command += ch == '|' ? std::string("\\|") : ch == '\n' ? std::string(" ") : std::string(1, ch);
     m += fmt::format("| {} | {} | {} | `` {} `` |\n", w.trial, e(w.outcome + (w.detail.empty() ? "" : ": " + w.detail)),
-                     Num(w.metrics.front().second), w.replay);
+                     Num(w.metrics.front().second), command);
   }
   m += "\n## Figures\n\n";
   for (const ReportFigure& f : c.figures) m += "![" + e(f.title) + "](figures/" + f.file + ")\n\n" + e(f.caption) + "\n\n";

@@ -350,4 +350,13 @@ std::map<std::string, double> Ledger::StoredMetrics(std::int64_t trial, std::str
   return out;
 }
 
+Campaign StoredCampaign(const Ledger& ledger) {
+  const Campaign campaign = ParseCampaign(ledger.Manifest("campaign_text"), ledger.Manifest("campaign_source"));
+  if (campaign.hash != ledger.Manifest("campaign_hash")) {
+    throw InputError(ledger.path() + ": the campaign's scenario (" + campaign.scenario_source +
+                     ") has changed since it ran; its statistics and replays would differ");
+  }
+  return campaign;
+}
+
 }  // namespace dasr

@@ -91,4 +91,9 @@ class Ledger {
   std::unique_ptr<SQLite::Database> db_;
 };
 
+/// The campaign a ledger holds, parsed from its stored text (the base scenario and robot files are
+/// read again). InputError if they have changed since the campaign ran (another hash): its
+/// statistics, fits and replays would not be those of the rows.
+Campaign StoredCampaign(const Ledger& ledger);
+
 }  // namespace dasr

@@ -57,17 +57,23 @@ BackgroundTrials::BackgroundTrials(tbb::task_arena& arena, int in_flight, const 
     : next_(std::move(next)) {
   queue_.set_capacity(1024);
   thread_ = std::thread([this, &arena, in_flight, &campaign, record_series] {
-    RunTrialPipeline(
-        arena, in_flight, campaign, record_series,
-        [this]() -> std::optional<std::int64_t> { return stopping_ ? std::nullopt : next_(); },
-        [this](TrialOutput&& out) { queue_.push(std::move(out)); });
+    try {
+      RunTrialPipeline(
+          arena, in_flight, campaign, record_series,
+          [this]() -> std::optional<std::int64_t> { return stopping_ ? std::nullopt : next_(); },
+          [this](TrialOutput&& out) { queue_.push(std::move(out)); });
+    } catch (...) {
+      error_ = std::current_exception();  // read by the owner after it takes the end
+    }
     queue_.push(std::nullopt);  // the end
   });
 }
 
 BackgroundTrials::~BackgroundTrials() {
   stopping_ = true;
-  for (TrialOutput discarded; Pop(&discarded);) {
+  for (std::optional<TrialOutput> discarded; !ended_;) {
+    queue_.pop(discarded);
+    ended_ = !discarded.has_value();
   }
   thread_.join();
 }
@@ -77,6 +83,7 @@ bool BackgroundTrials::Pop(TrialOutput* out) {
   std::optional<TrialOutput> item;
   queue_.pop(item);
   ended_ = !item.has_value();
+  if (ended_ && error_) std::rethrow_exception(error_);
   if (item) *out = std::move(*item);
   return !ended_;
 }
@@ -86,6 +93,7 @@ BackgroundTrials::Poll BackgroundTrials::TryPop(TrialOutput* out) {
   std::optional<TrialOutput> item;
   if (!queue_.try_pop(item)) return Poll::kNoneYet;
   ended_ = !item.has_value();
+  if (ended_ && error_) std::rethrow_exception(error_);
   if (item) *out = std::move(*item);
   return ended_ ? Poll::kAllTaken : Poll::kGot;
 }

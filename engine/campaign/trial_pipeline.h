@@ -6,6 +6,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <exception>
 #include <functional>
 #include <optional>
 #include <string>
@@ -61,7 +62,8 @@ class BackgroundTrials {
   ~BackgroundTrials();
   BackgroundTrials(const BackgroundTrials&) = delete;
   BackgroundTrials& operator=(const BackgroundTrials&) = delete;
-  /// Waits for the next output; false once every output has been taken.
+  /// Waits for the next output; false once every output has been taken. An exception thrown while
+  /// computing is rethrown here, after the outputs that came before it.
   bool Pop(TrialOutput* out);
   enum class Poll { kGot, kNoneYet, kAllTaken };
   /// The next output if one is ready.
@@ -70,6 +72,7 @@ class BackgroundTrials {
  private:
   std::function<std::optional<std::int64_t>()> next_;
   std::atomic<bool> stopping_{false};
+  std::exception_ptr error_;  ///< set by the thread before it pushes the end
   tbb::concurrent_bounded_queue<std::optional<TrialOutput>> queue_;
   bool ended_ = false;
   std::thread thread_;

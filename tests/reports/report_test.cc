@@ -150,10 +150,37 @@ TEST(Report, MissingDatabaseExitsWith2AndRerunReplacesTheReportWhole) {
   EXPECT_NE(html.find("banner fail"), std::string::npos);
   EXPECT_NE(html.find("What drives failure"), std::string::npos);
   EXPECT_NE(html.find("numerical_failure"), std::string::npos);
-  std::ofstream(custom / "stale.txt") << "from before";
-  ASSERT_EQ(Dasr("report " + dir.string() + " --out " + custom.string()).exit_code, 0);
-  EXPECT_FALSE(fs::exists(custom / "stale.txt"));  // replaced whole, not patched
+  std::ofstream(custom / "figures" / "stale.svg") << "from before";
+  ASSERT_EQ(Dasr("report " + dir.string() + " --out " + custom.string() + "/").exit_code, 0);  // a trailing slash too
+  EXPECT_FALSE(fs::exists(custom / "figures" / "stale.svg"));  // replaced whole, not patched
   EXPECT_TRUE(fs::exists(custom / "report.html"));
+
+  // A folder that is not a report is never replaced: not the campaign's, not one with other files.
+  for (const fs::path& other : {dir, dir.parent_path()}) {
+    const Result refused = Dasr("report " + dir.string() + " --out " + other.string());
+    EXPECT_EQ(refused.exit_code, 2) << refused.output;
+    EXPECT_NE(refused.output.find("not a report folder"), std::string::npos) << refused.output;
+  }
+  EXPECT_TRUE(fs::exists(dir / "campaign.sqlite"));
+}
+
+TEST(Report, AScenarioChangedSinceTheRunIsRefusedNotReportedWrongly) {
+  const fs::path dir = testing::TempDir("report_changed");
+  fs::create_directories(dir);
+  std::string scenario = ReadAll(std::string(DASR_SOURCE_DIR) + "/tests/data/short_S1.toml");
+  const std::string robot = "\"../../campaigns/robots/paper.toml\"";
+  scenario.replace(scenario.find(robot), robot.size(), "\"" + std::string(DASR_SOURCE_DIR) + "/campaigns/robots/paper.toml\"");
+  std::ofstream(dir / "short_S1.toml") << scenario;
+  std::string campaign = ReadAll(std::string(DASR_SOURCE_DIR) + "/tests/data/campaigns/failing.toml");
+  campaign.replace(campaign.find("../short_S1.toml"), 16, "short_S1.toml");
+  std::ofstream(dir / "c.toml") << campaign;
+  ASSERT_EQ(Dasr("run " + (dir / "c.toml").string() + " --no-report --out " + (dir / "out").string()).exit_code, 0);
+  std::ofstream(dir / "short_S1.toml", std::ios::app) << "\n# edited after the run\n";
+  for (const std::string command : {"report ", "stats ", "fit "}) {
+    const Result r = Dasr(command + (dir / "out").string());
+    EXPECT_EQ(r.exit_code, 2) << command << r.output;
+    EXPECT_NE(r.output.find("has changed since it ran"), std::string::npos) << command << r.output;
+  }
 }
 
 }  // namespace
