@@ -67,7 +67,10 @@ Campaign ParseCampaign(const std::string& text, const std::string& source) {
   } catch (const InputError& e) {
     throw InputError(std::string(e.what()) + " (the scenario named by 'scenario' in " + source + ")");
   }
-  c.hash = HashText(text + '\0' + scenario_text);
+  // Everything the rows depend on: the campaign, its scenario and the scenario's robot files.
+  std::string hashed = text + '\0' + scenario_text;
+  for (const std::string& robot : c.base.robot_texts) hashed += '\0' + robot;
+  c.hash = HashText(hashed);
   const long long trials = root.Integer("trials");
   if (trials <= 0) root.Fail("trials", "must be a positive number of trials");
   c.trials = trials;

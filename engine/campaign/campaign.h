@@ -47,7 +47,7 @@ struct Campaign {
   std::string description;
   std::string source;    ///< where it was read from
   std::string text;      ///< the campaign file as read
-  std::string hash;      ///< of the campaign text and its base scenario's text (hex FNV-1a 64)
+  std::string hash;      ///< of the campaign text, its base scenario's and its robot files' (hex FNV-1a 64)
   std::string scenario_source;
   Scenario base;
   std::int64_t trials = 0;

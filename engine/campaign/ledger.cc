@@ -56,7 +56,7 @@ Ledger::Ledger(const std::string& dir, const Campaign& campaign, bool fresh) {
   if (existed && !hash.empty() && hash != campaign.hash) {
     db_.reset();
     throw InputError(path_ + ": holds another campaign (hash " + hash + ", this file's is " + campaign.hash +
-                     "): the campaign or its scenario changed. Rerun with --fresh to start afresh, or use another --out");
+                     "): the campaign, its scenario or its robot files changed. Rerun with --fresh to start afresh, or use another --out");
   }
   if (hash.empty()) {
     SQLite::Transaction t(*db_);
@@ -354,7 +354,7 @@ Campaign StoredCampaign(const Ledger& ledger) {
   const Campaign campaign = ParseCampaign(ledger.Manifest("campaign_text"), ledger.Manifest("campaign_source"));
   if (campaign.hash != ledger.Manifest("campaign_hash")) {
     throw InputError(ledger.path() + ": the campaign's scenario (" + campaign.scenario_source +
-                     ") has changed since it ran; its statistics and replays would differ");
+                     ") or its robot files have changed since it ran; its statistics and replays would differ");
   }
   return campaign;
 }

@@ -3,6 +3,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "planner/planner.h"
 #include "plant/plant.h"
@@ -40,6 +41,7 @@ struct Scenario {
   std::string name;
   std::string source;                           ///< where it was read from
   std::shared_ptr<const Robot> robot;           ///< the planner's model
+  std::vector<std::string> robot_texts;         ///< the robot files' texts as read (a campaign's hash covers them)
   std::shared_ptr<const Robot> plant_robot;     ///< the plant's robot (== robot unless given)
   RobotState initial;                           ///< of the plant; the planner measures it
   Vector6d initial_momentum = Vector6d::Zero(); ///< [P; L about N's origin]

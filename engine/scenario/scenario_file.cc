@@ -13,10 +13,13 @@ namespace {
 
 constexpr double kDegToRad = std::numbers::pi / 180.0;
 
-std::shared_ptr<const Robot> ReadRobot(TomlReader& root, const std::string& key, const std::string& source) {
+// The robot file named by `key`; its text is appended to `texts` (what a campaign's hash covers).
+std::shared_ptr<const Robot> ReadRobot(TomlReader& root, const std::string& key, const std::string& source,
+                                       std::vector<std::string>* texts) {
   const std::string robot_source = ResolveSource(source, root.String(key));
   try {
-    return std::make_shared<const Robot>(LoadRobotFile(robot_source));
+    texts->push_back(ReadSource(robot_source));
+    return std::make_shared<const Robot>(ParseRobot(texts->back(), robot_source));
   } catch (const InputError& e) {
     throw InputError(std::string(e.what()) + " (the robot file named by " + root.PathOf(key) + " in " + source + ")");
   }
@@ -105,8 +108,8 @@ Scenario ParseScenario(std::string_view text, const std::string& source) {
   s.source = source;
   s.name = root.String("name");
   if (root.Has("description")) root.String("description");
-  s.robot = ReadRobot(root, "robot", source);
-  s.plant_robot = root.Has("plant_robot") ? ReadRobot(root, "plant_robot", source) : s.robot;
+  s.robot = ReadRobot(root, "robot", source, &s.robot_texts);
+  s.plant_robot = root.Has("plant_robot") ? ReadRobot(root, "plant_robot", source, &s.robot_texts) : s.robot;
   s.control_period = root.PositiveNumber("control_period_s");
   s.horizon = root.PositiveNumber("horizon_s");
   if (s.horizon < s.control_period) root.Fail("horizon_s", "must be at least control_period_s");

@@ -169,18 +169,31 @@ TEST(Report, AScenarioChangedSinceTheRunIsRefusedNotReportedWrongly) {
   fs::create_directories(dir);
   std::string scenario = ReadAll(std::string(DASR_SOURCE_DIR) + "/tests/data/short_S1.toml");
   const std::string robot = "\"../../campaigns/robots/paper.toml\"";
-  scenario.replace(scenario.find(robot), robot.size(), "\"" + std::string(DASR_SOURCE_DIR) + "/campaigns/robots/paper.toml\"");
+  scenario.replace(scenario.find(robot), robot.size(), "\"robot.toml\"");
   std::ofstream(dir / "short_S1.toml") << scenario;
+  const std::string robot_text = ReadAll(std::string(DASR_SOURCE_DIR) + "/campaigns/robots/paper.toml");
+  std::ofstream(dir / "robot.toml") << robot_text;
   std::string campaign = ReadAll(std::string(DASR_SOURCE_DIR) + "/tests/data/campaigns/failing.toml");
   campaign.replace(campaign.find("../short_S1.toml"), 16, "short_S1.toml");
   std::ofstream(dir / "c.toml") << campaign;
   ASSERT_EQ(Dasr("run " + (dir / "c.toml").string() + " --no-report --out " + (dir / "out").string()).exit_code, 0);
-  std::ofstream(dir / "short_S1.toml", std::ios::app) << "\n# edited after the run\n";
-  for (const std::string command : {"report ", "stats ", "fit "}) {
-    const Result r = Dasr(command + (dir / "out").string());
-    EXPECT_EQ(r.exit_code, 2) << command << r.output;
-    EXPECT_NE(r.output.find("has changed since it ran"), std::string::npos) << command << r.output;
+  ASSERT_EQ(Dasr("report " + (dir / "out").string()).exit_code, 0);
+  // The robot file edited, then (restored) the scenario file edited: each is refused.
+  for (const fs::path& edited : {dir / "robot.toml", dir / "short_S1.toml"}) {
+    const std::string before = ReadAll(edited);
+    std::ofstream(edited, std::ios::app) << "\n# edited after the run\n";
+    for (const std::string command : {"report ", "stats ", "fit "}) {
+      const Result r = Dasr(command + (dir / "out").string());
+      EXPECT_EQ(r.exit_code, 2) << edited << " " << command << r.output;
+      EXPECT_NE(r.output.find("have changed since it ran"), std::string::npos) << command << r.output;
+    }
+    std::ofstream(edited, std::ios::trunc) << before;
   }
+  // Resuming with an edited robot file is refused too (rows would mix two robots).
+  std::ofstream(dir / "robot.toml", std::ios::app) << "\n# edited\n";
+  const Result resumed = Dasr("run " + (dir / "c.toml").string() + " --no-report --out " + (dir / "out").string());
+  EXPECT_EQ(resumed.exit_code, 2) << resumed.output;
+  EXPECT_NE(resumed.output.find("holds another campaign"), std::string::npos) << resumed.output;
 }
 
 }  // namespace
