@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <map>
 #include <memory>
+#include <optional>
 #include <vector>
 #include <exception>
 #include <filesystem>
@@ -148,22 +149,22 @@ int ReplayCommand(const std::string& dir, long long trial, const std::string& ou
   dasr::WriteSeriesCsv(path, record.series);
   std::printf("trial %lld: %s%s%s\ninputs %s\nwrote %s\n", trial, dasr::ToString(record.outcome),
               record.detail.empty() ? "" : ": ", record.detail.c_str(), record.inputs_json.c_str(), path.c_str());
-  std::string outcome, inputs;
-  const std::map<std::string, double> stored = ledger.StoredMetrics(trial, &outcome, &inputs);
-  if (stored.empty()) {
+  const std::optional<dasr::Ledger::Row> stored = ledger.StoredRow(trial);
+  if (!stored) {
     std::printf("(trial %lld is not in the ledger yet: nothing to compare)\n", trial);
     return 0;
   }
+  const dasr::Ledger::Row now = dasr::Ledger::RowOf(record);
   int differences = 0;
-  for (const dasr::MetricDef& m : dasr::NumericMetrics()) {
-    const double now = m.get(record.metrics), then = stored.at(m.name);
-    const bool same = (std::isnan(now) || std::isinf(now)) ? std::isnan(then) : now == then;  // NULL holds non-finite
+  for (std::size_t i = 0; i < now.metrics.size(); ++i) {
+    const double x = now.metrics[i], then = stored->metrics[i];
+    const bool same = std::isfinite(x) ? x == then : std::isnan(then);  // NULL holds non-finite
     if (!same) {
-      std::printf("differs: %s stored %.17g, replayed %.17g\n", m.name, then, now);
+      std::printf("differs: %s stored %.17g, replayed %.17g\n", dasr::NumericMetrics()[i].name, then, x);
       ++differences;
     }
   }
-  if (outcome != dasr::ToString(record.outcome) || inputs != record.inputs_json) ++differences;
+  if (now.outcome != stored->outcome || now.inputs != stored->inputs) ++differences;
   std::printf(differences == 0 ? "bit-for-bit identical to the stored row\n" : "%d differences from the stored row\n", differences);
   return differences == 0 ? 0 : 1;
 }

@@ -148,8 +148,7 @@ Campaign ParseCampaign(const std::string& text, const std::string& source) {
 }
 
 Campaign LoadCampaign(const std::string& path_or_name) {
-  const std::string builtin = BuiltinSourceByName("campaigns", path_or_name);
-  const std::string source = builtin.empty() ? path_or_name : builtin;
+  const std::string source = SourceFor("campaigns", path_or_name);
   return ParseCampaign(ReadSource(source), source);
 }
 

@@ -129,12 +129,15 @@ std::string Ledger::Manifest(const std::string& key) const {
   return q.executeStep() ? q.getColumn(0).getString() : "";
 }
 
-std::vector<std::int64_t> Ledger::DoneTrials() const {
+std::vector<std::int64_t> Ledger::TrialList(const std::string& sql, int limit) const {
   std::vector<std::int64_t> out;
-  SQLite::Statement q(*db_, "SELECT trial FROM trials ORDER BY trial");
+  SQLite::Statement q(*db_, sql);
+  if (limit >= 0) q.bind(1, limit);
   while (q.executeStep()) out.push_back(q.getColumn(0).getInt64());
   return out;
 }
+
+std::vector<std::int64_t> Ledger::DoneTrials() const { return TrialList("SELECT trial FROM trials ORDER BY trial"); }
 
 Ledger::Row Ledger::RowOf(const TrialRecord& r) {
   Row row{r.index, ToString(r.outcome), r.detail, r.inputs_json, {}, r.metrics.base_hold_end};
@@ -181,19 +184,11 @@ bool Ledger::HasSeries(std::int64_t trial) const {
 
 std::vector<std::int64_t> Ledger::Worst(const std::string& metric, int count) const {
   if (FindMetric(metric) == nullptr) return {};
-  std::vector<std::int64_t> out;
-  SQLite::Statement q(*db_, "SELECT trial FROM trials WHERE " + metric + " IS NOT NULL ORDER BY " + metric +
-                                " DESC, trial LIMIT ?");
-  q.bind(1, count);
-  while (q.executeStep()) out.push_back(q.getColumn(0).getInt64());
-  return out;
+  return TrialList("SELECT trial FROM trials WHERE " + metric + " IS NOT NULL ORDER BY " + metric + " DESC, trial LIMIT ?", count);
 }
 
 std::vector<std::int64_t> Ledger::NonPassing() const {
-  std::vector<std::int64_t> out;
-  SQLite::Statement q(*db_, "SELECT trial FROM trials WHERE outcome != 'pass' ORDER BY trial");
-  while (q.executeStep()) out.push_back(q.getColumn(0).getInt64());
-  return out;
+  return TrialList("SELECT trial FROM trials WHERE outcome != 'pass' ORDER BY trial");
 }
 
 std::map<std::string, std::int64_t> Ledger::OutcomeCounts() const {
@@ -203,20 +198,14 @@ std::map<std::string, std::int64_t> Ledger::OutcomeCounts() const {
   return counts;
 }
 
-std::vector<std::int64_t> Ledger::SeriesTrials() const {
-  std::vector<std::int64_t> out;
-  SQLite::Statement q(*db_, "SELECT trial FROM series ORDER BY trial");
-  while (q.executeStep()) out.push_back(q.getColumn(0).getInt64());
-  return out;
-}
+std::vector<std::int64_t> Ledger::SeriesTrials() const { return TrialList("SELECT trial FROM series ORDER BY trial"); }
 
 std::int64_t Ledger::SeriesCount() const { return db_->execAndGet("SELECT COUNT(*) FROM series").getInt64(); }
 
 std::string Ledger::ExportCsv() const {
-  std::string names;
-  for (const MetricDef& m : NumericMetrics()) names += std::string(",") + m.name;
-  std::string out = "trial,outcome,detail,inputs" + names + ",base_hold_end\n";
-  SQLite::Statement q(*db_, "SELECT trial, outcome, detail, inputs" + names + ", base_hold_end FROM trials ORDER BY trial");
+  std::string out = "trial,outcome,detail,inputs";
+  for (const MetricDef& m : NumericMetrics()) out += std::string(",") + m.name;
+  out += ",base_hold_end\n";
   auto quote = [](const std::string& s) {
     std::string o = "\"";
     for (char c : s) {
@@ -226,15 +215,10 @@ std::string Ledger::ExportCsv() const {
     o.push_back('"');
     return o;
   };
-  const int n_metrics = static_cast<int>(NumericMetrics().size());
-  while (q.executeStep()) {
-    out += fmt::format("{},{},{},{}", q.getColumn(0).getInt64(), q.getColumn(1).getString(),
-                       quote(q.getColumn(2).getString()), quote(q.getColumn(3).getString()));
-    for (int i = 0; i < n_metrics; ++i) {
-      const SQLite::Column c = q.getColumn(4 + i);
-      out += c.isNull() ? "," : fmt::format(",{:.17g}", c.getDouble());
-    }
-    out += fmt::format(",{}\n", q.getColumn(4 + n_metrics).getString());
+  for (const Row& r : Rows()) {
+    out += fmt::format("{},{},{},{}", r.trial, r.outcome, quote(r.detail), quote(r.inputs));
+    for (const double x : r.metrics) out += std::isnan(x) ? "," : fmt::format(",{:.17g}", x);  // NaN: stored as NULL
+    out += fmt::format(",{}\n", r.base_hold_end);
   }
   return out;
 }
@@ -285,10 +269,12 @@ void Ledger::StoreFit(const std::string& channel, int n, double alpha, double al
   q.exec();
 }
 
-std::vector<Ledger::Row> Ledger::Rows() const {
+std::vector<Ledger::Row> Ledger::SelectRows(const std::string& where, std::int64_t trial) const {
   std::string names;
   for (const MetricDef& m : NumericMetrics()) names += std::string(", ") + m.name;
-  SQLite::Statement q(*db_, "SELECT trial, outcome, detail, inputs" + names + ", base_hold_end FROM trials ORDER BY trial");
+  SQLite::Statement q(*db_, "SELECT trial, outcome, detail, inputs" + names + ", base_hold_end FROM trials WHERE " + where +
+                                " ORDER BY trial");
+  if (trial >= 0) q.bind(1, static_cast<int64_t>(trial));
   std::vector<Row> rows;
   const int n = static_cast<int>(NumericMetrics().size());
   while (q.executeStep()) {
@@ -301,6 +287,14 @@ std::vector<Ledger::Row> Ledger::Rows() const {
     rows.push_back(std::move(r));
   }
   return rows;
+}
+
+std::vector<Ledger::Row> Ledger::Rows() const { return SelectRows("1"); }
+
+std::optional<Ledger::Row> Ledger::StoredRow(std::int64_t trial) const {
+  std::vector<Row> rows = SelectRows("trial = ?", trial);
+  if (rows.empty()) return std::nullopt;
+  return std::move(rows.front());
 }
 
 std::int64_t Ledger::MergeFrom(const std::string& dir) {
@@ -331,23 +325,6 @@ std::int64_t Ledger::MergeFrom(const std::string& dir) {
     throw InputError(other + ": " + std::to_string(disagreeing) + " trials disagree with rows already merged");
   }
   return added;
-}
-
-std::map<std::string, double> Ledger::StoredMetrics(std::int64_t trial, std::string* outcome, std::string* inputs) const {
-  std::string names;
-  for (const MetricDef& m : NumericMetrics()) names += std::string(", ") + m.name;
-  SQLite::Statement q(*db_, "SELECT outcome, inputs" + names + " FROM trials WHERE trial = ?");
-  q.bind(1, static_cast<int64_t>(trial));
-  std::map<std::string, double> out;
-  if (!q.executeStep()) return out;
-  *outcome = q.getColumn(0).getString();
-  *inputs = q.getColumn(1).getString();
-  int i = 2;
-  for (const MetricDef& m : NumericMetrics()) {
-    const SQLite::Column c = q.getColumn(i++);
-    out[m.name] = c.isNull() ? std::numeric_limits<double>::quiet_NaN() : c.getDouble();
-  }
-  return out;
 }
 
 Campaign StoredCampaign(const Ledger& ledger) {

@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -49,8 +50,6 @@ class Ledger {
   std::int64_t SeriesCount() const;
   /// The trial table as CSV (header row; metrics with 17 significant digits), ordered by trial.
   std::string ExportCsv() const;
-  /// One stored row's metric values by name (NaN for NULL), its outcome and inputs.
-  std::map<std::string, double> StoredMetrics(std::int64_t trial, std::string* outcome, std::string* inputs) const;
   void SetManifest(const std::string& key, const std::string& value);
   /// Adds a run's wall time to the manifest's `run_seconds` (summed over resumed runs) and sets
   /// `finish_time` to now (UTC).
@@ -67,6 +66,8 @@ class Ledger {
   static Row RowOf(const TrialRecord& record);
   void InsertRow(const Row& row);
   std::vector<Row> Rows() const;
+  /// The stored row of one trial, if it is recorded.
+  std::optional<Row> StoredRow(std::int64_t trial) const;
   /// Deletes the rows (and series) of trials >= `trial`; returns how many rows went.
   std::int64_t DeleteFrom(std::int64_t trial);
   /// A retained time series (CSV text), or empty.
@@ -87,6 +88,10 @@ class Ledger {
   void CreateSchema();
   /// Demands every metric column (a ledger of another dasr version is an InputError).
   void CheckSchema() const;
+  /// The trial indices `sql` selects; `limit` >= 0 binds its one placeholder (a LIMIT).
+  std::vector<std::int64_t> TrialList(const std::string& sql, int limit = -1) const;
+  /// The rows `where` selects (an SQL condition on `trial`, or "1"), ordered by trial.
+  std::vector<Row> SelectRows(const std::string& where, std::int64_t trial = -1) const;
   std::string path_;
   std::unique_ptr<SQLite::Database> db_;
 };

@@ -53,12 +53,12 @@ std::string ResolveSource(const std::string& base_source, const std::string& rel
   return (std::filesystem::path(base_source).parent_path() / relative).lexically_normal().string();
 }
 
-std::string BuiltinSourceByName(std::string_view folder, std::string_view name) {
-  const std::string path = std::string(folder) + "/" + std::string(name) + ".toml";
+std::string SourceFor(std::string_view folder, const std::string& path_or_name) {
+  const std::string path = std::string(folder) + "/" + path_or_name + ".toml";
   for (const embedded::EmbeddedFile& file : embedded::Files()) {
     if (file.path == path) return std::string(kBuiltinPrefix) + path;
   }
-  return "";
+  return path_or_name;
 }
 
 }  // namespace dasr

@@ -31,7 +31,8 @@ std::map<std::string, std::string> SourcesRead();
 /// a "builtin:" source is returned as it is.
 std::string ResolveSource(const std::string& base_source, const std::string& relative);
 
-/// "builtin:campaigns/scenarios/<name>.toml" if that built-in file exists, else empty.
-std::string BuiltinSourceByName(std::string_view folder, std::string_view name);
+/// The source a command-line argument names: "builtin:<folder>/<name>.toml" if that built-in file
+/// exists (a shipped name such as S1 or default), else the argument itself as a path.
+std::string SourceFor(std::string_view folder, const std::string& path_or_name);
 
 }  // namespace dasr

@@ -163,8 +163,7 @@ Scenario ParseScenario(std::string_view text, const std::string& source) {
 }
 
 Scenario LoadScenario(const std::string& path_or_name) {
-  const std::string builtin = BuiltinSourceByName("campaigns/scenarios", path_or_name);
-  const std::string source = builtin.empty() ? path_or_name : builtin;
+  const std::string source = SourceFor("campaigns/scenarios", path_or_name);
   return ParseScenario(ReadSource(source), source);
 }
 
