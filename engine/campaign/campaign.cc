@@ -1,6 +1,6 @@
 #include "campaign/campaign.h"
 
-#include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <regex>
 
 #include "campaign/metrics.h"
@@ -40,9 +40,9 @@ Requirement ParseRequirement(TomlReader& root, const std::string& key, const std
     root.Fail(key, "'" + text + "': not a number");
   }
   if (FindMetric(r.metric) == nullptr) {
-    std::string known;
-    for (const MetricDef& d : NumericMetrics()) known += (known.empty() ? "" : ", ") + std::string(d.name);
-    root.Fail(key, "'" + text + "': no metric '" + r.metric + "' (known: " + known + ")");
+    std::vector<std::string> known;
+    for (const MetricDef& d : NumericMetrics()) known.emplace_back(d.name);
+    root.Fail(key, fmt::format("'{}': no metric '{}' (known: {})", text, r.metric, fmt::join(known, ", ")));
   }
   return r;
 }

@@ -3,7 +3,9 @@
 #include <Eigen/Eigenvalues>
 #include <array>
 #include <charconv>
+#include <algorithm>
 #include <cmath>
+#include <fmt/ranges.h>
 #include <fstream>
 #include <sstream>
 #include <toml++/toml.h>
@@ -183,12 +185,8 @@ std::vector<std::string> TomlReader::StringArray(const std::string& key) {
 
 std::string TomlReader::Choice(const std::string& key, const std::vector<std::string>& choices) {
   const std::string value = String(key);
-  std::string known;
-  for (const std::string& c : choices) {
-    if (c == value) return value;
-    known += (known.empty() ? "" : ", ") + c;
-  }
-  FailAt(table_->get(key), key, "expected one of: " + known);
+  if (std::find(choices.begin(), choices.end(), value) != choices.end()) return value;
+  FailAt(table_->get(key), key, fmt::format("expected one of: {}", fmt::join(choices, ", ")));
 }
 
 Eigen::Vector3d TomlReader::Direction(const std::string& key) {

@@ -15,7 +15,6 @@ class LineSlerpPath {
 
   /// The desired pose and twist at time t [s] (t < 0 gives the start, t > duration the goal).
   PoseAndTwist At(double t) const;
-  double duration() const { return duration_; }
 
  private:
   Eigen::Vector3d p_start_, delta_p_;

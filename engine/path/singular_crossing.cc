@@ -27,10 +27,13 @@ int SingularKeyJoint(SingularFamily family) {
   }
 }
 
-double SingularMeasure(const Robot& robot, const RobotState& state, SingularFamily family) {
+namespace {
+
+// SingularMeasure with `kin` as scratch (one Kinematics serves a whole scan).
+double Measure(const Robot& robot, const RobotState& state, SingularFamily family, Kinematics* scratch) {
   if (robot.num_joints(ArmId::kMission) < 6 || family == SingularFamily::kNone) return std::numeric_limits<double>::quiet_NaN();
-  Kinematics kin(robot);
-  ComputeKinematics(robot, state, &kin);
+  ComputeKinematics(robot, state, scratch);
+  const Kinematics& kin = *scratch;
   auto body = [&robot](int j) { return robot.body_index(ArmId::kMission, j); };
   const Eigen::Vector3d w = kin.p_NJ[body(3)];  // wrist centre: joint 4 (links 4, 5 have no length)
   Eigen::MatrixXd J;
@@ -45,13 +48,21 @@ double SingularMeasure(const Robot& robot, const RobotState& state, SingularFami
   return Eigen::JacobiSVD<Eigen::MatrixXd>(J).singularValues().minCoeff();
 }
 
+}  // namespace
+
+double SingularMeasure(const Robot& robot, const RobotState& state, SingularFamily family) {
+  Kinematics kin(robot);
+  return Measure(robot, state, family, &kin);
+}
+
 double SingularKeyJointValue(const Robot& robot, const RobotState& state, SingularFamily family) {
   const int k = SingularKeyJoint(family);
   if (k < 0 || robot.num_joints(ArmId::kMission) < 6) return std::numeric_limits<double>::quiet_NaN();
   RobotState probe = state;
+  Kinematics kin(robot);
   auto measure = [&](double q) {
     probe.theta_a[k] = q;
-    return SingularMeasure(robot, probe, family);
+    return Measure(robot, probe, family, &kin);
   };
   // Scan outwards from the current value for the nearest local minimum.
   const double q0 = state.theta_a[k], step = 0.005;

@@ -2,6 +2,7 @@
 
 #include <cassert>
 #include <cmath>
+#include <fmt/ranges.h>
 
 #include "common/input_error.h"
 #include "planner/sdls.h"
@@ -42,9 +43,7 @@ PlannerOptions PlannerOptions::ForName(const std::string& name, const PlannerOpt
   } else if (name == "sdls") {
     out.mission_inverse = MissionInverse::kSdls;
   } else {
-    std::string known;
-    for (const std::string& n : Names()) known += (known.empty() ? "" : ", ") + n;
-    throw InputError("unknown planner '" + name + "' (known: " + known + ")");
+    throw InputError(fmt::format("unknown planner '{}' (known: {})", name, fmt::join(Names(), ", ")));
   }
   return out;
 }

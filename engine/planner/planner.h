@@ -83,8 +83,6 @@ class Planner {
   const Kinematics& Observe(const RobotState& measured, const Kinematics& kin, PlannerWorkspace* ws) const;
   /// The rates for one period, eqs. (19)-(29) with ERRATA E1-E5.
   const PlannerCommand& Plan(const PlannerInput& input, PlannerWorkspace* ws) const;
-  const PlannerOptions& options() const { return options_; }
-  const Robot& robot() const { return robot_; }
 
  private:
   const Robot& robot_;

@@ -97,11 +97,8 @@ void ResolveGoal(const Scenario& scenario, Eigen::Vector3d* p_NE, Eigen::Quatern
     return;
   }
   RobotState at_goal = scenario.initial;
-  at_goal.theta_a = goal.mission_arm_joints;
   const auto family = static_cast<SingularFamily>(std::lround(goal.crossing_family));
-  if (family != SingularFamily::kNone) {
-    at_goal.theta_a = CrossingGoalJoints(*scenario.robot, scenario.initial, goal.mission_arm_joints, family, goal.crossing_offset);
-  }
+  at_goal.theta_a = CrossingGoalJoints(*scenario.robot, scenario.initial, goal.mission_arm_joints, family, goal.crossing_offset);
   Kinematics kin(*scenario.robot);
   ComputeKinematics(*scenario.robot, at_goal, &kin);
   *p_NE = kin.p_NE;
@@ -213,7 +210,8 @@ ScenarioResult RunScenario(const Scenario& scenario, const RunOptions& options) 
     const Vector6d e_ee = PoseError(truth.p_NE, Eigen::Quaterniond(truth.R_NE), desired);
     const Vector6d e_base = PoseError(truth.p_NC0, plant.state().q_NB, desired_base);
     const double pos = e_ee.head<3>().norm(), att = AttitudeErrorAngle(e_ee) * kRadToDeg;
-    const double base_pos = e_base.head<3>().norm(), base_att = AttitudeErrorAngle(e_base) * kRadToDeg;
+    const double base_att_rad = AttitudeErrorAngle(e_base);
+    const double base_pos = e_base.head<3>().norm(), base_att = base_att_rad * kRadToDeg;
     double body_momentum = 0.0;
     const double residual = plant.MomentumResidual(&body_momentum);
     if (!std::isfinite(pos + att + base_pos + base_att + residual) || !plant.velocity().V0.allFinite()) {
@@ -243,7 +241,7 @@ ScenarioResult RunScenario(const Scenario& scenario, const RunOptions& options) 
       m.peak_wheel_speed_rad_s = std::max(m.peak_wheel_speed_rad_s, applied.wheel_speeds.cwiseAbs().maxCoeff());
     }
     const bool within = base_pos < scenario.base_hold_position_tolerance &&
-                        AttitudeErrorAngle(e_base) < scenario.base_hold_attitude_tolerance;
+                        base_att_rad < scenario.base_hold_attitude_tolerance;
     const char* reason = cmd.balance.sigma_min < scenario.planner.xi ? "balance_arm_singular"
                          : plant.joint_rate_limited()                ? "joint_rate_limit"
                          : plant.wheel_speed_limited()               ? "wheel_speed_limit"

@@ -6,6 +6,7 @@
 #include "common/input_error.h"
 #include "common/toml_reader.h"
 #include "math/so3.h"
+#include "path/singular_crossing.h"
 #include "robot/robot_file.h"
 
 namespace dasr {
@@ -31,7 +32,7 @@ void ReadGoal(TomlReader& t, PathGoal* goal) {
     goal->mission_arm_joints = t.Vector("mission_arm_joints_rad");
     if (t.Has("crossing_family")) {
       const std::string family = t.Choice("crossing_family", {"none", "wrist", "elbow", "shoulder"});
-      goal->crossing_family = family == "none" ? 0 : family == "wrist" ? 1 : family == "elbow" ? 2 : 3;
+      goal->crossing_family = static_cast<int>(SingularFamilyFromName(family));
       goal->crossing_offset = t.Number("crossing_offset_rad");
     }
     if (t.Has("turn_axis") || t.Has("turn_angle_rad")) {
