@@ -17,7 +17,9 @@ std::string FitCampaignText(const std::string& dir, double confidence) {
   out += fmt::format("{:<24} {:>6} {:>28} {:>28} {:>10}\n", "channel", "trials", "alpha [interval]", "beta [interval] 1/s",
                      "series fits");
   for (const ChannelRates& c : channels) {
-    for (const TrialRate& r : c.trials) ledger.StoreTrialRate(r.trial, c.channel, r.k_hat, r.se, r.quality, r.source);
+    ledger.InOneTransaction([&] {
+      for (const TrialRate& r : c.trials) ledger.StoreTrialRate(r.trial, c.channel, r.k_hat, r.se, r.quality, r.source);
+    });
     const analysis::LineFit& fit = c.fit;
     if (!fit.valid) {
       if (c.k.size() < 3) {

@@ -114,10 +114,12 @@ class Dispenser {
 };
 
 // Rank 0's side of a phase: serve requests, take results, and compute on its own threads too.
-void RootPhase(int phase, const MpiSession& mpi, tbb::task_arena& arena, int threads, const Campaign& campaign,
-               const std::vector<std::int64_t>& indices, bool record_series, std::function<std::int64_t()> stop_at,
-               const std::function<void(const TrialOutput&)>& write, std::vector<std::int64_t>* per_rank) {
-  per_rank->assign(static_cast<std::size_t>(mpi.size()), 0);
+// Returns how many trials each rank computed.
+std::vector<std::int64_t> RootPhase(int phase, const MpiSession& mpi, tbb::task_arena& arena, int threads,
+                                    const Campaign& campaign, const std::vector<std::int64_t>& indices, bool record_series,
+                                    std::function<std::int64_t()> stop_at,
+                                    const std::function<void(const TrialOutput&)>& write) {
+  std::vector<std::int64_t> counted(static_cast<std::size_t>(mpi.size()), 0);  // trials each rank computed
   Dispenser dispenser(indices, std::move(stop_at));
   BackgroundTrials local(arena, threads, campaign, record_series, [&]() -> std::optional<std::int64_t> {
     const std::vector<std::int64_t> one = dispenser.Take(1);
@@ -150,7 +152,7 @@ void RootPhase(int phase, const MpiSession& mpi, tbb::task_arena& arena, int thr
     if (Probe(MPI_ANY_SOURCE, TagResult(phase), &status)) {
       for (const TrialOutput& out : DecodeBatch(ReceiveBytes(status))) {
         write(out);
-        ++(*per_rank)[static_cast<std::size_t>(status.MPI_SOURCE)];
+        ++counted[static_cast<std::size_t>(status.MPI_SOURCE)];
         --outstanding;
       }
       busy = true;
@@ -161,7 +163,7 @@ void RootPhase(int phase, const MpiSession& mpi, tbb::task_arena& arena, int thr
         local_done = true;
       } else {
         write(out);
-        ++(*per_rank)[0];
+        ++counted[0];
       }
     }
     pending.remove_if([](Pending& p) {
@@ -172,6 +174,7 @@ void RootPhase(int phase, const MpiSession& mpi, tbb::task_arena& arena, int thr
     backoff.Wait(busy);
   }
   for (Pending& p : pending) MPI_Wait(&p.request, MPI_STATUS_IGNORE);
+  return counted;
 }
 
 // A worker rank's side: keep `threads + 1` trials queued or running, send each result back.
@@ -301,9 +304,7 @@ Campaign LoadCampaignEverywhere(const std::string& path_or_name, const MpiSessio
 }
 
 CampaignSummary RunCampaignMpi(const Campaign& campaign, const CampaignRunOptions& options, const MpiSession& mpi) {
-  const int threads = options.threads > 0
-                          ? options.threads
-                          : std::max(1, static_cast<int>(std::thread::hardware_concurrency()) / mpi.local_size());
+  const int threads = options.threads > 0 ? options.threads : std::max(1, ThreadCount(0) / mpi.local_size());
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
   tbb::task_arena arena(threads);
 
@@ -320,12 +321,12 @@ CampaignSummary RunCampaignMpi(const Campaign& campaign, const CampaignRunOption
       WorkerPhase(2, arena, threads, campaign, true);
       return share;
     }
-    std::vector<std::int64_t> per_rank, series_per_rank;
-    RootPhase(1, mpi, arena, threads, campaign, coordinator->Todo(), false, [&] { return coordinator->StopAt(); },
-              [&](const TrialOutput& out) { coordinator->Record(out.row); }, &per_rank);
+    const std::vector<std::int64_t> per_rank =
+        RootPhase(1, mpi, arena, threads, campaign, coordinator->Todo(), false, [&] { return coordinator->StopAt(); },
+                  [&](const TrialOutput& out) { coordinator->Record(out.row); });
     const std::vector<std::int64_t> keep = coordinator->EndRows();
     RootPhase(2, mpi, arena, threads, campaign, keep, true, [] { return std::numeric_limits<std::int64_t>::max(); },
-              [&](const TrialOutput& out) { coordinator->RecordSeries(out.row.trial, out.series); }, &series_per_rank);
+              [&](const TrialOutput& out) { coordinator->RecordSeries(out.row.trial, out.series); });
     CampaignSummary summary = coordinator->Finish();
     summary.per_rank = per_rank;
     return summary;

@@ -36,8 +36,6 @@ struct Reader {
   }
 };
 
-}  // namespace
-
 std::string Encode(const TrialOutput& output) {
   const Ledger::Row& r = output.row;
   std::string out;
@@ -69,6 +67,8 @@ TrialOutput Decode(const std::string& bytes) {
   if (in.at != bytes.size()) throw std::runtime_error("MPI message has trailing bytes");
   return output;
 }
+
+}  // namespace
 
 std::string EncodeBatch(const std::vector<TrialOutput>& outputs) {
   std::string out;

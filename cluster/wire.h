@@ -8,13 +8,9 @@
 
 namespace dasr::cluster {
 
-/// A finished trial as bytes for an MPI message, and back. Doubles travel as their bit patterns,
-/// so a row written by rank 0 is bit-identical to the row the computing rank produced.
-std::string Encode(const TrialOutput& output);
-/// Throws std::runtime_error for a truncated or malformed message.
-TrialOutput Decode(const std::string& bytes);
-
-/// Several finished trials in one message, and back.
+/// Finished trials as the bytes of one MPI message, and back. Doubles travel as their bit patterns,
+/// so a row written by rank 0 is bit-identical to the row the computing rank produced. Decoding
+/// throws std::runtime_error for a truncated or malformed message.
 std::string EncodeBatch(const std::vector<TrialOutput>& outputs);
 std::vector<TrialOutput> DecodeBatch(const std::string& bytes);
 

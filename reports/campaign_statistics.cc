@@ -18,9 +18,8 @@ CampaignStatistics ComputeCampaignStatistics(const Campaign& campaign, const std
   s.passed = std::count_if(rows.begin(), rows.end(), [](const Ledger::Row& r) { return r.outcome == "pass"; });
   s.pass = analysis::ClopperPearson(s.passed, s.n, confidence);
   for (const Requirement& req : campaign.requirements) {
-    const int column = MetricIndex(req.metric);
     RequirementVerdict v{req.text, 0, s.n, {}, 0.0};
-    for (const Ledger::Row& r : rows) v.met += req.Holds(r.metrics[column]) ? 1 : 0;
+    for (const Ledger::Row& r : rows) v.met += req.Holds(r.metrics[req.column]) ? 1 : 0;
     v.rate = analysis::ClopperPearson(v.met, s.n, confidence);
     v.lower_bound = analysis::LowerBound(v.met, s.n, confidence);
     s.requirements.push_back(v);

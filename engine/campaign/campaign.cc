@@ -19,6 +19,8 @@ bool Requirement::Holds(double x) const {
   return x >= value;  // NaN never holds
 }
 
+bool Requirement::HoldsFor(const ScenarioMetrics& m) const { return Holds(NumericMetrics()[column].get(m)); }
+
 std::string HashText(const std::string& text) {
   std::uint64_t h = 0xcbf29ce484222325ULL;
   for (const unsigned char c : text) h = (h ^ c) * 0x100000001b3ULL;
@@ -33,13 +35,13 @@ Requirement ParseRequirement(TomlReader& root, const std::string& key, const std
   if (!std::regex_match(text, m, pattern)) {
     root.Fail(key, "'" + text + "' is not of the form 'metric < value' (or <=, >, >=)");
   }
-  Requirement r{m[1], m[2], 0.0, text};
+  Requirement r{m[1], m[2], 0.0, text, MetricIndex(m[1])};
   try {
     r.value = std::stod(m[3]);
   } catch (const std::exception&) {
     root.Fail(key, "'" + text + "': not a number");
   }
-  if (FindMetric(r.metric) == nullptr) {
+  if (r.column < 0) {
     std::vector<std::string> known;
     for (const MetricDef& d : NumericMetrics()) known.emplace_back(d.name);
     root.Fail(key, fmt::format("'{}': no metric '{}' (known: {})", text, r.metric, fmt::join(known, ", ")));

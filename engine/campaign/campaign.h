@@ -9,13 +9,18 @@
 
 namespace dasr {
 
+struct ScenarioMetrics;
+
 /// "metric < value" (or <=, >, >=) over one of NumericMetrics().
 struct Requirement {
   std::string metric;
   std::string op;  ///< "<", "<=", ">", ">="
   double value = 0.0;
   std::string text;  ///< as written
+  int column = -1;   ///< the metric's position in NumericMetrics() (and in ledger rows)
   bool Holds(double x) const;
+  /// Whether a trial's metrics meet it.
+  bool HoldsFor(const ScenarioMetrics& m) const;
 };
 
 /// Which trials keep their full time series: failures, the worst `worst_count` by `worst_metric`

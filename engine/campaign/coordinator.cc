@@ -108,7 +108,7 @@ namespace {
 bool RequirementMet(const Campaign& c, const Ledger::Row& row) {
   if (c.early_stop.requirement < 0) return false;
   const Requirement& r = c.requirements[c.early_stop.requirement];
-  return r.Holds(row.metrics[MetricIndex(r.metric)]);
+  return r.Holds(row.metrics[r.column]);
 }
 
 }  // namespace

@@ -145,17 +145,18 @@ Ledger::Row Ledger::RowOf(const TrialRecord& r) {
   return row;
 }
 
-void Ledger::Insert(const TrialRecord& r) { InsertRow(RowOf(r)); }
-
 void Ledger::InsertRow(const Row& r) {
-  const auto& metrics = NumericMetrics();
-  std::string names, marks;
-  for (const MetricDef& m : metrics) {
-    names += std::string(", ") + m.name;
-    marks += ", ?";
+  if (insert_row_ == nullptr) {
+    std::string names, marks;
+    for (const MetricDef& m : NumericMetrics()) {
+      names += std::string(", ") + m.name;
+      marks += ", ?";
+    }
+    insert_row_ = std::make_unique<SQLite::Statement>(*db_, "INSERT OR REPLACE INTO trials (trial, outcome, detail, inputs" +
+                                                                names + ", base_hold_end) VALUES (?, ?, ?, ?" + marks + ", ?)");
   }
-  SQLite::Statement q(*db_, "INSERT OR REPLACE INTO trials (trial, outcome, detail, inputs" + names +
-                                ", base_hold_end) VALUES (?, ?, ?, ?" + marks + ", ?)");
+  SQLite::Statement& q = *insert_row_;
+  q.reset();
   int k = 1;
   q.bind(k++, static_cast<int64_t>(r.trial));
   q.bind(k++, r.outcome);
@@ -251,6 +252,12 @@ void Ledger::StoreTrialRate(std::int64_t trial, const std::string& channel, doub
   if (std::isfinite(quality)) q.bind(5, quality); else q.bind(5);
   q.bind(6, source);
   q.exec();
+}
+
+void Ledger::InOneTransaction(const std::function<void()>& writes) {
+  SQLite::Transaction t(*db_);
+  writes();
+  t.commit();
 }
 
 void Ledger::StoreFit(const std::string& channel, int n, double alpha, double alpha_lower, double alpha_upper, double beta,

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -12,6 +13,7 @@
 
 namespace SQLite {
 class Database;
+class Statement;
 }
 
 namespace dasr {
@@ -37,7 +39,6 @@ class Ledger {
   std::string Manifest(const std::string& key) const;
   /// Indices of the trials already recorded.
   std::vector<std::int64_t> DoneTrials() const;
-  void Insert(const TrialRecord& record);
   void InsertSeries(std::int64_t trial, const std::string& csv);
   bool HasSeries(std::int64_t trial) const;
   /// The trials whose time series are retained, in order.
@@ -77,6 +78,8 @@ class Ledger {
   void StoreTrialRate(std::int64_t trial, const std::string& channel, double k_hat, double se, double quality,
                       const std::string& source);
   /// Stores (replaces) one channel's rate fit k_hat = alpha k + beta in the table `fits`.
+  /// Runs `writes` (Store* calls) as one transaction: one commit instead of one per row.
+  void InOneTransaction(const std::function<void()>& writes);
   void StoreFit(const std::string& channel, int n, double alpha, double alpha_lower, double alpha_upper, double beta,
                 double beta_lower, double beta_upper);
   /// Adds every trial row and time series of the ledger in `dir` (a shard of the same campaign:
@@ -94,6 +97,7 @@ class Ledger {
   std::vector<Row> SelectRows(const std::string& where, std::int64_t trial = -1) const;
   std::string path_;
   std::unique_ptr<SQLite::Database> db_;
+  std::unique_ptr<SQLite::Statement> insert_row_;  ///< prepared once (after db_: destroyed first)
 };
 
 /// The campaign a ledger holds, parsed from its stored text (the base scenario and robot files are

@@ -7,7 +7,6 @@
 #include <fmt/format.h>
 #include <set>
 #include <thread>
-#include <variant>
 
 #include "campaign/coordinator.h"
 #include "campaign/trial_pipeline.h"

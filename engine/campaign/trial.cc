@@ -88,7 +88,7 @@ TrialRecord EvaluateTrial(const Scenario& base, const std::vector<AppliedValue>&
     record.detail = result.message;
   } else {
     for (const Requirement& r : requirements) {
-      if (!r.Holds(FindMetric(r.metric)->get(record.metrics))) record.detail += (record.detail.empty() ? "" : "; ") + r.text;
+      if (!r.HoldsFor(record.metrics)) record.detail += (record.detail.empty() ? "" : "; ") + r.text;
     }
     record.outcome = record.detail.empty() ? TrialOutcome::kPass : TrialOutcome::kRequirementViolated;
   }
