@@ -10,9 +10,10 @@ namespace dasr {
 std::string FitCampaignText(const std::string& dir, double confidence) {
   Ledger ledger(dir);
   const Campaign campaign = StoredCampaign(ledger);
-  const std::vector<ChannelRates> channels = IdentifyCampaignRates(ledger, campaign, confidence);
+  const std::vector<Ledger::Row> rows = ledger.Rows();
+  const std::vector<ChannelRates> channels = IdentifyCampaignRates(ledger, rows, campaign, confidence);
   std::string out = fmt::format("campaign {}: rates identified from {} trials; gains as realised by a ZOH of {:g} s; "
-                                "confidence {:.0f}%\n\n", campaign.name, ledger.Rows().size(), campaign.base.control_period,
+                                "confidence {:.0f}%\n\n", campaign.name, rows.size(), campaign.base.control_period,
                                 100 * confidence);
   out += fmt::format("{:<24} {:>6} {:>28} {:>28} {:>10}\n", "channel", "trials", "alpha [interval]", "beta [interval] 1/s",
                      "series fits");
@@ -21,20 +22,20 @@ std::string FitCampaignText(const std::string& dir, double confidence) {
       for (const TrialRate& r : c.trials) ledger.StoreTrialRate(r.trial, c.channel, r.k_hat, r.se, r.quality, r.source);
     });
     const analysis::LineFit& fit = c.fit;
-    if (!fit.valid) {
-      if (c.k.size() < 3) {
+    switch (c.kind) {
+      case ChannelRates::Kind::kNoWindows:
         out += fmt::format("{:<24} {:>6} {:>28}\n", c.channel, c.k.size(), "no decay windows");
-      } else {  // one gain: the ratio alpha = mean k_hat / k, beta undefined
-        const analysis::MeanInterval& mean = c.k_hat_mean;
-        const double k = c.k[0];
+        break;
+      case ChannelRates::Kind::kOneGain:  // alpha = mean k_hat / k, beta undefined
         out += fmt::format("{:<24} {:>6}   {:.4f} [{:.4f}, {:.4f}]   (one gain, k = {:g}: alpha = mean k_hat / k) {:>4}\n",
-                           c.channel, c.k.size(), mean.mean / k, mean.lower / k, mean.upper / k, k, c.from_series);
-      }
-      continue;
+                           c.channel, c.k.size(), c.ratio, c.ratio_lower, c.ratio_upper, c.k[0], c.from_series);
+        break;
+      case ChannelRates::Kind::kLine:
+        out += fmt::format("{:<24} {:>6}   {:.4f} [{:.4f}, {:.4f}]   {:+.4f} [{:+.4f}, {:+.4f}] {:>10}\n", c.channel, fit.n,
+                           fit.alpha, fit.alpha_lower, fit.alpha_upper, fit.beta, fit.beta_lower, fit.beta_upper, c.from_series);
+        ledger.StoreFit(c.channel, fit.n, fit.alpha, fit.alpha_lower, fit.alpha_upper, fit.beta, fit.beta_lower, fit.beta_upper);
+        break;
     }
-    out += fmt::format("{:<24} {:>6}   {:.4f} [{:.4f}, {:.4f}]   {:+.4f} [{:+.4f}, {:+.4f}] {:>10}\n", c.channel, fit.n, fit.alpha,
-                       fit.alpha_lower, fit.alpha_upper, fit.beta, fit.beta_lower, fit.beta_upper, c.from_series);
-    ledger.StoreFit(c.channel, fit.n, fit.alpha, fit.alpha_lower, fit.alpha_upper, fit.beta, fit.beta_lower, fit.beta_upper);
   }
   return out;
 }

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "analysis/rate_fit.h"
 #include "campaign/metrics.h"
@@ -10,26 +11,10 @@
 namespace dasr {
 namespace {
 
-struct Channel {
-  const char* name;
-  const char* metric;    // the running estimate's column
-  const char* gain_key;  // the dispersed parameter that holds the chosen gain
-  int gain_axis;         // which axis of the 6-vector
-  int csv_column;        // 0-based column of the retained series CSV (position / attitude norms)
-  bool end_effector;
-};
-
-const Channel kChannels[] = {
-    {"end-effector position", "rate_ee_position_per_s", "planner.k_e_per_s", 0, 4, true},
-    {"end-effector attitude", "rate_ee_attitude_per_s", "planner.k_e_per_s", 3, 8, true},
-    {"base position", "rate_base_position_per_s", "planner.k_0_per_s", 0, 18, false},
-    {"base attitude", "rate_base_attitude_per_s", "planner.k_0_per_s", 3, 22, false},
-};
-
 // The Ceres fit over the same window as the running estimate, from a retained series.
-analysis::RateFit SeriesRate(const std::string& csv, int column, double window_start, bool with_floor) {
+analysis::RateFit SeriesRate(const SeriesTable& series, int column, double window_start, bool with_floor) {
   std::vector<double> t, e;
-  for (const std::vector<double>& row : ParseSeriesCsv(csv).rows) {
+  for (const std::vector<double>& row : series.rows) {
     if (row[0] >= window_start && row[0] < window_start + 0.5) t.push_back(row[0]), e.push_back(row[column]);
   }
   analysis::RateFitOptions options;
@@ -65,24 +50,37 @@ double LastPulseEnd(const Campaign& campaign, const nlohmann::json& inputs) {
 
 }  // namespace
 
-std::vector<ChannelRates> IdentifyCampaignRates(const Ledger& ledger, const Campaign& campaign, double confidence) {
+const std::vector<ErrorChannel>& ErrorChannels() {
+  static const std::vector<ErrorChannel> channels = {
+      {"end-effector position", "ee_position_error_m", "|e_p| [m]", "rate_ee_position_per_s", "planner.k_e_per_s", 0, true},
+      {"end-effector attitude", "ee_attitude_error_deg", "angle [deg]", "rate_ee_attitude_per_s", "planner.k_e_per_s", 3, true},
+      {"base position", "base_position_error_m", "|e_0p| [m]", "rate_base_position_per_s", "planner.k_0_per_s", 0, false},
+      {"base attitude", "base_attitude_error_deg", "angle [deg]", "rate_base_attitude_per_s", "planner.k_0_per_s", 3, false},
+  };
+  return channels;
+}
+
+std::vector<ChannelRates> IdentifyCampaignRates(const Ledger& ledger, const std::vector<Ledger::Row>& rows,
+                                                const Campaign& campaign, double confidence) {
   const double h = campaign.base.control_period;
-  const std::vector<Ledger::Row> rows = ledger.Rows();
   const int singular_end = MetricIndex("singular_end_s");
-  std::vector<ChannelRates> out;
-  for (const Channel& c : kChannels) {
-    ChannelRates channel;
-    channel.channel = c.name;
-    const int column = MetricIndex(c.metric);
-    const Vector6d& nominal = c.end_effector ? campaign.base.planner.k_e : campaign.base.planner.k_0;
-    for (const Ledger::Row& r : rows) {
-      const nlohmann::json inputs = nlohmann::json::parse(r.inputs);
-      TrialRate rate{r.trial, r.metrics[column], std::nan(""), std::nan(""), "running estimate"};
-      const double pulse_end = LastPulseEnd(campaign, inputs);
-      const double start = c.end_effector ? (std::isfinite(r.metrics[singular_end]) ? r.metrics[singular_end] : 0.0) + 0.1
-                                          : pulse_end + 0.1;
-      if ((c.end_effector || pulse_end >= 0) && ledger.HasSeries(r.trial)) {
-        const analysis::RateFit fitted = SeriesRate(ledger.Series(r.trial), c.csv_column, start, Noisy(campaign, inputs));
+  const std::vector<ErrorChannel>& channels = ErrorChannels();
+  std::vector<ChannelRates> out(channels.size());
+  for (std::size_t c = 0; c < channels.size(); ++c) out[c].channel = channels[c].name;
+  for (const Ledger::Row& r : rows) {  // each trial's inputs and series read once for every channel
+    const nlohmann::json inputs = nlohmann::json::parse(r.inputs);
+    const double pulse_end = LastPulseEnd(campaign, inputs);
+    const bool noisy = Noisy(campaign, inputs);
+    const std::optional<SeriesTable> series =
+        ledger.HasSeries(r.trial) ? std::optional<SeriesTable>(ParseSeriesCsv(ledger.Series(r.trial))) : std::nullopt;
+    for (std::size_t c = 0; c < channels.size(); ++c) {
+      const ErrorChannel& ch = channels[c];
+      ChannelRates& channel = out[c];
+      TrialRate rate{r.trial, r.metrics[MetricIndex(ch.rate_metric)], std::nan(""), std::nan(""), "running estimate"};
+      const double start = ch.end_effector ? (std::isfinite(r.metrics[singular_end]) ? r.metrics[singular_end] : 0.0) + 0.1
+                                           : pulse_end + 0.1;
+      if ((ch.end_effector || pulse_end >= 0) && series) {
+        const analysis::RateFit fitted = SeriesRate(*series, series->Column(ch.series_column), start, noisy);
         if (fitted.converged && fitted.samples >= 10) {
           rate = {r.trial, fitted.k, fitted.k_se, fitted.rms_log_residual, "ceres"};
           ++channel.from_series;
@@ -91,15 +89,22 @@ std::vector<ChannelRates> IdentifyCampaignRates(const Ledger& ledger, const Camp
       if (!std::isfinite(rate.k_hat)) continue;
       channel.trials.push_back(rate);
       if (rate.k_hat * h >= 1.0) continue;  // faster than a ZOH of period h can realise
-      double gain = nominal[c.gain_axis];
-      if (inputs.contains(c.gain_key)) gain = inputs[c.gain_key][c.gain_axis].get<double>();
+      const Vector6d& nominal = ch.end_effector ? campaign.base.planner.k_e : campaign.base.planner.k_0;
+      const double gain = inputs.contains(ch.gain_key) ? inputs[ch.gain_key][ch.gain_axis].get<double>() : nominal[ch.gain_axis];
       channel.k.push_back(gain);
       channel.k_hat.push_back(analysis::GainForRate(rate.k_hat, h));
-      channel.k_trials.push_back(r.trial);
     }
+  }
+  for (ChannelRates& channel : out) {
     channel.fit = analysis::FitLine(channel.k, channel.k_hat, confidence);
-    if (!channel.fit.valid && channel.k.size() >= 3) channel.k_hat_mean = analysis::StudentT(channel.k_hat, confidence);
-    out.push_back(std::move(channel));
+    if (channel.fit.valid) {
+      channel.kind = ChannelRates::Kind::kLine;
+    } else if (channel.k.size() >= 3) {
+      channel.kind = ChannelRates::Kind::kOneGain;
+      const analysis::MeanInterval mean = analysis::StudentT(channel.k_hat, confidence);
+      const double k = channel.k[0];
+      channel.ratio = mean.mean / k, channel.ratio_lower = mean.lower / k, channel.ratio_upper = mean.upper / k;
+    }
   }
   return out;
 }

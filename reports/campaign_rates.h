@@ -20,21 +20,38 @@ struct TrialRate {
   std::string source;    ///< "ceres" (fit of the retained series) or "running estimate"
 };
 
+/// The four error channels a campaign identifies rates of: end-effector and base, position and
+/// attitude. One table for the rate fits and the report's figures.
+struct ErrorChannel {
+  const char* name;           ///< "end-effector position", ...
+  const char* series_column;  ///< the error's norm in a retained series (scenario/series_csv.h)
+  const char* axis_label;     ///< for a figure of that column
+  const char* rate_metric;    ///< the running estimate recorded in every trial
+  const char* gain_key;       ///< the dispersed parameter that holds the chosen gain
+  int gain_axis;              ///< which axis of that 6-vector
+  bool end_effector;
+};
+const std::vector<ErrorChannel>& ErrorChannels();
+
 /// One error channel over a campaign: every trial's rate, and the rates (as the gain a zero-order
 /// hold needs for them) against the chosen gains, k_hat = alpha k + beta.
 struct ChannelRates {
-  std::string channel;  ///< "end-effector position", ..., "base attitude"
+  std::string channel;  ///< ErrorChannel::name
   std::vector<TrialRate> trials;
   std::vector<double> k, k_hat;  ///< chosen gain and identified ZOH gain [1/s] of the trials in the fit
-  std::vector<std::int64_t> k_trials;  ///< their trial indices
-  int from_series = 0;                 ///< how many rates came from Ceres fits of retained series
-  analysis::LineFit fit;               ///< valid when the gains vary
-  analysis::MeanInterval k_hat_mean;   ///< with one gain (fit invalid, at least 3 trials): alpha = mean / k
+  int from_series = 0;           ///< how many rates came from Ceres fits of retained series
+  /// kLine: the gains vary and `fit` holds the line; kOneGain: one gain k = k[0] in at least 3
+  /// trials, `ratio` holds alpha = mean k_hat / k with its interval; kNoWindows: fewer than 3 rates.
+  enum class Kind { kNoWindows, kOneGain, kLine } kind = Kind::kNoWindows;
+  analysis::LineFit fit;
+  double ratio = 0, ratio_lower = 0, ratio_upper = 0;
 };
 
 /// Identifies each trial's rates (a Ceres fit of its retained time series where it has one, over
 /// the same window as the running estimate recorded during the trial, else that estimate) and fits
-/// them against the chosen gains per channel at `confidence`. Reads the ledger only.
-std::vector<ChannelRates> IdentifyCampaignRates(const Ledger& ledger, const Campaign& campaign, double confidence);
+/// them against the chosen gains per channel at `confidence`. `rows` are the ledger's; reads its
+/// retained series, each once.
+std::vector<ChannelRates> IdentifyCampaignRates(const Ledger& ledger, const std::vector<Ledger::Row>& rows,
+                                                const Campaign& campaign, double confidence);
 
 }  // namespace dasr

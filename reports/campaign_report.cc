@@ -23,19 +23,6 @@ namespace fs = std::filesystem;
 namespace dasr {
 namespace {
 
-// The error channels of the envelopes: series column, title, axis label.
-struct SeriesChannel {
-  const char* column;
-  const char* title;
-  const char* ylabel;
-};
-const SeriesChannel kSeriesChannels[] = {
-    {"ee_position_error_m", "end-effector position error", "|e_p| [m]"},
-    {"ee_attitude_error_deg", "end-effector attitude error", "angle [deg]"},
-    {"base_position_error_m", "base position error", "|e_0p| [m]"},
-    {"base_attitude_error_deg", "base attitude error", "angle [deg]"},
-};
-
 std::string Compact(const nlohmann::json& value) {
   if (value.is_number()) return fmt::format("{:.4g}", value.get<double>());
   bool equal = true;
@@ -97,7 +84,7 @@ std::vector<std::string> Findings(const ReportContent& c) {
                                     d.input, d.rho));
   }
   for (const ChannelRates& ch : c.rates) {
-    if (!ch.fit.valid) continue;
+    if (ch.kind != ChannelRates::Kind::kLine) continue;
     out.push_back(fmt::format("The {} error decays at alpha = {:.3f} [{:.3f}, {:.3f}] times the chosen gain (beta {:+.3f} 1/s, "
                               "{} trials): the ideal is alpha = 1, beta = 0.",
                               ch.channel, ch.fit.alpha, ch.fit.alpha_lower, ch.fit.alpha_upper, ch.fit.beta, ch.fit.n));
@@ -122,9 +109,12 @@ void ChooseDrivers(ReportContent* c) {
   }
 }
 
-void GatherWorst(const Ledger& ledger, const std::vector<Ledger::Row>& rows, ReportContent* c) {
+// `worst`: every trial with a key metric, largest first.
+void GatherWorst(const Ledger& ledger, const std::vector<Ledger::Row>& rows, const std::vector<std::int64_t>& worst,
+                 ReportContent* c) {
   std::vector<std::int64_t> order = ledger.NonPassing();
-  for (std::int64_t t : ledger.Worst(c->key_metric, c->options.worst_trials)) {
+  for (std::size_t i = 0; i < worst.size() && static_cast<int>(i) < c->options.worst_trials; ++i) {
+    const std::int64_t t = worst[i];
     if (std::find(order.begin(), order.end(), t) == order.end()) order.push_back(t);
   }
   if (static_cast<int>(order.size()) > c->options.worst_trials) order.resize(c->options.worst_trials);
@@ -204,12 +194,13 @@ ReportSummary WriteCampaignReport(const std::string& dir, const ReportOptions& o
   }
   const std::vector<Ledger::Row> rows = ledger.Rows();
   c.stats = ComputeCampaignStatistics(c.campaign, rows, options.confidence);
-  c.rates = IdentifyCampaignRates(ledger, c.campaign, options.confidence);
+  c.rates = IdentifyCampaignRates(ledger, rows, c.campaign, options.confidence);
   c.key_metric = FindMetric(c.campaign.retention.worst_metric) != nullptr ? c.campaign.retention.worst_metric
                  : !c.campaign.requirements.empty()                        ? c.campaign.requirements.front().metric
                                                                            : "max_position_error_m";
   ChooseDrivers(&c);
-  GatherWorst(ledger, rows, &c);
+  const std::vector<std::int64_t> worst = ledger.Worst(c.key_metric, static_cast<int>(rows.size()));
+  GatherWorst(ledger, rows, worst, &c);
   c.findings = Findings(c);
 
   const fs::path out = ReportFolder(dir, options.out_dir);
@@ -258,30 +249,34 @@ ReportSummary WriteCampaignReport(const std::string& dir, const ReportOptions& o
   }
 
   // Envelopes from the retained traces: the random sample where there is one (unbiased), the worst overlaid.
-  const std::vector<std::int64_t> kept = ledger.SeriesTrials();
-  std::map<std::int64_t, SeriesTable> series;
-  for (std::int64_t t : kept) series.emplace(t, ParseSeriesCsv(ledger.Series(t)));
+  const std::vector<std::int64_t> kept_list = ledger.SeriesTrials();
+  const std::set<std::int64_t> kept(kept_list.begin(), kept_list.end());
   const std::int64_t effective = c.manifest["stopped_at"].empty() ? c.campaign.trials : std::stoll(c.manifest["stopped_at"]);
   std::vector<std::int64_t> sample;
   for (std::int64_t t : RandomlyRetainedTrials(c.campaign, effective)) {
-    if (series.count(t)) sample.push_back(t);
+    if (kept.count(t)) sample.push_back(t);
   }
-  c.envelope_unbiased = sample.size() >= 3;
-  if (!c.envelope_unbiased) sample = kept;
-  c.envelope_traces = static_cast<int>(sample.size());
+  const bool unbiased = sample.size() >= 3;
+  if (!unbiased) sample = kept_list;
   std::vector<std::int64_t> overlay;
-  for (std::int64_t t : ledger.Worst(c.key_metric, static_cast<int>(rows.size()))) {
-    if (series.count(t) && overlay.size() < 3) overlay.push_back(t);
+  for (std::int64_t t : worst) {
+    if (kept.count(t) && overlay.size() < 3) overlay.push_back(t);
+  }
+  std::map<std::int64_t, SeriesTable> series;  // only the traces drawn
+  for (const std::vector<std::int64_t>* trials : {&sample, &overlay}) {
+    for (std::int64_t t : *trials) {
+      if (!series.count(t)) series.emplace(t, ParseSeriesCsv(ledger.Series(t)));
+    }
   }
   std::vector<EnvelopePanel> panels;
-  for (const SeriesChannel& ch : kSeriesChannels) {
+  for (const ErrorChannel& ch : ErrorChannels()) {
     if (sample.empty()) break;
-    EnvelopePanel panel{ch.title, ch.ylabel, MakeEnvelope(Traces(series, sample, ch.column), 400), {}};
+    EnvelopePanel panel{std::string(ch.name) + " error", ch.axis_label, MakeEnvelope(Traces(series, sample, ch.series_column), 400), {}};
     if (panel.envelope.t.size() < 2) continue;  // traces of trials that failed at once: nothing over time
-    const std::vector<Trace> worst = Traces(series, overlay, ch.column);
+    const std::vector<Trace> worst_traces = Traces(series, overlay, ch.series_column);
     for (std::size_t k = 0; k < overlay.size(); ++k) {
-      if (worst[k].t.size() < 2) continue;
-      panel.overlays.emplace_back(fmt::format("trial {} (worst {} #{})", overlay[k], c.key_metric, k + 1), worst[k]);
+      if (worst_traces[k].t.size() < 2) continue;
+      panel.overlays.emplace_back(fmt::format("trial {} (worst {} #{})", overlay[k], c.key_metric, k + 1), worst_traces[k]);
     }
     panels.push_back(std::move(panel));
   }
@@ -289,7 +284,7 @@ ReportSummary WriteCampaignReport(const std::string& dir, const ReportOptions& o
     add("envelopes.svg", "Errors over time",
         fmt::format("Median and 5-95% band over time of {} {} trials' retained traces (every {}th sample), log scale; the {} "
                     "trials worst by {} drawn over them.",
-                    sample.size(), c.envelope_unbiased ? "randomly chosen" : "retained (failures and worst first: biased)",
+                    sample.size(), unbiased ? "randomly chosen" : "retained (failures and worst first: biased)",
                     c.campaign.retention.stride, overlay.size(), c.key_metric),
         "envelopes", EnvelopeFigure(svg_path("envelopes.svg"), panels));
   }
@@ -297,7 +292,7 @@ ReportSummary WriteCampaignReport(const std::string& dir, const ReportOptions& o
   // Rates against gains.
   std::vector<const ChannelRates*> fitted;
   for (const ChannelRates& ch : c.rates) {
-    if (ch.k.size() >= 3) fitted.push_back(&ch);
+    if (ch.kind != ChannelRates::Kind::kNoWindows) fitted.push_back(&ch);
   }
   if (!fitted.empty()) {
     add("rates.svg", "Identified rate against chosen gain",

@@ -42,8 +42,6 @@ struct ReportContent {
   std::vector<InputLink> drivers;     ///< the rank correlations shown, strongest first
   std::string drivers_target;         ///< "failure", or the metric they are correlated with
   std::vector<WorstTrial> worst;
-  int envelope_traces = 0;
-  bool envelope_unbiased = false;  ///< from the random sample only
   std::vector<ReportFigure> figures;
 };
 

@@ -171,7 +171,7 @@ std::string RateFigure(const std::string& svg, const std::vector<const ChannelRa
       title = fmt::format("{}: alpha {:.4f} [{:.4f}, {:.4f}], beta {:+.3f} 1/s", ch.channel, f.alpha, f.alpha_lower,
                           f.alpha_upper, f.beta);
     } else {
-      title = fmt::format("{}: one gain, mean k_hat / k = {:.4f}", ch.channel, ch.k_hat_mean.mean / ch.k[0]);
+      title = fmt::format("{}: one gain, mean k_hat / k = {:.4f}", ch.channel, ch.ratio);
     }
     plots += fmt::format("set title {}\nset xlabel 'chosen gain k [1/s]'\nset ylabel 'identified rate as a ZOH gain, k_hat [1/s]' noenhanced\n",
                          Label(title));

@@ -1,6 +1,7 @@
 // The campaign report as an HTML page and as Markdown, from the content gathered in
 // campaign_report.cc. Every piece of user text (campaign name, description, file text, paths,
 // requirement text, inputs, details) passes through HtmlEscape / MarkdownEscape.
+#include <array>
 #include <cmath>
 #include <fmt/format.h>
 
@@ -80,18 +81,39 @@ std::string Manifest(const ReportContent& c) {
   return s;
 }
 
+// Each requirement's verdict, then the pass rate as the verdict on all of them together.
+std::vector<RequirementVerdict> AllVerdicts(const CampaignStatistics& s) {
+  std::vector<RequirementVerdict> all = s.requirements;
+  all.push_back({"every requirement (trial passes)", s.passed, s.n, s.pass, analysis::LowerBound(s.passed, s.n, s.confidence)});
+  return all;
+}
+
+// A channel's rate fit as table cells: trials, alpha [interval], beta [interval].
+std::array<std::string, 3> RateCells(const ChannelRates& ch) {
+  switch (ch.kind) {
+    case ChannelRates::Kind::kLine:
+      return {std::to_string(ch.fit.n), fmt::format("{:.4f} [{:.4f}, {:.4f}]", ch.fit.alpha, ch.fit.alpha_lower, ch.fit.alpha_upper),
+              fmt::format("{:+.4f} [{:+.4f}, {:+.4f}]", ch.fit.beta, ch.fit.beta_lower, ch.fit.beta_upper)};
+    case ChannelRates::Kind::kOneGain:
+      return {std::to_string(ch.k.size()),
+              fmt::format("{:.4f} [{:.4f}, {:.4f}] (one gain k = {:g}: mean k_hat / k)", ch.ratio, ch.ratio_lower, ch.ratio_upper, ch.k[0]),
+              "-"};
+    case ChannelRates::Kind::kNoWindows:
+      break;
+  }
+  return {std::to_string(ch.k.size()), "no decay windows (nothing to recover from)", "-"};
+}
+
 std::string Verdicts(const ReportContent& c) {
   const CampaignStatistics& s = c.stats;
   const std::string conf = fmt::format("{:.0f}%", 100 * s.confidence);
   std::string out = "<table>\n" + Row({"requirement", "met", "claim at " + conf + " confidence", "failure rate [" + conf + " interval]", ""}, true);
-  auto line = [&](const std::string& text, std::int64_t met, std::int64_t n, double lower_bound, const analysis::Proportion& rate) {
-    out += Row({HtmlEscape(text), fmt::format("{} / {}", met, n), "met in &ge; " + Percent(lower_bound) + " of cases",
-                fmt::format("{} [{}, {}]", Percent(1 - rate.estimate), Percent(1 - rate.upper), Percent(1 - rate.lower)),
-                met == n ? "<span class=\"badge pass\">met in every trial</span>"
-                         : fmt::format("<span class=\"badge fail\">{} violations</span>", n - met)});
-  };
-  for (const RequirementVerdict& v : s.requirements) line(v.text, v.met, v.n, v.lower_bound, v.rate);
-  line("every requirement (trial passes)", s.passed, s.n, analysis::LowerBound(s.passed, s.n, s.confidence), s.pass);
+  for (const RequirementVerdict& v : AllVerdicts(s)) {
+    out += Row({HtmlEscape(v.text), fmt::format("{} / {}", v.met, v.n), "met in &ge; " + Percent(v.lower_bound) + " of cases",
+                fmt::format("{} [{}, {}]", Percent(1 - v.rate.estimate), Percent(1 - v.rate.upper), Percent(1 - v.rate.lower)),
+                v.met == v.n ? "<span class=\"badge pass\">met in every trial</span>"
+                             : fmt::format("<span class=\"badge fail\">{} violations</span>", v.n - v.met)});
+  }
   out += "</table>\n";
   out += fmt::format("<p class=\"small\">The claim is the one-sided Clopper-Pearson bound; the failure-rate interval is two-sided "
                      "Clopper-Pearson. With no failures, {} trials prove &ldquo;met in &ge; 99%&rdquo; at {} confidence.</p>\n",
@@ -117,18 +139,8 @@ std::string MetricTable(const ReportContent& c) {
 std::string RateTable(const ReportContent& c) {
   std::string s = "<table>\n" + Row({"channel", "trials", "alpha [interval]", "beta [interval] 1/s", "rates from series fits"}, true);
   for (const ChannelRates& ch : c.rates) {
-    if (ch.fit.valid) {
-      s += Row({ch.channel, std::to_string(ch.fit.n), fmt::format("{:.4f} [{:.4f}, {:.4f}]", ch.fit.alpha, ch.fit.alpha_lower, ch.fit.alpha_upper),
-                fmt::format("{:+.4f} [{:+.4f}, {:+.4f}]", ch.fit.beta, ch.fit.beta_lower, ch.fit.beta_upper), std::to_string(ch.from_series)});
-    } else if (ch.k.size() >= 3) {
-      const double k = ch.k[0];
-      s += Row({ch.channel, std::to_string(ch.k.size()),
-                fmt::format("{:.4f} [{:.4f}, {:.4f}] (one gain k = {:g}: mean k_hat / k)", ch.k_hat_mean.mean / k, ch.k_hat_mean.lower / k,
-                            ch.k_hat_mean.upper / k, k),
-                "-", std::to_string(ch.from_series)});
-    } else {
-      s += Row({ch.channel, std::to_string(ch.k.size()), "no decay windows (nothing to recover from)", "-", "-"});
-    }
+    const auto [trials, alpha, beta] = RateCells(ch);
+    s += Row({ch.channel, trials, alpha, beta, ch.kind == ChannelRates::Kind::kNoWindows ? "-" : std::to_string(ch.from_series)});
   }
   return s + "</table>\n";
 }
@@ -197,12 +209,10 @@ std::string ReportMarkdown(const ReportContent& c) {
   std::string m = "# Campaign " + e(c.campaign.name) + "\n\n";
   for (const std::string& f : c.findings) m += "- " + e(f) + "\n";
   m += "\n## Requirement verdicts\n\n| requirement | met | claim at " + conf + " confidence | failure rate [" + conf + " interval] |\n|---|---|---|---|\n";
-  auto line = [&](const std::string& text, std::int64_t met, std::int64_t n, double lb, const analysis::Proportion& r) {
-    m += fmt::format("| {} | {} / {} | met in >= {} of cases | {} [{}, {}] |\n", e(text), met, n, Percent(lb), Percent(1 - r.estimate),
-                     Percent(1 - r.upper), Percent(1 - r.lower));
-  };
-  for (const RequirementVerdict& v : s.requirements) line(v.text, v.met, v.n, v.lower_bound, v.rate);
-  line("every requirement (trial passes)", s.passed, s.n, analysis::LowerBound(s.passed, s.n, s.confidence), s.pass);
+  for (const RequirementVerdict& v : AllVerdicts(s)) {
+    m += fmt::format("| {} | {} / {} | met in >= {} of cases | {} [{}, {}] |\n", e(v.text), v.met, v.n, Percent(v.lower_bound),
+                     Percent(1 - v.rate.estimate), Percent(1 - v.rate.upper), Percent(1 - v.rate.lower));
+  }
   m += "\n## What was run\n\n| | |\n|---|---|\n";
   for (const char* key : {"campaign_name", "campaign_source", "seed", "trials", "stopped_at", "program_version", "start_time",
                           "finish_time", "run_seconds", "host", "campaign_hash"}) {
@@ -217,12 +227,8 @@ std::string ReportMarkdown(const ReportContent& c) {
   }
   m += "\n## Convergence rate against gain (k_hat = alpha k + beta)\n\n| channel | trials | alpha | beta [1/s] |\n|---|---|---|---|\n";
   for (const ChannelRates& ch : c.rates) {
-    if (ch.fit.valid) {
-      m += fmt::format("| {} | {} | {:.4f} [{:.4f}, {:.4f}] | {:+.4f} [{:+.4f}, {:+.4f}] |\n", ch.channel, ch.fit.n, ch.fit.alpha,
-                       ch.fit.alpha_lower, ch.fit.alpha_upper, ch.fit.beta, ch.fit.beta_lower, ch.fit.beta_upper);
-    } else {
-      m += fmt::format("| {} | {} | {} | - |\n", ch.channel, ch.k.size(), ch.k.size() >= 3 ? "one gain" : "no decay windows");
-    }
+    const auto [trials, alpha, beta] = RateCells(ch);
+    m += fmt::format("| {} | {} | {} | {} |\n", ch.channel, trials, alpha, beta);
   }
   m += "\n## What drives " + e(c.drivers_target) + "\n\n| input | with | Spearman rho |\n|---|---|---|\n";
   for (const InputLink& l : c.drivers) m += fmt::format("| {} | {} | {:+.3f} |\n", e(l.input), e(l.target), l.rho);
