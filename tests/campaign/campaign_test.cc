@@ -13,17 +13,14 @@
 #include "common/builtin_files.h"
 #include "common/input_error.h"
 #include "support/input_error_matcher.h"
+#include "support/program.h"
 
 namespace dasr {
 namespace {
 
 const std::string kData = std::string(DASR_SOURCE_DIR) + "/tests/data/campaigns/";
 
-std::string FreshDir(const std::string& name) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("dasr_campaign_test_" + name);
-  std::filesystem::remove_all(dir);
-  return dir.string();
-}
+std::string FreshDir(const std::string& name) { return testing::TempDir("campaign_" + name).string(); }
 
 CampaignSummary RunInto(const Campaign& c, const std::string& dir, int threads) {
   CampaignRunOptions options;

@@ -39,8 +39,7 @@ TEST(Cli, RobotLoadsAUserFile) {
 
 TEST(Cli, BadRobotFileExitsWithCode2AndNamesFileKeyAndValue) {
   const std::filesystem::path path = std::filesystem::temp_directory_path() / "dasr_cli_bad_robot.toml";
-  std::ifstream in(std::string(DASR_SOURCE_DIR) + "/campaigns/robots/paper.toml");
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string text = ReadAll(std::string(DASR_SOURCE_DIR) + "/campaigns/robots/paper.toml");
   text.replace(text.find("mass_kg = 400.0"), 15, "mass_kg = -400.0");
   std::ofstream(path) << text;
   const Result run = Dasr("robot " + path.string());
@@ -97,8 +96,7 @@ TEST(Cli, ScenarioPlannerOverrideAndSeries) {
 }
 
 TEST(Cli, PaperWritesSeriesFiguresAndTheComparisonTable) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "dasr_cli_paper";
-  std::filesystem::remove_all(dir);
+  const std::filesystem::path dir = TempDir("cli_paper");
   const Result run = Dasr("paper " + dir.string());
   ASSERT_EQ(run.exit_code, 0) << run.output;
   for (const char* f : {"S1_pose_feedback.csv", "S1_open_loop.csv", "S2_pose_feedback.csv", "S2_open_loop.csv",
@@ -108,12 +106,10 @@ TEST(Cli, PaperWritesSeriesFiguresAndTheComparisonTable) {
     ASSERT_TRUE(std::filesystem::exists(dir / f)) << f;
     EXPECT_GT(std::filesystem::file_size(dir / f), 1000u) << f;
   }
-  std::ifstream svg(dir / "fig3_S1_end_effector_position_error.svg");
-  const std::string text((std::istreambuf_iterator<char>(svg)), std::istreambuf_iterator<char>());
+  const std::string text = ReadAll(dir / "fig3_S1_end_effector_position_error.svg");
   EXPECT_NE(text.find("<svg"), std::string::npos);
   EXPECT_NE(text.find("<path"), std::string::npos);  // curves were drawn
-  std::ifstream md(dir / "comparison.md");
-  const std::string table((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
+  const std::string table = ReadAll(dir / "comparison.md");
   EXPECT_NE(table.find("4.521e-4 m"), std::string::npos);
   EXPECT_NE(table.find("G3"), std::string::npos);
   std::filesystem::remove_all(dir);
@@ -225,9 +221,8 @@ TEST(Cli, FitIdentifiesTheRatesAndFitsThemAgainstTheGains) {
 TEST(Cli, BadCampaignFilesExitWithCode2AndLeaveNoDatabase) {
   const std::filesystem::path dir = TempDir("bad_campaign");
   std::filesystem::create_directories(dir);
-  std::string text = ReadAll(std::string(DASR_SOURCE_DIR) + "/tests/data/campaigns/small.toml");
+  std::string text = dasr::testing::TestCampaignText("small");
   text.replace(text.find("trials = 40"), 11, "trials = -40");
-  text.replace(text.find("../short_S1.toml"), 16, std::string(DASR_SOURCE_DIR) + "/tests/data/short_S1.toml");
   std::ofstream(dir / "bad.toml") << text;
   const Result r = Dasr("run " + (dir / "bad.toml").string() + " --out " + (dir / "out").string());
   EXPECT_EQ(r.exit_code, 2) << r.output;

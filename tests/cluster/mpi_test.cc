@@ -22,10 +22,10 @@ using testing::Dasr;
 using testing::ReadAll;
 using testing::Result;
 using testing::RunCommand;
+using testing::TestCampaign;
+using testing::TestCampaignText;
 
 const std::string kMpirun = "timeout 300 mpirun --allow-run-as-root --oversubscribe -n 3 ";
-
-std::string Campaign(const std::string& name) { return std::string(DASR_SOURCE_DIR) + "/tests/data/campaigns/" + name + ".toml"; }
 
 Result MpiDasr(const std::string& args) { return RunCommand(kMpirun + DASR_BINARY + " " + args); }
 
@@ -46,39 +46,38 @@ void ExpectSameCampaign(const fs::path& a, const fs::path& b) {
 
 TEST(Mpi, ThreeRanksGiveTheRowsOfOneThread) {
   const fs::path mpi = testing::TempDir("mpi_rows"), one = testing::TempDir("mpi_rows_reference");
-  const Result run = MpiDasr("run " + Campaign("small") + " --threads 1 --out " + mpi.string());
+  const Result run = MpiDasr("run " + TestCampaign("small") + " --threads 1 --out " + mpi.string());
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_NE(run.output.find("on 3 MPI ranks"), std::string::npos) << run.output;
   EXPECT_NE(run.output.find("trials computed per MPI rank: "), std::string::npos) << run.output;
   EXPECT_NE(run.output.find("report: " + (mpi / "report" / "report.html").string()), std::string::npos) << run.output;
-  ASSERT_EQ(Dasr("run " + Campaign("small") + " --threads 1 --no-report --out " + one.string()).exit_code, 0);
+  ASSERT_EQ(Dasr("run " + TestCampaign("small") + " --threads 1 --no-report --out " + one.string()).exit_code, 0);
   ExpectSameCampaign(mpi, one);
   std::printf("measured: %s", run.output.substr(run.output.find("trials computed per MPI rank")).c_str());
 }
 
 TEST(Mpi, EarlyStopIsAtTheSameTrialAsOneThread) {
   const fs::path mpi = testing::TempDir("mpi_stop"), one = testing::TempDir("mpi_stop_reference");
-  const Result run = MpiDasr("run " + Campaign("early_stop") + " --threads 1 --no-report --out " + mpi.string());
+  const Result run = MpiDasr("run " + TestCampaign("early_stop") + " --threads 1 --no-report --out " + mpi.string());
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_NE(run.output.find("stopped early"), std::string::npos) << run.output;
-  ASSERT_EQ(Dasr("run " + Campaign("early_stop") + " --threads 1 --no-report --out " + one.string()).exit_code, 0);
+  ASSERT_EQ(Dasr("run " + TestCampaign("early_stop") + " --threads 1 --no-report --out " + one.string()).exit_code, 0);
   ExpectSameCampaign(mpi, one);
 }
 
 TEST(Mpi, BadInputExitsWith2OnEveryRankWithoutHanging) {
   const fs::path dir = testing::TempDir("mpi_bad");
   fs::create_directories(dir);
-  std::string text = ReadAll(Campaign("small"));
+  std::string text = TestCampaignText("small");
   text.replace(text.find("trials = 40"), 11, "trials = -4");
-  text.replace(text.find("../short_S1.toml"), 16, std::string(DASR_SOURCE_DIR) + "/tests/data/short_S1.toml");
   std::ofstream(dir / "bad.toml") << text;
   const Result bad = MpiDasr("run " + (dir / "bad.toml").string() + " --out " + (dir / "out").string());
   EXPECT_EQ(bad.exit_code, 2) << bad.output;
   EXPECT_NE(bad.output.find("trials"), std::string::npos) << bad.output;
   EXPECT_FALSE(fs::exists(dir / "out"));
   // A ledger of another campaign: only rank 0 opens it; every rank must still stop.
-  ASSERT_EQ(Dasr("run " + Campaign("failing") + " --no-report --out " + (dir / "other").string()).exit_code, 0);
-  const Result other = MpiDasr("run " + Campaign("small") + " --out " + (dir / "other").string());
+  ASSERT_EQ(Dasr("run " + TestCampaign("failing") + " --no-report --out " + (dir / "other").string()).exit_code, 0);
+  const Result other = MpiDasr("run " + TestCampaign("small") + " --out " + (dir / "other").string());
   EXPECT_EQ(other.exit_code, 2) << other.output;
   EXPECT_NE(other.output.find("holds another campaign"), std::string::npos) << other.output;
 }

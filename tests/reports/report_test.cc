@@ -25,10 +25,8 @@ constexpr const char* kEvil = "<script>alert(\"x\")</script> & 'quoted' @macro $
 
 // The small test campaign with user text that must be escaped everywhere it appears.
 fs::path WriteEvilCampaign(const fs::path& dir) {
-  std::string text = ReadAll(std::string(DASR_SOURCE_DIR) + "/tests/data/campaigns/small.toml");
-  text.replace(text.find("scenario = \"../short_S1.toml\""), 29,
-               "scenario = \"" + std::string(DASR_SOURCE_DIR) + "/tests/data/short_S1.toml\"\n" +
-                   "description = '''" + kEvil + "'''");
+  std::string text = testing::TestCampaignText("small");
+  text.insert(text.find("trials = 40"), "description = '''" + std::string(kEvil) + "'''\n");
   const std::string mass = "parameter = \"robot.base.mass_kg\"\n";
   text.replace(text.find(mass), mass.size(), mass + "name = \"<i>stream</i> & 'x'\"\n");
   fs::create_directories(dir);
@@ -138,7 +136,7 @@ TEST(Report, MissingDatabaseExitsWith2AndRerunReplacesTheReportWhole) {
   EXPECT_NE(missing.output.find("/nonexistent/campaign: no campaign database"), std::string::npos) << missing.output;
 
   const fs::path dir = testing::TempDir("report_again");
-  ASSERT_EQ(Dasr("run " + std::string(DASR_SOURCE_DIR) + "/tests/data/campaigns/failing.toml --no-report --out " + dir.string()).exit_code, 0);
+  ASSERT_EQ(Dasr("run " + testing::TestCampaign("failing") + " --no-report --out " + dir.string()).exit_code, 0);
   EXPECT_FALSE(fs::exists(dir / "report"));
   const fs::path custom = dir / "elsewhere";
   const Result first = Dasr("report " + dir.string() + " --out " + custom.string() + " --confidence 0.95");
@@ -173,7 +171,7 @@ TEST(Report, AScenarioChangedSinceTheRunIsRefusedNotReportedWrongly) {
   std::ofstream(dir / "short_S1.toml") << scenario;
   const std::string robot_text = ReadAll(std::string(DASR_SOURCE_DIR) + "/campaigns/robots/paper.toml");
   std::ofstream(dir / "robot.toml") << robot_text;
-  std::string campaign = ReadAll(std::string(DASR_SOURCE_DIR) + "/tests/data/campaigns/failing.toml");
+  std::string campaign = ReadAll(testing::TestCampaign("failing"));
   campaign.replace(campaign.find("../short_S1.toml"), 16, "short_S1.toml");
   std::ofstream(dir / "c.toml") << campaign;
   ASSERT_EQ(Dasr("run " + (dir / "c.toml").string() + " --no-report --out " + (dir / "out").string()).exit_code, 0);

@@ -46,4 +46,19 @@ inline std::string ReadAll(const std::filesystem::path& path) {
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
+#ifdef DASR_SOURCE_DIR
+/// The path of the test campaign `name` (tests/data/campaigns/<name>.toml).
+inline std::string TestCampaign(const std::string& name) {
+  return std::string(DASR_SOURCE_DIR) + "/tests/data/campaigns/" + name + ".toml";
+}
+
+/// Its text with its scenario named by absolute path, so that it can be written anywhere.
+inline std::string TestCampaignText(const std::string& name) {
+  std::string text = ReadAll(TestCampaign(name));
+  const std::string relative = "\"../short_S1.toml\"";
+  text.replace(text.find(relative), relative.size(), "\"" + std::string(DASR_SOURCE_DIR) + "/tests/data/short_S1.toml\"");
+  return text;
+}
+#endif
+
 }  // namespace dasr::testing
