@@ -150,9 +150,7 @@ TEST_P(BadCampaignTest, IsRejectedNamingTheKey) {
   const MalformedCase& c = GetParam();
   const std::string text = testing::EditOnce(ReadSource(kData + "small.toml"), c);
   const std::string path = kData + "bad_" + c.name + ".toml.tmp";  // beside small.toml: its scenario path resolves
-  std::ofstream(path) << text;
-  testing::ExpectInputError([&] { LoadCampaign(path); }, c.name, path, c.expected);
-  std::filesystem::remove(path);
+  testing::ExpectFileRejected(path, text, [](const std::string& p) { LoadCampaign(p); }, c);
 }
 
 INSTANTIATE_TEST_SUITE_P(

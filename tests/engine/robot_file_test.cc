@@ -17,12 +17,6 @@ namespace {
 
 using testing::MalformedCase;
 
-std::string WriteTemp(const std::string& name, const std::string& text) {
-  const std::filesystem::path path = std::filesystem::temp_directory_path() / ("dasr_bad_robot_" + name + ".toml");
-  std::ofstream(path) << text;
-  return path.string();
-}
-
 TEST(RobotFile, ShippedFileLoadsWithTable1Values) {
   const Robot robot = DefaultRobot();
   EXPECT_EQ(robot.name(), "paper");
@@ -64,9 +58,8 @@ class BadRobotFileTest : public ::testing::TestWithParam<MalformedCase> {};
 
 TEST_P(BadRobotFileTest, IsRejectedNamingFileKeyAndValue) {
   const MalformedCase& c = GetParam();
-  const std::string path = WriteTemp(c.name, testing::EditOnce(DefaultRobotText(), c));
-  testing::ExpectInputError([&] { LoadRobotFile(path); }, c.name, path, c.expected);
-  std::filesystem::remove(path);
+  const std::string path = (std::filesystem::temp_directory_path() / ("dasr_bad_robot_" + c.name + ".toml")).string();
+  testing::ExpectFileRejected(path, testing::EditOnce(DefaultRobotText(), c), [](const std::string& p) { LoadRobotFile(p); }, c);
 }
 
 const char kB1a[] = "[[mission_arm.links]]  # B1a\nmass_kg = 6.0\naxis = [0.0, 0.0, 1.0]\n";

@@ -60,9 +60,7 @@ TEST_P(BadScenarioTest, IsRejectedNamingFileKeyAndValue) {
   const std::string path = (std::filesystem::temp_directory_path() / ("dasr_bad_scenario_" + c.name + ".toml")).string();
   const std::size_t robot = text.find("../robots/paper.toml");
   if (robot != std::string::npos) text.replace(robot, 20, std::string(DASR_SOURCE_DIR) + "/campaigns/robots/paper.toml");
-  std::ofstream(path) << text;
-  testing::ExpectInputError([&] { LoadScenario(path); }, c.name, path, c.expected);
-  std::filesystem::remove(path);
+  testing::ExpectFileRejected(path, text, [](const std::string& p) { LoadScenario(p); }, c);
 }
 
 INSTANTIATE_TEST_SUITE_P(

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <functional>
 #include <iostream>
 #include <string>
@@ -41,6 +43,15 @@ inline void ExpectInputError(const std::function<void()>& load, const std::strin
     EXPECT_NE(message.find(path), std::string::npos) << message;
     for (const std::string& s : expected) EXPECT_NE(message.find(s), std::string::npos) << "'" << s << "' not in: " << message;
   }
+}
+
+/// Writes `text` (a malformed file) to `path`, expects `load(path)` to reject it as ExpectInputError
+/// says, and removes the file.
+inline void ExpectFileRejected(const std::string& path, const std::string& text,
+                               const std::function<void(const std::string&)>& load, const MalformedCase& c) {
+  std::ofstream(path) << text;
+  ExpectInputError([&] { load(path); }, c.name, path, c.expected);
+  std::filesystem::remove(path);
 }
 
 }  // namespace dasr::testing
