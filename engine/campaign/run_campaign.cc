@@ -77,24 +77,25 @@ BackgroundTrials::~BackgroundTrials() {
   thread_.join();
 }
 
-bool BackgroundTrials::Pop(TrialOutput* out) {
-  if (ended_) return false;
-  std::optional<TrialOutput> item;
-  queue_.pop(item);
+bool BackgroundTrials::Take(std::optional<TrialOutput>&& item, TrialOutput* out) {
   ended_ = !item.has_value();
   if (ended_ && error_) std::rethrow_exception(error_);
   if (item) *out = std::move(*item);
   return !ended_;
 }
 
+bool BackgroundTrials::Pop(TrialOutput* out) {
+  if (ended_) return false;
+  std::optional<TrialOutput> item;
+  queue_.pop(item);
+  return Take(std::move(item), out);
+}
+
 BackgroundTrials::Poll BackgroundTrials::TryPop(TrialOutput* out) {
   if (ended_) return Poll::kAllTaken;
   std::optional<TrialOutput> item;
   if (!queue_.try_pop(item)) return Poll::kNoneYet;
-  ended_ = !item.has_value();
-  if (ended_ && error_) std::rethrow_exception(error_);
-  if (item) *out = std::move(*item);
-  return ended_ ? Poll::kAllTaken : Poll::kGot;
+  return Take(std::move(item), out) ? Poll::kGot : Poll::kAllTaken;
 }
 
 namespace {

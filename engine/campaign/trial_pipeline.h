@@ -70,6 +70,8 @@ class BackgroundTrials {
   Poll TryPop(TrialOutput* out);
 
  private:
+  /// One item from the queue: the output, or the end (rethrowing a computing error); false at the end.
+  bool Take(std::optional<TrialOutput>&& item, TrialOutput* out);
   std::function<std::optional<std::int64_t>()> next_;
   std::atomic<bool> stopping_{false};
   std::exception_ptr error_;  ///< set by the thread before it pushes the end
