@@ -21,6 +21,7 @@ add_library(dasr_engine STATIC
   campaign/metrics.cc
   campaign/parameters.cc
   campaign/run_campaign.cc
+  campaign/sampling_design.cc
   campaign/trial.cc
   common/builtin_files.cc
   common/counter_rng.cc

@@ -23,6 +23,7 @@ dasr_add_test(damped_inverse_test SOURCES engine/damped_inverse_test.cc DEPS das
 dasr_add_test(path_test SOURCES engine/path_test.cc DEPS dasr::engine)
 dasr_add_test(singular_crossing_test SOURCES engine/singular_crossing_test.cc DEPS dasr::engine)
 dasr_add_test(dispersion_test SOURCES campaign/dispersion_test.cc DEPS dasr::engine)
+dasr_add_test(sampling_design_test SOURCES campaign/sampling_design_test.cc DEPS dasr::engine Boost::headers)
 dasr_add_test(campaign_test SOURCES campaign/campaign_test.cc DEPS dasr_test_support)
 dasr_add_test(properties_test SOURCES properties/properties_test.cc DEPS dasr::properties rapidcheck_gtest)
 dasr_add_test(statistics_test SOURCES analysis/statistics_test.cc DEPS dasr::analysis)
