@@ -248,13 +248,17 @@ TEST(SamplingDesign, SobolIsBoostsSequenceUnderANestedScramble) {
     }
   }
   EXPECT_LT(unchanged, 3) << "the scrambling leaves points as they were";
+  int same_difference = 0, pairs = 0;
   for (int j = 0; j < d; ++j)
     for (int a = 0; a < n; ++a)
-      for (int b = a + 1; b < n; ++b) {
-        const int expected = std::countl_zero(boost_digits[a * d + j] ^ boost_digits[b * d + j]);
-        const int actual = std::countl_zero(ours[a * d + j] ^ ours[b * d + j]);
-        ASSERT_EQ(actual, expected) << "dimension " << j << ", trials " << a << " and " << b;
+      for (int b = a + 1; b < n; ++b, ++pairs) {
+        const std::uint32_t boost_xor = boost_digits[a * d + j] ^ boost_digits[b * d + j];
+        const std::uint32_t our_xor = ours[a * d + j] ^ ours[b * d + j];
+        ASSERT_EQ(std::countl_zero(our_xor), std::countl_zero(boost_xor)) << "dimension " << j << ", trials " << a << " and " << b;
+        same_difference += our_xor == boost_xor;
       }
+  // A digital shift (one XOR per dimension) would keep every difference; Owen's scrambling does not.
+  EXPECT_LT(same_difference, pairs / 100) << "of " << pairs << " pairs";
 }
 
 TEST(SamplingDesign, LatinHypercubeHasOnePointPerStratum) {
