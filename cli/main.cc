@@ -12,9 +12,12 @@
 
 #include "campaign/campaign.h"
 #include "campaign/ledger.h"
+#include "campaign/input_space.h"
 #include "campaign/metrics.h"
+#include "campaign/parameters.h"
 #include "campaign/run_campaign.h"
 #include "campaign/trial.h"
+#include "cli/dry_run.h"
 #include "cli/fit_command.h"
 #include "cluster/mpi_campaign.h"
 #include "cli/scenario_json.h"
@@ -69,6 +72,8 @@ struct RunArgs {
   int threads = 0;
   bool fresh = false;
   bool report = true;
+  bool dry_run = false;
+  bool list_parameters = false;
   std::string shard;
 };
 
@@ -91,6 +96,14 @@ int WriteReport(const std::string& dir, const std::string& out, double confidenc
 }
 
 int RunCampaignCommand(const RunArgs& args) {
+  if (args.list_parameters) {
+    if (IsRoot()) std::fputs(dasr::FormatParameterTable().c_str(), stdout);
+    return 0;
+  }
+  if (args.dry_run) {
+    if (IsRoot()) std::fputs(dasr::FormatDryRun(dasr::LoadCampaign(args.campaign)).c_str(), stdout);
+    return 0;
+  }
   const bool distributed = mpi != nullptr && mpi->size() > 1;
   // Every input checked before any file is made; under MPI only rank 0 reads the files.
   const dasr::Campaign campaign =
@@ -143,12 +156,20 @@ int ReplayCommand(const std::string& dir, long long trial, const std::string& ou
   if (trial < 0 || trial >= campaign.trials) {
     throw dasr::InputError("TRIAL " + std::to_string(trial) + ": the campaign has trials 0 to " + std::to_string(campaign.trials - 1));
   }
-  const dasr::TrialRecord record = dasr::RunTrial(campaign, trial, /*record_series=*/true);
+  // A recorded trial reruns from its stored point u of the input space, whichever sampler chose it.
+  const std::optional<dasr::Ledger::Row> stored = ledger.StoredRow(trial);
+  dasr::TrialRecord record;
+  if (stored) {
+    record = dasr::EvaluateTrial(campaign, dasr::ParseU(stored->u), /*record_series=*/true);
+    record.index = trial;
+  } else {
+    record = dasr::RunTrial(campaign, trial, /*record_series=*/true);
+  }
   const std::string path = output.empty() ? dir + "/replay_trial_" + std::to_string(trial) + ".csv" : output;
   dasr::WriteSeriesCsv(path, record.series);
-  std::printf("trial %lld: %s%s%s\ninputs %s\nwrote %s\n", trial, dasr::ToString(record.outcome),
-              record.detail.empty() ? "" : ": ", record.detail.c_str(), record.inputs_json.c_str(), path.c_str());
-  const std::optional<dasr::Ledger::Row> stored = ledger.StoredRow(trial);
+  std::printf("trial %lld: %s%s%s\nu %s\ninputs %s\nwrote %s\n", trial, dasr::ToString(record.outcome),
+              record.detail.empty() ? "" : ": ", record.detail.c_str(), dasr::UJson(record.u).c_str(),
+              record.inputs_json.c_str(), path.c_str());
   if (!stored) {
     std::printf("(trial %lld is not in the ledger yet: nothing to compare)\n", trial);
     return 0;
@@ -163,7 +184,7 @@ int ReplayCommand(const std::string& dir, long long trial, const std::string& ou
       ++differences;
     }
   }
-  if (now.outcome != stored->outcome || now.inputs != stored->inputs) ++differences;
+  if (now.outcome != stored->outcome || now.inputs != stored->inputs || now.u != stored->u) ++differences;
   std::printf(differences == 0 ? "bit-for-bit identical to the stored row\n" : "%d differences from the stored row\n", differences);
   return differences == 0 ? 0 : 1;
 }
@@ -202,6 +223,9 @@ int main(int argc, char** argv) {
   run->add_flag("--fresh", run_args.fresh, "delete an existing database of this folder first");
   run->add_flag("!--no-report", run_args.report, "do not write the report (DIR/report) at the end");
   run->add_option("--shard", run_args.shard, "run only the trials i, i+n, i+2n, ... (i/n), for array jobs");
+  run->add_flag("--dry-run", run_args.dry_run,
+                "print the input space (d, each input's block of u and its law) and trial 0's as-applied values; run nothing");
+  run->add_flag("--list-parameters", run_args.list_parameters, "print every parameter a campaign may disperse, and exit");
   std::string ledger_dir, export_output, replay_output;
   long long replay_trial = -1;
   CLI::App* export_cmd = app.add_subcommand("export", "Write a campaign's trial table as CSV");

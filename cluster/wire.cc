@@ -39,11 +39,12 @@ struct Reader {
 std::string Encode(const TrialOutput& output) {
   const Ledger::Row& r = output.row;
   std::string out;
-  out.reserve(256 + r.inputs.size() + output.series.size() + 8 * r.metrics.size());
+  out.reserve(256 + r.inputs.size() + r.u.size() + output.series.size() + 8 * r.metrics.size());
   Put<std::int64_t>(&out, r.trial);
   PutString(&out, r.outcome);
   PutString(&out, r.detail);
   PutString(&out, r.inputs);
+  PutString(&out, r.u);
   PutString(&out, r.base_hold_end);
   Put<std::uint64_t>(&out, r.metrics.size());
   for (const double x : r.metrics) Put<double>(&out, x);
@@ -59,6 +60,7 @@ TrialOutput Decode(const std::string& bytes) {
   r.outcome = in.GetString();
   r.detail = in.GetString();
   r.inputs = in.GetString();
+  r.u = in.GetString();
   r.base_hold_end = in.GetString();
   const std::uint64_t n = in.Get<std::uint64_t>();
   if (n > bytes.size()) throw std::runtime_error("MPI message malformed");

@@ -17,6 +17,7 @@ add_library(dasr_engine STATIC
   campaign/campaign.cc
   campaign/coordinator.cc
   campaign/dispersion.cc
+  campaign/input_space.cc
   campaign/ledger.cc
   campaign/metrics.cc
   campaign/parameters.cc

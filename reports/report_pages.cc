@@ -73,9 +73,13 @@ std::string Manifest(const ReportContent& c) {
                   (m.at("run_seconds").empty() ? "" : fmt::format(" ({} s of running)", m.at("run_seconds"))));
   item("host", m.at("host"));
   item("campaign hash", m.at("campaign_hash"));
-  s += "</table>\n<h3>What was varied</h3>\n<table>\n" + Row({"parameter", "stream", "distribution"}, true);
-  for (const Dispersion& d : c.campaign.dispersions) {
-    s += Row({"<code>" + HtmlEscape(d.parameter) + "</code>", HtmlEscape(d.name == d.parameter ? "" : d.name), HtmlEscape(d.Describe())});
+  s += fmt::format("</table>\n<h3>What was varied</h3>\n<p>The input space: d = {} independent standard normals u; each input maps "
+                   "its block of u to the value a trial applies.</p>\n<table>\n", c.campaign.inputs.dimension()) +
+       Row({"parameter", "input", "block of u", "distribution"}, true);
+  for (const Input& in : c.campaign.inputs.inputs()) {
+    const Dispersion& d = in.law;
+    s += Row({"<code>" + HtmlEscape(d.parameter) + "</code>", HtmlEscape(d.name == d.parameter ? "" : d.name), in.Block(),
+              HtmlEscape(d.Describe())});
   }
   s += "</table>\n<details><summary>The campaign file as run</summary><pre>" + HtmlEscape(c.campaign.text) + "</pre></details>\n";
   return s;
@@ -218,8 +222,8 @@ std::string ReportMarkdown(const ReportContent& c) {
                           "finish_time", "run_seconds", "host", "campaign_hash"}) {
     if (!c.manifest.at(key).empty()) m += fmt::format("| {} | {} |\n", key, e(c.manifest.at(key)));
   }
-  m += "\n| parameter | distribution |\n|---|---|\n";
-  for (const Dispersion& d : c.campaign.dispersions) m += "| " + e(d.parameter) + " | " + e(d.Describe()) + " |\n";
+  m += fmt::format("\nInput space: d = {}.\n\n| parameter | block of u | distribution |\n|---|---|---|\n", c.campaign.inputs.dimension());
+  for (const Input& in : c.campaign.inputs.inputs()) m += "| " + e(in.law.parameter) + " | " + in.Block() + " | " + e(in.law.Describe()) + " |\n";
   m += "\n## Metrics\n\n| metric | mean [" + conf + "] | median [" + conf + "] | 95th percentile [" + conf + "] |\n|---|---|---|---|\n";
   for (const MetricSummary& x : s.metrics) {
     m += fmt::format("| {} | {} [{}, {}] | {} [{}, {}] | {} [{}, {}] |\n", e(x.name), Num(x.mean.mean), Num(x.mean.lower), Num(x.mean.upper),

@@ -1,10 +1,12 @@
 #include "campaign/campaign.h"
 
+#include <algorithm>
 #include <fmt/ranges.h>
 #include <regex>
 
 #include "campaign/metrics.h"
 #include "campaign/parameters.h"
+#include "campaign/sampling_design.h"
 #include "common/builtin_files.h"
 #include "common/input_error.h"
 #include "common/toml_reader.h"
@@ -49,6 +51,130 @@ Requirement ParseRequirement(TomlReader& root, const std::string& key, const std
   return r;
 }
 
+// name, description, trials, seed and the wall-time budget.
+void ReadHeader(TomlReader& root, Campaign* c) {
+  c->name = root.String("name");
+  if (!std::regex_match(c->name, std::regex("^[A-Za-z0-9_.-]+$"))) {
+    root.Fail("name", "use letters, digits, '_', '-', '.' only (it names the output folder)");
+  }
+  if (root.Has("description")) c->description = root.String("description");
+  const long long trials = root.Integer("trials");
+  if (trials <= 0) root.Fail("trials", "must be a positive number of trials");
+  c->trials = trials;
+  const long long seed = root.Integer("seed");
+  if (seed < 0) root.Fail("seed", "must be >= 0");
+  c->seed = static_cast<std::uint64_t>(seed);
+  if (root.Has("max_trial_wall_time_s")) c->max_trial_wall_time_s = root.PositiveNumber("max_trial_wall_time_s");
+}
+
+// The base scenario, and the hash of everything the rows depend on: the campaign, its scenario and
+// the scenario's robot files.
+void LoadBaseScenario(TomlReader& root, const std::string& text, const std::string& source, Campaign* c) {
+  c->scenario_source = ResolveSource(source, root.String("scenario"));
+  std::string scenario_text;
+  try {
+    scenario_text = ReadSource(c->scenario_source);
+    c->base = ParseScenario(scenario_text, c->scenario_source);
+  } catch (const InputError& e) {
+    throw InputError(std::string(e.what()) + " (the scenario named by 'scenario' in " + source + ")");
+  }
+  std::string hashed = text + '\0' + scenario_text;
+  for (const std::string& robot : c->base.robot_texts) hashed += '\0' + robot;
+  c->hash = HashText(hashed);
+}
+
+// [[dispersions]], each bound to its parameter, as the input space.
+void BindInputs(TomlReader& root, Campaign* c) {
+  if (!root.Has("dispersions")) return;
+  std::vector<std::string> names;
+  for (TomlReader& d : root.TableArray("dispersions")) {
+    std::string why;
+    const std::optional<BoundParameter> parameter = BindParameter(c->base, d.String("parameter"), &why);
+    if (!parameter) d.Fail("parameter", "binds to nothing in scenario " + c->base.name + ": " + why);
+    Dispersion law = ReadDispersion(d, parameter->spec->dimension, parameter->size);
+    if (std::find(names.begin(), names.end(), law.name) != names.end()) {
+      d.Fail(d.Has("name") ? "name" : "parameter", "another dispersion has the input name '" + law.name +
+                                                       "' (its random stream): give this one its own 'name'");
+    }
+    names.push_back(law.name);
+    c->inputs.Add(std::move(law), *parameter);
+  }
+}
+
+void ReadRequirements(TomlReader& root, Campaign* c) {
+  if (!root.Has("requirements")) return;
+  for (const std::string& r : root.StringArray("requirements")) c->requirements.push_back(ParseRequirement(root, "requirements", r));
+}
+
+void ReadRetention(TomlReader& root, Retention* r) {
+  if (!root.Has("retention")) return;
+  TomlReader t = root.Table("retention");
+  if (t.Has("failures")) r->failures = t.Boolean("failures");
+  if (t.Has("worst_metric")) {
+    r->worst_metric = t.String("worst_metric");
+    if (FindMetric(r->worst_metric) == nullptr) t.Fail("worst_metric", "no such metric");
+    const long long k = t.Integer("worst_count");
+    if (k < 0) t.Fail("worst_count", "must be >= 0");
+    r->worst_count = static_cast<int>(k);
+  }
+  if (t.Has("series_stride")) {
+    const long long k = t.Integer("series_stride");
+    if (k < 1) t.Fail("series_stride", "must be >= 1");
+    r->stride = static_cast<int>(k);
+  }
+  if (t.Has("random_count")) {
+    const long long k = t.Integer("random_count");
+    if (k < 0) t.Fail("random_count", "must be >= 0");
+    r->random_count = static_cast<int>(k);
+  }
+  t.Finish();
+}
+
+void ReadEarlyStop(TomlReader& root, Campaign* c) {
+  if (!root.Has("early_stop")) return;
+  TomlReader t = root.Table("early_stop");
+  EarlyStop& e = c->early_stop;
+  e.enabled = true;
+  if (t.Has("confidence")) {
+    e.confidence = t.PositiveNumber("confidence");
+    if (e.confidence >= 1.0) t.Fail("confidence", "must be below 1");
+  }
+  if (t.Has("pass_rate_interval_width")) e.pass_rate_width = t.PositiveNumber("pass_rate_interval_width");
+  if (t.Has("requirement")) {
+    const std::string text = t.String("requirement");
+    for (std::size_t i = 0; i < c->requirements.size(); ++i) {
+      if (c->requirements[i].text == text) e.requirement = static_cast<int>(i);
+    }
+    if (e.requirement < 0) t.Fail("requirement", "must be one of the campaign's requirements, written the same way");
+    e.at_least = t.PositiveNumber("at_least");
+    if (e.at_least >= 1.0) t.Fail("at_least", "must be below 1");
+  }
+  if (e.pass_rate_width == 0.0 && e.requirement < 0) t.Fail("pass_rate_interval_width", "give it, or a requirement to prove");
+  if (t.Has("check_every")) {
+    const long long k = t.Integer("check_every");
+    if (k < 1) t.Fail("check_every", "must be >= 1");
+    e.check_every = k;
+  }
+  t.Finish();
+}
+
+// [sampling] design over the input space (default: plain Monte Carlo).
+void MakeDesign(TomlReader& root, Campaign* c) {
+  DesignKind kind = DesignKind::kRandom;
+  if (root.Has("sampling")) {
+    TomlReader t = root.Table("sampling");
+    if (t.Has("design")) kind = DesignFromName(t.Choice("design", {"random", "sobol", "lhs"}));
+    t.Finish();
+  }
+  std::vector<InputBlock> blocks;
+  for (const Input& in : c->inputs.inputs()) blocks.push_back({in.law.name, in.size});
+  try {
+    c->design = std::make_shared<const SamplingDesign>(kind, c->seed, blocks, c->trials);
+  } catch (const std::invalid_argument& e) {
+    root.Fail("sampling", e.what());
+  }
+}
+
 }  // namespace
 
 Campaign ParseCampaign(const std::string& text, const std::string& source) {
@@ -56,95 +182,13 @@ Campaign ParseCampaign(const std::string& text, const std::string& source) {
   Campaign c;
   c.source = source;
   c.text = text;
-  c.name = root.String("name");
-  if (!std::regex_match(c.name, std::regex("^[A-Za-z0-9_.-]+$"))) {
-    root.Fail("name", "use letters, digits, '_', '-', '.' only (it names the output folder)");
-  }
-  if (root.Has("description")) c.description = root.String("description");
-  c.scenario_source = ResolveSource(source, root.String("scenario"));
-  std::string scenario_text;
-  try {
-    scenario_text = ReadSource(c.scenario_source);
-    c.base = ParseScenario(scenario_text, c.scenario_source);
-  } catch (const InputError& e) {
-    throw InputError(std::string(e.what()) + " (the scenario named by 'scenario' in " + source + ")");
-  }
-  // Everything the rows depend on: the campaign, its scenario and the scenario's robot files.
-  std::string hashed = text + '\0' + scenario_text;
-  for (const std::string& robot : c.base.robot_texts) hashed += '\0' + robot;
-  c.hash = HashText(hashed);
-  const long long trials = root.Integer("trials");
-  if (trials <= 0) root.Fail("trials", "must be a positive number of trials");
-  c.trials = trials;
-  const long long seed = root.Integer("seed");
-  if (seed < 0) root.Fail("seed", "must be >= 0");
-  c.seed = static_cast<std::uint64_t>(seed);
-  if (root.Has("max_trial_wall_time_s")) c.max_trial_wall_time_s = root.PositiveNumber("max_trial_wall_time_s");
-
-  if (root.Has("dispersions")) {
-    TrialEdit edit(c.base);
-    for (TomlReader& d : root.TableArray("dispersions")) {
-      const std::string parameter = d.String("parameter");
-      ParameterTarget target;
-      std::string why;
-      if (!LocateParameter(&edit, parameter, &target, &why)) {
-        d.Fail("parameter", "binds to nothing in scenario " + c.base.name + ": " + why);
-      }
-      const int size = static_cast<int>(ReadTarget(target).size());
-      c.dispersions.push_back(ReadDispersion(d, ParameterDimension(parameter), size));
-    }
-  }
-  if (root.Has("requirements")) {
-    for (const std::string& r : root.StringArray("requirements")) c.requirements.push_back(ParseRequirement(root, "requirements", r));
-  }
-  if (root.Has("retention")) {
-    TomlReader t = root.Table("retention");
-    if (t.Has("failures")) c.retention.failures = t.Boolean("failures");
-    if (t.Has("worst_metric")) {
-      c.retention.worst_metric = t.String("worst_metric");
-      if (FindMetric(c.retention.worst_metric) == nullptr) t.Fail("worst_metric", "no such metric");
-      const long long k = t.Integer("worst_count");
-      if (k < 0) t.Fail("worst_count", "must be >= 0");
-      c.retention.worst_count = static_cast<int>(k);
-    }
-    if (t.Has("series_stride")) {
-      const long long k = t.Integer("series_stride");
-      if (k < 1) t.Fail("series_stride", "must be >= 1");
-      c.retention.stride = static_cast<int>(k);
-    }
-    if (t.Has("random_count")) {
-      const long long k = t.Integer("random_count");
-      if (k < 0) t.Fail("random_count", "must be >= 0");
-      c.retention.random_count = static_cast<int>(k);
-    }
-    t.Finish();
-  }
-  if (root.Has("early_stop")) {
-    TomlReader t = root.Table("early_stop");
-    EarlyStop& e = c.early_stop;
-    e.enabled = true;
-    if (t.Has("confidence")) {
-      e.confidence = t.PositiveNumber("confidence");
-      if (e.confidence >= 1.0) t.Fail("confidence", "must be below 1");
-    }
-    if (t.Has("pass_rate_interval_width")) e.pass_rate_width = t.PositiveNumber("pass_rate_interval_width");
-    if (t.Has("requirement")) {
-      const std::string text = t.String("requirement");
-      for (std::size_t i = 0; i < c.requirements.size(); ++i) {
-        if (c.requirements[i].text == text) e.requirement = static_cast<int>(i);
-      }
-      if (e.requirement < 0) t.Fail("requirement", "must be one of the campaign's requirements, written the same way");
-      e.at_least = t.PositiveNumber("at_least");
-      if (e.at_least >= 1.0) t.Fail("at_least", "must be below 1");
-    }
-    if (e.pass_rate_width == 0.0 && e.requirement < 0) t.Fail("pass_rate_interval_width", "give it, or a requirement to prove");
-    if (t.Has("check_every")) {
-      const long long k = t.Integer("check_every");
-      if (k < 1) t.Fail("check_every", "must be >= 1");
-      e.check_every = k;
-    }
-    t.Finish();
-  }
+  ReadHeader(root, &c);
+  LoadBaseScenario(root, text, source, &c);
+  BindInputs(root, &c);
+  ReadRequirements(root, &c);
+  ReadRetention(root, &c.retention);
+  ReadEarlyStop(root, &c);
+  MakeDesign(root, &c);
   root.Finish();
   return c;
 }

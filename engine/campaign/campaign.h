@@ -1,15 +1,17 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
-#include "campaign/dispersion.h"
+#include "campaign/input_space.h"
 #include "scenario/scenario.h"
 
 namespace dasr {
 
 struct ScenarioMetrics;
+class SamplingDesign;
 
 /// "metric < value" (or <=, >, >=) over one of NumericMetrics().
 struct Requirement {
@@ -46,7 +48,8 @@ struct EarlyStop {
   std::int64_t check_every = 50;
 };
 
-/// A campaign file, loaded and bound: every dispersion's parameter exists in the base scenario.
+/// A campaign file, loaded and bound: every dispersion's parameter exists in the base scenario, and
+/// the dispersions form the input space; trial i runs the design's point i of it.
 struct Campaign {
   std::string name;
   std::string description;
@@ -58,7 +61,8 @@ struct Campaign {
   std::int64_t trials = 0;
   std::uint64_t seed = 0;
   double max_trial_wall_time_s = 0.0;  ///< 0: no budget
-  std::vector<Dispersion> dispersions;
+  InputSpace inputs;                             ///< the dispersions, bound, as one vector u
+  std::shared_ptr<const SamplingDesign> design;  ///< trial i's point u ([sampling] design; default random)
   std::vector<Requirement> requirements;
   Retention retention;
   EarlyStop early_stop;

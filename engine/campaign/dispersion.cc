@@ -8,6 +8,9 @@
 #include <map>
 #include <numbers>
 
+#include <algorithm>
+#include <boost/math/special_functions/gamma.hpp>
+
 #include "common/input_error.h"
 #include "common/toml_reader.h"
 
@@ -33,107 +36,131 @@ const std::map<std::string, std::map<std::string, double>>& Units() {
   return units;
 }
 
-// Uniform in (0, 1) for draw `k` of this trial's stream.
-struct Draws {
-  CounterRng rng;
-  std::uint64_t next = 0;
-  double Uniform() { return rng.Uniform(next++); }
-  double Normal() { return boost::math::quantile(kStandardNormal, Uniform()); }  // by inverse CDF
-};
+double Phi(double u) { return boost::math::cdf(kStandardNormal, u); }
 
-Eigen::Vector3d UniformDirection(Draws* d) {
-  const double z = 2.0 * d->Uniform() - 1.0, phi = 2.0 * std::numbers::pi * d->Uniform();
-  const double r = std::sqrt(std::max(0.0, 1.0 - z * z));
-  return {r * std::cos(phi), r * std::sin(phi), z};
+// Phi^-1 of p, clamped into the open interval so that the tails stay finite.
+double PhiInverse(double p) {
+  constexpr double kTiny = 1e-300;
+  return boost::math::quantile(kStandardNormal, std::clamp(p, kTiny, 1.0 - 1e-16));
 }
 
-// A direction within `cone` of `axis`, uniform over that cap of the sphere.
-Eigen::Vector3d DirectionInCone(const Eigen::Vector3d& axis, double cone, Draws* d) {
-  const double cos_theta = 1.0 - d->Uniform() * (1.0 - std::cos(cone));
-  const double phi = 2.0 * std::numbers::pi * d->Uniform();
+// The standard normal truncated to [a, b], at the quantile Phi(u): Phi^-1(Phi(a) + Phi(u) (Phi(b) -
+// Phi(a))), worked in the lower tail (by symmetry) so that a far upper interval keeps its digits.
+double TruncatedNormal(double a, double b, double u) {
+  if (a > 0) return -TruncatedNormal(-b, -a, -u);
+  const double pa = Phi(a), pb = Phi(b);
+  return std::clamp(PhiInverse(pa + Phi(u) * (pb - pa)), a, b);
+}
+
+// A unit vector in the frame whose z axis is `axis`, within `cone` of it: the direction of the
+// Gaussian g (uniform on the sphere) with its polar cosine mapped linearly from [-1, 1] onto
+// [cos cone, 1] and its azimuth kept, which is uniform over the cap. The identity for cone = pi.
+Eigen::Vector3d DirectionInCone(const Eigen::Vector3d& axis, double cone, const Eigen::Vector3d& g) {
+  const double n = g.norm();
+  if (n == 0.0) return axis;
+  const Eigen::Vector3d s = g / n;
+  const double cos_theta = 1.0 - 0.5 * (1.0 - s.z()) * (1.0 - std::cos(cone));
   const double sin_theta = std::sqrt(std::max(0.0, 1.0 - cos_theta * cos_theta));
-  const Eigen::Vector3d local(sin_theta * std::cos(phi), sin_theta * std::sin(phi), cos_theta);
-  return Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis.normalized()) * local;
+  const double rho = std::hypot(s.x(), s.y());
+  const double c = rho > 0 ? s.x() / rho : 1.0, sn = rho > 0 ? s.y() / rho : 0.0;
+  const Eigen::Vector3d local(sin_theta * c, sin_theta * sn, cos_theta);
+  return Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis) * local;
 }
 
-// A rotation whose rotation vector is uniform in the ball of radius max_angle (max_angle >= pi:
-// uniform on SO(3) by Shoemake's method).
-Eigen::Matrix3d RandomRotation(double max_angle, Draws* d) {
+// A rotation from standard normals: with max_angle >= pi, the normalised 4-D Gaussian u[0..3] as a
+// quaternion (uniform, Haar, on SO(3)); below, a rotation vector uniform in the ball of radius
+// max_angle: direction g/|g| and radius max_angle cbrt(F_chi2(3)(|g|^2)), g = u[0..2].
+Eigen::Matrix3d RotationOf(double max_angle, const double* u) {
   if (max_angle >= std::numbers::pi) {
-    const double u1 = d->Uniform(), u2 = d->Uniform(), u3 = d->Uniform();
-    const double a = std::sqrt(1 - u1), b = std::sqrt(u1);
-    return Eigen::Quaterniond(b * std::cos(2 * std::numbers::pi * u3), a * std::sin(2 * std::numbers::pi * u2),
-                              a * std::cos(2 * std::numbers::pi * u2), b * std::sin(2 * std::numbers::pi * u3))
-        .toRotationMatrix();
+    const Eigen::Vector4d g(u[0], u[1], u[2], u[3]);
+    if (g.norm() == 0.0) return Eigen::Matrix3d::Identity();
+    return Eigen::Quaterniond(g[0], g[1], g[2], g[3]).normalized().toRotationMatrix();
   }
-  const Eigen::Vector3d axis = UniformDirection(d);
-  const double angle = max_angle * std::cbrt(d->Uniform());
-  return Eigen::AngleAxisd(angle, axis).toRotationMatrix();
+  const Eigen::Vector3d g(u[0], u[1], u[2]);
+  const double r2 = g.squaredNorm();
+  if (r2 == 0.0) return Eigen::Matrix3d::Identity();
+  const double angle = max_angle * std::cbrt(boost::math::gamma_p(1.5, 0.5 * r2));
+  return Eigen::AngleAxisd(angle, g / std::sqrt(r2)).toRotationMatrix();
 }
 
-// Truncated standard normal on [a, b] by inverse CDF (never by clamping).
-double TruncatedNormal(double a, double b, Draws* d) {
-  const double pa = boost::math::cdf(kStandardNormal, a), pb = boost::math::cdf(kStandardNormal, b);
-  return boost::math::quantile(kStandardNormal, pa + d->Uniform() * (pb - pa));
+// The rotation whose rotation vector is r (the identity for r = 0): smooth in r.
+Eigen::Matrix3d RotationFromVector(const Eigen::Vector3d& r) {
+  const double angle = r.norm();
+  if (angle == 0.0) return Eigen::Matrix3d::Identity();
+  return Eigen::AngleAxisd(angle, r / angle).toRotationMatrix();
+}
+
+// An inertia tensor (flat, column by column) dispersed physically for every u[0..5]: the body's
+// second moments of mass about its principal axes (s_x = (I_y + I_z - I_x) / 2, ...; all >= 0 for
+// a real body) each scaled by 1 + sigma T(u_j), T standard normal truncated at +-3 and sigma < 1/3,
+// so they stay >= 0 and the principal moments s_y + s_z, ... keep the triangle inequality; then the
+// principal axes turned by the rotation vector rotation_sigma u[3..5].
+Eigen::VectorXd DispersedInertia(const Eigen::VectorXd& nominal, double moments_sigma, double rotation_sigma, const double* u) {
+  const Eigen::Matrix3d I = Eigen::Map<const Eigen::Matrix3d>(nominal.data());
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(I);
+  const Eigen::Vector3d m = eig.eigenvalues();
+  Eigen::Vector3d s = (Eigen::Vector3d(m[1] + m[2] - m[0], m[0] + m[2] - m[1], m[0] + m[1] - m[2]) * 0.5).cwiseMax(0.0);
+  for (int j = 0; j < 3; ++j) s[j] *= 1.0 + moments_sigma * TruncatedNormal(-3.0, 3.0, u[j]);
+  const Eigen::Vector3d moments(s[1] + s[2], s[0] + s[2], s[0] + s[1]);
+  const Eigen::Matrix3d V = RotationFromVector(rotation_sigma * Eigen::Vector3d(u[3], u[4], u[5])) * eig.eigenvectors();
+  Eigen::Matrix3d out = V * moments.asDiagonal() * V.transpose();
+  out = 0.5 * (out + out.transpose());
+  return Eigen::Map<const Eigen::VectorXd>(out.data(), 9);
 }
 
 }  // namespace
 
-Eigen::VectorXd Dispersion::Sample(std::uint64_t seed, std::uint64_t trial, const Eigen::VectorXd& nominal) const {
-  Draws d{CounterRng(seed, name, trial)};
+int Dispersion::Dimension() const {
+  switch (kind) {
+    case Kind::kDirection: return 3;
+    case Kind::kRotation: return max_angle >= std::numbers::pi ? 4 : 3;
+    case Kind::kInertia: return 6;
+    default: return per_component ? size : 1;
+  }
+}
+
+std::optional<std::pair<double, double>> Dispersion::Support() const {
+  switch (kind) {
+    case Kind::kUniform:
+    case Kind::kTruncatedNormal: return std::pair{low, high};
+    case Kind::kChoice: return std::pair{*std::min_element(choices.begin(), choices.end()), *std::max_element(choices.begin(), choices.end())};
+    default: return std::nullopt;
+  }
+}
+
+Eigen::VectorXd Dispersion::Map(const double* u, const Eigen::VectorXd& nominal) const {
   switch (kind) {
     case Kind::kDirection: {
       const double magnitude = nominal.norm();
       const Eigen::Vector3d axis = magnitude > 0 ? Eigen::Vector3d(nominal / magnitude) : Eigen::Vector3d::UnitZ();
-      return magnitude * DirectionInCone(axis, cone, &d);
+      return magnitude * DirectionInCone(axis, cone, Eigen::Vector3d(u[0], u[1], u[2]));
     }
     case Kind::kRotation: {
-      const Eigen::Matrix3d R = RandomRotation(max_angle, &d);
+      const Eigen::Matrix3d R = RotationOf(max_angle, u);
       if (nominal.size() == 3) return R * Eigen::Vector3d(nominal);
       const Eigen::Matrix3d I = Eigen::Map<const Eigen::Matrix3d>(nominal.data());
       const Eigen::Matrix3d out = R * I * R.transpose();
       return Eigen::Map<const Eigen::VectorXd>(out.data(), 9);
     }
-    case Kind::kInertia: {
-      // Principal moments each scaled by (1 + s), s truncated normal at +-3 sigma, redrawn (on the
-      // next counters) until they satisfy the triangle inequality; then the axes turned.
-      const Eigen::Matrix3d I = Eigen::Map<const Eigen::Matrix3d>(nominal.data());
-      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(I);
-      Eigen::Vector3d moments = eig.eigenvalues();
-      for (int attempt = 0; attempt < 1000; ++attempt) {
-        Eigen::Vector3d m;
-        for (int i = 0; i < 3; ++i) m[i] = eig.eigenvalues()[i] * (1.0 + moments_sigma * TruncatedNormal(-3, 3, &d));
-        const double sum = m.sum();
-        if ((m.array() > 0).all() && (2 * m.maxCoeff() <= sum)) {
-          moments = m;
-          break;
-        }
-      }
-      const double angle = rotation_sigma * d.Normal();
-      const Eigen::Matrix3d R = Eigen::AngleAxisd(angle, UniformDirection(&d)).toRotationMatrix();
-      const Eigen::Matrix3d V = R * eig.eigenvectors();
-      Eigen::Matrix3d out = V * moments.asDiagonal() * V.transpose();
-      out = 0.5 * (out + out.transpose());
-      return Eigen::Map<const Eigen::VectorXd>(out.data(), 9);
-    }
-    default:
-      break;
+    case Kind::kInertia: return DispersedInertia(nominal, moments_sigma, rotation_sigma, u);
+    default: break;
   }
-  auto draw = [this, &d]() {
+  // Scalar laws: x = F^-1(Phi(u)).
+  auto draw = [this](double z) {
     switch (kind) {
-      case Kind::kUniform: return low + (high - low) * d.Uniform();
-      case Kind::kNormal: return mean + sigma * d.Normal();
-      case Kind::kTruncatedNormal: return mean + sigma * TruncatedNormal((low - mean) / sigma, (high - mean) / sigma, &d);
-      case Kind::kLogNormal: return std::exp(mean + sigma * d.Normal());
+      case Kind::kUniform: return low + (high - low) * Phi(z);
+      case Kind::kNormal: return mean + sigma * z;
+      case Kind::kTruncatedNormal: return mean + sigma * TruncatedNormal((low - mean) / sigma, (high - mean) / sigma, z);
+      case Kind::kLogNormal: return std::exp(mean + sigma * z);
       case Kind::kChoice:
-        return choices[std::min<std::size_t>(choices.size() - 1, static_cast<std::size_t>(d.Uniform() * choices.size()))];
+        return choices[std::min<std::size_t>(choices.size() - 1, static_cast<std::size_t>(Phi(z) * static_cast<double>(choices.size())))];
       default: return 0.0;
     }
   };
   Eigen::VectorXd out = nominal;
-  const double shared = per_component ? 0.0 : draw();
+  const double shared = draw(u[0]);
   for (Eigen::Index i = 0; i < out.size(); ++i) {
-    const double x = per_component ? draw() : shared;
+    const double x = per_component ? draw(u[i]) : shared;
     if (kind == Kind::kLogNormal) out[i] = nominal[i] * x;  // a factor e^N(mean, sigma)
     else if (mode == Mode::kScale) out[i] = nominal[i] * (1.0 + x);
     else if (mode == Mode::kOffset) out[i] = nominal[i] + x;
@@ -147,10 +174,12 @@ std::string Dispersion::Describe() const {
   auto g = [](double x) { return fmt::format("{:g}", x); };
   switch (kind) {
     case Kind::kDirection: return fmt::format("direction turned uniformly within a cone of {:g} deg", cone * deg);
-    case Kind::kRotation: return fmt::format("rotation by a uniform random turn of up to {:g} deg", max_angle * deg);
+    case Kind::kRotation:
+      return max_angle >= std::numbers::pi ? std::string("rotation uniform on SO(3)")
+                                           : fmt::format("rotation by a turn uniform in the ball of {:g} deg", max_angle * deg);
     case Kind::kInertia:
-      return fmt::format("inertia: principal moments x (1 + N(0, {:g})), principal axes turned by N(0, {:g} deg)", moments_sigma,
-                         rotation_sigma * deg);
+      return fmt::format("inertia: second moments of mass x (1 + N(0, {:g}) truncated at 3 sd), principal axes turned by a "
+                         "rotation vector of N(0, {:g} deg) components", moments_sigma, rotation_sigma * deg);
     case Kind::kLogNormal: return fmt::format("nominal x exp(N({}, {}))", g(mean), g(sigma));
     default: break;
   }
@@ -169,6 +198,7 @@ std::string Dispersion::Describe() const {
 
 Dispersion ReadDispersion(TomlReader& t, const std::string& dimension, int size) {
   Dispersion d;
+  d.size = size;
   d.parameter = t.String("parameter");
   d.name = t.Has("name") ? t.String("name") : d.parameter;
   const std::string kind = t.Choice("distribution", {"uniform", "normal", "truncated_normal", "log_normal", "direction",
@@ -193,6 +223,7 @@ Dispersion ReadDispersion(TomlReader& t, const std::string& dimension, int size)
   if (d.kind == K::kInertia) {
     if (size != 9) t.Fail("distribution", "inertia applies to an inertia tensor parameter, not " + d.parameter);
     d.moments_sigma = t.NonNegativeNumber("moments_sigma_percent") / 100.0;
+    if (d.moments_sigma * 3.0 >= 1.0) t.Fail("moments_sigma_percent", "must be below 33.3 (1 + s, s within 3 sd, stays positive)");
     d.rotation_sigma = t.Has("rotation_sigma_deg") ? t.NonNegativeNumber("rotation_sigma_deg") * deg : 0.0;
     t.Finish();
     return d;

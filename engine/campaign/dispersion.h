@@ -1,22 +1,24 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
-
-#include "common/counter_rng.h"
 
 namespace dasr {
 
 class TomlReader;
 
-/// One dispersion of a campaign file: which parameter, which distribution, how it applies.
+/// One dispersion of a campaign file: which parameter, which distribution, how it applies; and the
+/// map from its block of independent standard normals u to the as-applied value.
 struct Dispersion {
   enum class Kind { kUniform, kNormal, kTruncatedNormal, kLogNormal, kDirection, kRotation, kChoice, kInertia };
   enum class Mode { kScale, kOffset, kSet };  ///< nominal (1 + x), nominal + x, x
 
-  std::string name;       ///< the random stream's name (default: the parameter)
+  std::string name;       ///< the input's name, which keys its random stream (default: the parameter)
   std::string parameter;  ///< bound at load time (parameters.h)
+  int size = 1;           ///< the parameter's flat size (1 scalar, 3 vector, 6 gains, 9 inertia, n joints)
   Kind kind = Kind::kNormal;
   Mode mode = Mode::kScale;
   // Scalar distributions, in SI (or as a fraction for kScale), converted once from `unit`.
@@ -24,13 +26,22 @@ struct Dispersion {
   std::vector<double> choices;
   double cone = 0.0;             ///< kDirection: half-angle [rad] around the nominal (pi: the whole sphere)
   double max_angle = 0.0;        ///< kRotation: largest angle [rad]
-  double moments_sigma = 0.0;    ///< kInertia: relative std. dev. of each principal moment
-  double rotation_sigma = 0.0;   ///< kInertia: std. dev. [rad] of the principal axes' turn
+  double moments_sigma = 0.0;    ///< kInertia: relative std. dev. of each second moment of mass (< 1/3)
+  double rotation_sigma = 0.0;   ///< kInertia: std. dev. [rad] of each component of the axes' turn
   bool per_component = false;    ///< scalar distributions: one draw per entry instead of one for all
 
-  /// The value for trial `trial` from `nominal` (flat, as parameters.h reads it): a pure function of
-  /// (seed, name, trial). Scalar distributions act on every entry with one draw.
-  Eigen::VectorXd Sample(std::uint64_t seed, std::uint64_t trial, const Eigen::VectorXd& nominal) const;
+  /// d_i, the number of independent standard normals the map consumes: scalar laws 1 (or `size`
+  /// per component), direction 3, rotation 3 (within max_angle) or 4 (uniform on SO(3)), inertia 6.
+  int Dimension() const;
+  /// The as-applied value for the block u[0 .. Dimension()) from `nominal` (flat, as parameters.h
+  /// reads it). A deterministic map, continuous in u wherever the law allows (so that nearby u give
+  /// nearby robots), and inside the law's support for every finite u: x = F^-1(Phi(u)) for scalar
+  /// laws; a normalised 3-D Gaussian mapped exactly onto the cone for directions; a normalised 4-D
+  /// Gaussian (a Haar-uniform quaternion), or a ball of rotation vectors, for rotations; scaled
+  /// second moments of mass and a Gaussian rotation vector for inertias (physical for every u).
+  Eigen::VectorXd Map(const double* u, const Eigen::VectorXd& nominal) const;
+  /// The drawn x's bounds, where the law has them (uniform, truncated normal, choice), in SI.
+  std::optional<std::pair<double, double>> Support() const;
 
   /// The distribution and how it applies, in SI units (angles in degrees), for people:
   /// "normal(mean 0, sd 0.05) as a fraction: nominal x (1 + x)".

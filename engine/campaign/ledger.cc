@@ -10,6 +10,7 @@
 #include <set>
 #include <unistd.h>
 
+#include "campaign/input_space.h"
 #include "campaign/metrics.h"
 #include "common/input_error.h"
 
@@ -89,6 +90,10 @@ void Ledger::CheckSchema() const {
   std::set<std::string> columns;
   SQLite::Statement q(*db_, "PRAGMA table_info(trials)");
   while (q.executeStep()) columns.insert(q.getColumn(1).getString());
+  if (columns.count("u") == 0) {
+    throw InputError(path_ + ": written by an older dasr, before trials were points u of the input space (no column u); "
+                     "its rows would not be this version's: rerun its campaign with --fresh");
+  }
   for (const MetricDef& m : NumericMetrics()) {
     if (columns.count(m.name) == 0) {
       throw InputError(path_ + ": written by another version of dasr (no column " + m.name +
@@ -104,7 +109,7 @@ void Ledger::CreateSchema() {
   std::string columns;
   for (const MetricDef& m : NumericMetrics()) columns += fmt::format(", {} REAL", m.name);
   db_->exec("CREATE TABLE IF NOT EXISTS trials (trial INTEGER PRIMARY KEY, outcome TEXT NOT NULL, detail TEXT NOT NULL, "
-            "inputs TEXT NOT NULL" + columns + ", base_hold_end TEXT)");
+            "inputs TEXT NOT NULL, u TEXT NOT NULL" + columns + ", base_hold_end TEXT)");
   db_->exec("CREATE TABLE IF NOT EXISTS series (trial INTEGER PRIMARY KEY, csv TEXT NOT NULL)");
 }
 
@@ -140,7 +145,7 @@ std::vector<std::int64_t> Ledger::TrialList(const std::string& sql, int limit) c
 std::vector<std::int64_t> Ledger::DoneTrials() const { return TrialList("SELECT trial FROM trials ORDER BY trial"); }
 
 Ledger::Row Ledger::RowOf(const TrialRecord& r) {
-  Row row{r.index, ToString(r.outcome), r.detail, r.inputs_json, {}, r.metrics.base_hold_end};
+  Row row{r.index, ToString(r.outcome), r.detail, r.inputs_json, UJson(r.u), {}, r.metrics.base_hold_end};
   for (const MetricDef& m : NumericMetrics()) row.metrics.push_back(m.get(r.metrics));
   return row;
 }
@@ -152,8 +157,8 @@ void Ledger::InsertRow(const Row& r) {
       names += std::string(", ") + m.name;
       marks += ", ?";
     }
-    insert_row_ = std::make_unique<SQLite::Statement>(*db_, "INSERT OR REPLACE INTO trials (trial, outcome, detail, inputs" +
-                                                                names + ", base_hold_end) VALUES (?, ?, ?, ?" + marks + ", ?)");
+    insert_row_ = std::make_unique<SQLite::Statement>(*db_, "INSERT OR REPLACE INTO trials (trial, outcome, detail, inputs, u" +
+                                                                names + ", base_hold_end) VALUES (?, ?, ?, ?, ?" + marks + ", ?)");
   }
   SQLite::Statement& q = *insert_row_;
   q.reset();
@@ -162,6 +167,7 @@ void Ledger::InsertRow(const Row& r) {
   q.bind(k++, r.outcome);
   q.bind(k++, r.detail);
   q.bind(k++, r.inputs);
+  q.bind(k++, r.u);
   for (const double x : r.metrics) {
     if (std::isfinite(x)) q.bind(k++, x);
     else q.bind(k++);  // NULL: no such value (no singular interval, or a failed trial)
@@ -204,7 +210,7 @@ std::vector<std::int64_t> Ledger::SeriesTrials() const { return TrialList("SELEC
 std::int64_t Ledger::SeriesCount() const { return db_->execAndGet("SELECT COUNT(*) FROM series").getInt64(); }
 
 std::string Ledger::ExportCsv() const {
-  std::string out = "trial,outcome,detail,inputs";
+  std::string out = "trial,outcome,detail,inputs,u";
   for (const MetricDef& m : NumericMetrics()) out += std::string(",") + m.name;
   out += ",base_hold_end\n";
   auto quote = [](const std::string& s) {
@@ -217,7 +223,7 @@ std::string Ledger::ExportCsv() const {
     return o;
   };
   for (const Row& r : Rows()) {
-    out += fmt::format("{},{},{},{}", r.trial, r.outcome, quote(r.detail), quote(r.inputs));
+    out += fmt::format("{},{},{},{},{}", r.trial, r.outcome, quote(r.detail), quote(r.inputs), quote(r.u));
     for (const double x : r.metrics) out += std::isnan(x) ? "," : fmt::format(",{:.17g}", x);  // NaN: stored as NULL
     out += fmt::format(",{}\n", r.base_hold_end);
   }
@@ -279,18 +285,19 @@ void Ledger::StoreFit(const std::string& channel, int n, double alpha, double al
 std::vector<Ledger::Row> Ledger::SelectRows(const std::string& where, std::int64_t trial) const {
   std::string names;
   for (const MetricDef& m : NumericMetrics()) names += std::string(", ") + m.name;
-  SQLite::Statement q(*db_, "SELECT trial, outcome, detail, inputs" + names + ", base_hold_end FROM trials WHERE " + where +
+  SQLite::Statement q(*db_, "SELECT trial, outcome, detail, inputs, u" + names + ", base_hold_end FROM trials WHERE " + where +
                                 " ORDER BY trial");
   if (trial >= 0) q.bind(1, static_cast<int64_t>(trial));
   std::vector<Row> rows;
   const int n = static_cast<int>(NumericMetrics().size());
   while (q.executeStep()) {
-    Row r{q.getColumn(0).getInt64(), q.getColumn(1).getString(), q.getColumn(2).getString(), q.getColumn(3).getString(), {}, {}};
+    Row r{q.getColumn(0).getInt64(), q.getColumn(1).getString(), q.getColumn(2).getString(), q.getColumn(3).getString(),
+          q.getColumn(4).getString(), {}, {}};
     for (int i = 0; i < n; ++i) {
-      const SQLite::Column c = q.getColumn(4 + i);
+      const SQLite::Column c = q.getColumn(5 + i);
       r.metrics.push_back(c.isNull() ? std::numeric_limits<double>::quiet_NaN() : c.getDouble());
     }
-    r.base_hold_end = q.getColumn(4 + n).getString();
+    r.base_hold_end = q.getColumn(5 + n).getString();
     rows.push_back(std::move(r));
   }
   return rows;
@@ -319,7 +326,7 @@ std::int64_t Ledger::MergeFrom(const std::string& dir) {
   attach.exec();
   const int disagreeing = db_->execAndGet(
       "SELECT COUNT(*) FROM trials t JOIN shard.trials s ON t.trial = s.trial "
-      "WHERE t.outcome != s.outcome OR t.inputs != s.inputs OR t.detail != s.detail").getInt();
+      "WHERE t.outcome != s.outcome OR t.inputs != s.inputs OR t.u != s.u OR t.detail != s.detail").getInt();
   std::int64_t added = 0;
   if (disagreeing == 0) {
     SQLite::Transaction t(*db_);

@@ -60,6 +60,7 @@ class Ledger {
   struct Row {
     std::int64_t trial = 0;
     std::string outcome, detail, inputs;
+    std::string u;  ///< the trial's point of the input space, a JSON array (replayed bit for bit)
     std::vector<double> metrics;
     std::string base_hold_end;
   };

@@ -2,30 +2,184 @@
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
-#include <cstdlib>
-#include <regex>
+#include <fmt/format.h>
 #include <stdexcept>
 
 namespace dasr {
+namespace {
 
-TrialEdit::TrialEdit(const Scenario& base)
-    : scenario(base),
-      robot(base.robot->params()),
-      plant_robot(base.plant_robot->params()),
-      shared_robot(base.robot == base.plant_robot),
-      base_robot_(base.robot->params()),
-      base_plant_robot_(base.plant_robot->params()) {}
+using Found = std::optional<ParameterTarget>;
 
-void TrialEdit::Apply(const std::string& name, const Eigen::VectorXd& value) {
-  ParameterTarget target;
-  std::string error;
-  if (!LocateParameter(this, name, &target, &error)) throw std::logic_error("unbound parameter " + name);
-  WriteTarget(target, value);
-  if (name.rfind("robot.", 0) == 0) robot_edits_.emplace_back(name, value);
-  if (name.rfind("plant_robot.", 0) == 0) plant_edits_.emplace_back(name, value);
+// Entry i of `list`, or nullptr with *error naming the range: "the arm has links 0 to 5".
+template <typename T>
+T* Entry(std::vector<T>& list, std::int64_t i, const char* owner, const char* what, std::string* error) {
+  if (i >= 0 && i < static_cast<std::int64_t>(list.size())) return &list[static_cast<std::size_t>(i)];
+  *error = list.empty() ? fmt::format("{} has no {}", owner, what) : fmt::format("{} has {} 0 to {}", owner, what, list.size() - 1);
+  return nullptr;
 }
 
-namespace {
+// One robot leaf ("base.mass_kg"), for both the "robot." and the "plant_robot." table entries.
+struct RobotLeaf {
+  std::string path;
+  const char* dimension;
+  const char* meaning;
+  int size;
+  std::function<Found(RobotParams&, std::int64_t, std::string*)> at;
+};
+
+// A field of link i of an arm.
+template <typename Field>
+std::function<Found(RobotParams&, std::int64_t, std::string*)> LinkField(ArmParams RobotParams::*arm, Field field) {
+  return [arm, field](RobotParams& p, std::int64_t i, std::string* error) -> Found {
+    LinkParams* link = Entry((p.*arm).links, i, "the arm", "links", error);
+    if (link == nullptr) return std::nullopt;
+    return ParameterTarget(&(link->*field));
+  };
+}
+
+std::vector<RobotLeaf> RobotLeaves() {
+  std::vector<RobotLeaf> leaves = {
+      {"base.mass_kg", "mass", "base mass", 1, [](RobotParams& p, std::int64_t, std::string*) -> Found { return &p.base_mass; }},
+      {"base.inertia_kgm2", "inertia", "base inertia about C0, in B", 9,
+       [](RobotParams& p, std::int64_t, std::string*) -> Found { return &p.base_inertia; }},
+  };
+  for (const auto& [name, arm] : {std::pair{"mission_arm", &RobotParams::mission_arm},
+                                  std::pair{"balance_arm", &RobotParams::balance_arm}}) {
+    const std::string a = name;
+    leaves.push_back({a + ".b0_m", "length", "C0 to joint 1, in the mount frame", 3,
+                      [arm](RobotParams& p, std::int64_t, std::string*) -> Found { return &(p.*arm).b0; }});
+    leaves.push_back({a + ".links[i].mass_kg", "mass", "link mass", 1, LinkField(arm, &LinkParams::mass)});
+    leaves.push_back({a + ".links[i].inertia_kgm2", "inertia", "link inertia about its centre of mass, in its frame", 9,
+                      LinkField(arm, &LinkParams::inertia)});
+    leaves.push_back({a + ".links[i].a_m", "length", "joint i to the link's centre of mass", 3, LinkField(arm, &LinkParams::a)});
+    leaves.push_back({a + ".links[i].b_m", "length", "the link's centre of mass to joint i+1", 3, LinkField(arm, &LinkParams::b)});
+  }
+  leaves.push_back({"wheels[i].spin_inertia_kgm2", "inertia", "a reaction wheel's spin inertia", 1,
+                    [](RobotParams& p, std::int64_t i, std::string* error) -> Found {
+                      WheelParams* w = Entry(p.wheels, i, "the robot", "wheels", error);
+                      if (w == nullptr) return std::nullopt;
+                      return &w->spin_inertia;
+                    }});
+  return leaves;
+}
+
+using ScenarioAt = std::function<Found(Scenario&, std::int64_t, std::string*)>;
+
+// A scalar or vector field reached without an index.
+template <typename Get>
+ScenarioAt Plain(Get get) {
+  return [get](Scenario& s, std::int64_t, std::string*) -> Found { return ParameterTarget(get(s)); };
+}
+
+// A field of disturbance i.
+template <typename Field>
+ScenarioAt PulseField(Field field) {
+  return [field](Scenario& s, std::int64_t i, std::string* error) -> Found {
+    Disturbance* d = Entry(s.plant.disturbances, i, "the scenario", "disturbances", error);
+    if (d == nullptr) return std::nullopt;
+    return ParameterTarget(&(d->*field));
+  };
+}
+
+// Entry i of a joint vector.
+ScenarioAt JointEntry(Eigen::VectorXd* (*vector)(Scenario&), const char* owner) {
+  return [vector, owner](Scenario& s, std::int64_t i, std::string* error) -> Found {
+    Eigen::VectorXd* q = vector(s);
+    if (q == nullptr) return *error = "the path's goal is a pose, not joint angles", std::nullopt;
+    if (i < 0 || i >= q->size()) return *error = fmt::format("{} has joints 0 to {}", owner, q->size() - 1), std::nullopt;
+    return &(*q)[i];
+  };
+}
+
+// The goal's joint angles, or nullptr when the goal is a pose.
+Eigen::VectorXd* GoalJoints(Scenario& s) { return s.goal.from_joints ? &s.goal.mission_arm_joints : nullptr; }
+
+// A path-generator field, which exists only with a joint-angle goal.
+ScenarioAt GeneratorField(double PathGoal::*field) {
+  return [field](Scenario& s, std::int64_t, std::string* error) -> Found {
+    if (!s.goal.from_joints) return *error = "the path's goal is a pose, not joint angles", std::nullopt;
+    return &(s.goal.*field);
+  };
+}
+
+std::vector<ParameterSpec> BuildTable() {
+  std::vector<ParameterSpec> table;
+  for (const auto& [prefix, model] : {std::pair{"robot.", ParameterModel::kRobot}, std::pair{"plant_robot.", ParameterModel::kPlantRobot}}) {
+    for (const RobotLeaf& leaf : RobotLeaves()) table.push_back({prefix + leaf.path, leaf.dimension, leaf.meaning, leaf.size, model, leaf.at, {}});
+  }
+  auto add = [&table](const char* pattern, const char* dimension, int size, ParameterModel model, const char* meaning, ScenarioAt at) {
+    table.push_back({pattern, dimension, meaning, size, model, {}, std::move(at)});
+  };
+  using M = ParameterModel;
+  add("planner.k_e_per_s", "rate", 6, M::kPlanner, "end-effector gains, per axis [x y z, attitude x y z]", Plain([](Scenario& s) { return &s.planner.k_e; }));
+  add("planner.k_0_per_s", "rate", 6, M::kPlanner, "base gains, per axis", Plain([](Scenario& s) { return &s.planner.k_0; }));
+  add("planner.xi", "1", 1, M::kPlanner, "singular threshold", Plain([](Scenario& s) { return &s.planner.xi; }));
+  add("planner.lambda_m", "1", 1, M::kPlanner, "largest damping", Plain([](Scenario& s) { return &s.planner.lambda_m; }));
+  add("plant.joint_rate_limit_rad_s", "angular_rate", 1, M::kPlant, "joint rate bound (0: none)",
+      Plain([](Scenario& s) { return &s.plant.joint_rate_limit; }));
+  add("plant.wheel_speed_limit_rad_s", "angular_rate", 1, M::kPlant, "wheel speed bound (0: none)",
+      Plain([](Scenario& s) { return &s.plant.wheel_speed_limit; }));
+  add("plant.actuator_time_constant_s", "time", 1, M::kPlant, "first-order lag of every rate (0: none)",
+      Plain([](Scenario& s) { return &s.plant.actuator_time_constant; }));
+  add("plant.base_position_noise_m", "length", 1, M::kPlant, "std. dev. of the measured base position",
+      Plain([](Scenario& s) { return &s.plant.base_position_noise; }));
+  add("plant.base_attitude_noise_rad", "angle", 1, M::kPlant, "std. dev. per axis of the measured base attitude",
+      Plain([](Scenario& s) { return &s.plant.base_attitude_noise; }));
+  add("plant.ee_position_noise_m", "length", 1, M::kPlant, "std. dev. of the measured end-effector position",
+      Plain([](Scenario& s) { return &s.plant.ee_position_noise; }));
+  add("plant.ee_attitude_noise_rad", "angle", 1, M::kPlant, "std. dev. per axis of the measured end-effector attitude",
+      Plain([](Scenario& s) { return &s.plant.ee_attitude_noise; }));
+  add("disturbances[i].start_s", "time", 1, M::kDisturbance, "pulse start", PulseField(&Disturbance::start));
+  add("disturbances[i].duration_s", "time", 1, M::kDisturbance, "pulse duration", PulseField(&Disturbance::duration));
+  add("disturbances[i].linear_impulse_Ns", "momentum", 3, M::kDisturbance, "linear impulse, in N",
+      PulseField(&Disturbance::linear_impulse));
+  add("disturbances[i].angular_impulse_Nms", "angular_momentum", 3, M::kDisturbance,
+      "angular impulse about the base centre of mass, in N", PulseField(&Disturbance::angular_impulse));
+  add("path.duration_s", "time", 1, M::kPath, "path duration T", Plain([](Scenario& s) { return &s.path_duration; }));
+  add("path.goal.mission_arm_joints_rad", "angle", 0, M::kPath, "goal joint angles (all)",
+      [](Scenario& s, std::int64_t, std::string* error) -> Found {
+        if (!s.goal.from_joints) return *error = "the path's goal is a pose, not joint angles", std::nullopt;
+        return &s.goal.mission_arm_joints;
+      });
+  add("path.goal.mission_arm_joints_rad[i]", "angle", 1, M::kPath, "one goal joint angle", JointEntry(GoalJoints, "the goal"));
+  add("path.goal.turn_angle_rad", "angle", 1, M::kPath, "turn about the end-effector axis after the goal joints",
+      Plain([](Scenario& s) { return &s.goal.turn_angle; }));
+  add("path.goal.crossing_family", "1", 1, M::kPath, "path generator: 1 wrist, 2 elbow, 3 shoulder",
+      GeneratorField(&PathGoal::crossing_family));
+  add("path.goal.crossing_offset_rad", "angle", 1, M::kPath, "path generator: the key joint's offset from the singular set",
+      GeneratorField(&PathGoal::crossing_offset));
+  add("initial_state.base_position_m", "length", 3, M::kInitialState, "initial p_NC0",
+      Plain([](Scenario& s) { return &s.initial.p_NC0; }));
+  add("initial_state.mission_arm_joints_rad[i]", "angle", 1, M::kInitialState, "one initial mission-arm joint angle",
+      JointEntry([](Scenario& s) { return &s.initial.theta_a; }, "the mission arm"));
+  add("initial_state.balance_arm_joints_rad[i]", "angle", 1, M::kInitialState, "one initial balance-arm joint angle",
+      JointEntry([](Scenario& s) { return &s.initial.theta_b; }, "the balance arm"));
+  return table;
+}
+
+// Splits "robot.mission_arm.links[12].mass_kg" into the pattern "robot.mission_arm.links[i].mass_kg"
+// and the index 12. False for a malformed name (more than one index, an index of over 9 digits).
+bool Normalise(const std::string& name, std::string* pattern, std::int64_t* index, std::string* error) {
+  pattern->clear();
+  *index = -1;
+  for (std::size_t i = 0; i < name.size(); ++i) {
+    if (name[i] != '[') {
+      pattern->push_back(name[i]);
+      continue;
+    }
+    const std::size_t close = name.find(']', i);
+    const std::string digits = close == std::string::npos ? "" : name.substr(i + 1, close - i - 1);
+    if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos) {
+      return *error = "an index is written [0], [1], ...", false;
+    }
+    if (digits.size() > 9) return *error = "index " + digits + " is out of range", false;
+    if (*index >= 0) return *error = "only one index is allowed", false;
+    *index = std::stoll(digits);
+    *pattern += "[i]";
+    i = close;
+  }
+  return true;
+}
 
 bool ValidRobot(const RobotParams& p, const char* which, std::string* why) {
   auto inertia_ok = [](const Eigen::Matrix3d& I) {
@@ -38,6 +192,7 @@ bool ValidRobot(const RobotParams& p, const char* which, std::string* why) {
     return false;
   }
   for (const ArmParams* arm : {&p.mission_arm, &p.balance_arm}) {
+    if (!arm->b0.allFinite()) return *why = std::string(which) + ": an arm's b0 is not finite", false;
     for (const LinkParams& l : arm->links) {
       if (!(l.mass > 0) || !std::isfinite(l.mass) || !inertia_ok(l.inertia) || !l.a.allFinite() || !l.b.allFinite()) {
         *why = std::string(which) + ": a link's mass, inertia or vectors not physical";
@@ -46,183 +201,122 @@ bool ValidRobot(const RobotParams& p, const char* which, std::string* why) {
     }
   }
   for (const WheelParams& w : p.wheels) {
-    if (!(w.spin_inertia > 0)) return *why = std::string(which) + ": a wheel's spin inertia <= 0", false;
+    if (!(w.spin_inertia > 0) || !std::isfinite(w.spin_inertia)) return *why = std::string(which) + ": a wheel's spin inertia <= 0", false;
   }
   return true;
 }
 
+// The target of (spec, index) in `edit`: the planner's robot, the plant's, or the scenario.
+Found Resolve(const ParameterSpec& spec, std::int64_t index, TrialEdit* edit, std::string* error) {
+  switch (spec.model) {
+    case ParameterModel::kRobot: return spec.in_robot(edit->robot, index, error);
+    case ParameterModel::kPlantRobot: return spec.in_robot(edit->plant_robot, index, error);
+    default: return spec.in_scenario(edit->scenario, index, error);
+  }
+}
+
 }  // namespace
+
+const char* ToString(ParameterModel model) {
+  switch (model) {
+    case ParameterModel::kRobot: return "robot (planner, and plant if shared)";
+    case ParameterModel::kPlantRobot: return "plant's robot";
+    case ParameterModel::kPlanner: return "planner options";
+    case ParameterModel::kPlant: return "plant options";
+    case ParameterModel::kDisturbance: return "disturbance";
+    case ParameterModel::kPath: return "path";
+    case ParameterModel::kInitialState: return "initial state";
+  }
+  return "?";
+}
+
+const char* SiUnit(const std::string& dimension) {
+  if (dimension == "mass") return "kg";
+  if (dimension == "inertia") return "kg m^2";
+  if (dimension == "length") return "m";
+  if (dimension == "angle") return "rad";
+  if (dimension == "time") return "s";
+  if (dimension == "rate") return "1/s";
+  if (dimension == "angular_rate") return "rad/s";
+  if (dimension == "momentum") return "N s";
+  if (dimension == "angular_momentum") return "N m s";
+  return "";
+}
+
+const std::vector<ParameterSpec>& ParameterTable() {
+  static const std::vector<ParameterSpec> table = BuildTable();
+  return table;
+}
+
+std::string FormatParameterTable() {
+  std::string out = fmt::format("{:<44} {:<7} {:<5} {:<37} {}\n", "parameter", "unit", "size", "changes", "meaning");
+  for (const ParameterSpec& p : ParameterTable()) {
+    out += fmt::format("{:<44} {:<7} {:<5} {:<37} {}\n", p.pattern, SiUnit(p.dimension), p.size == 0 ? "n" : std::to_string(p.size),
+                       ToString(p.model), p.meaning);
+  }
+  return out;
+}
+
+ParameterTarget BoundParameter::Locate(TrialEdit* edit) const {
+  std::string error;
+  const Found found = Resolve(*spec, index, edit, &error);
+  if (!found) throw std::logic_error("parameter " + name + " was bound but is not there: " + error);
+  return *found;
+}
+
+std::optional<BoundParameter> BindParameter(const Scenario& base, const std::string& name, std::string* error) {
+  error->clear();
+  BoundParameter bound;
+  std::string pattern;
+  if (!Normalise(name, &pattern, &bound.index, error)) return std::nullopt;
+  for (const ParameterSpec& spec : ParameterTable()) {
+    if (spec.pattern == pattern) bound.spec = &spec;
+  }
+  if (bound.spec == nullptr) return *error = "no such parameter (dasr run --list-parameters lists them)", std::nullopt;
+  bound.name = name;
+  TrialEdit edit(base);
+  const Found found = Resolve(*bound.spec, bound.index, &edit, error);
+  if (!found) return std::nullopt;
+  bound.size = static_cast<int>(ReadTarget(*found).size());
+  if (bound.spec->size != 0 && bound.size != bound.spec->size) {
+    throw std::logic_error(fmt::format("parameter table: {} has size {}, not {}", name, bound.size, bound.spec->size));
+  }
+  return bound;
+}
+
+TrialEdit::TrialEdit(const Scenario& base)
+    : scenario(base),
+      robot(base.robot->params()),
+      plant_robot(base.plant_robot->params()),
+      shared_robot_(base.robot == base.plant_robot),
+      base_robot_(base.robot->params()),
+      base_plant_robot_(base.plant_robot->params()) {}
+
+Eigen::VectorXd TrialEdit::Read(const BoundParameter& parameter) { return ReadTarget(parameter.Locate(this)); }
+
+void TrialEdit::Apply(const BoundParameter& parameter, const Eigen::VectorXd& value) {
+  WriteTarget(parameter.Locate(this), value);
+  if (parameter.spec->model == ParameterModel::kRobot) robot_edits_.emplace_back(parameter, value);
+  if (parameter.spec->model == ParameterModel::kPlantRobot) plant_edits_.emplace_back(parameter, value);
+}
 
 bool TrialEdit::Build(Scenario* result, std::string* why) const {
   Scenario& out = *result;
   out = scenario;
   if (robot_edits_.empty() && plant_edits_.empty()) return true;  // the base robots, shared as they were
-  TrialEdit scratch(scenario);
-  scratch.robot = base_robot_;
-  scratch.plant_robot = shared_robot ? base_robot_ : base_plant_robot_;
-  ParameterTarget target;
+  // Robot edits first, on the planner's robot and (one-robot scenarios) on the plant's; then the
+  // plant's own edits, so that a plant_robot.* value wins over a robot.* one.
+  RobotParams planner = base_robot_, plant = shared_robot_ ? base_robot_ : base_plant_robot_;
   std::string error;
-  for (const auto& [name, value] : robot_edits_) {
-    LocateParameter(&scratch, name, &target, &error);
-    WriteTarget(target, value);
-    if (shared_robot) {  // the same edit on the plant's copy
-      LocateParameter(&scratch, "plant_" + name, &target, &error);
-      WriteTarget(target, value);
-    }
+  for (const auto& [parameter, value] : robot_edits_) {
+    WriteTarget(*parameter.spec->in_robot(planner, parameter.index, &error), value);
+    if (shared_robot_) WriteTarget(*parameter.spec->in_robot(plant, parameter.index, &error), value);
   }
-  for (const auto& [name, value] : plant_edits_) {
-    LocateParameter(&scratch, name, &target, &error);
-    WriteTarget(target, value);
-  }
-  if (!ValidRobot(scratch.robot, "robot", why) || !ValidRobot(scratch.plant_robot, "plant_robot", why)) return false;
-  out.robot = std::make_shared<const Robot>(scratch.robot);
-  out.plant_robot = shared_robot && plant_edits_.empty() ? out.robot : std::make_shared<const Robot>(scratch.plant_robot);
+  for (const auto& [parameter, value] : plant_edits_) WriteTarget(*parameter.spec->in_robot(plant, parameter.index, &error), value);
+  if (!ValidRobot(planner, "robot", why) || !ValidRobot(plant, "plant_robot", why)) return false;
+  out.robot = std::make_shared<const Robot>(planner);
+  out.plant_robot = shared_robot_ && plant_edits_.empty() ? out.robot : std::make_shared<const Robot>(plant);
   return true;
-}
-
-namespace {
-
-// Splits "links[2]" into ("links", 2); returns -1 as the index if there is none.
-bool Field(const std::string& part, std::string* name, int* index) {
-  static const std::regex pattern(R"(^([a-z_0-9]+)(\[([0-9]+)\])?$)", std::regex::icase);
-  std::smatch m;
-  if (!std::regex_match(part, m, pattern)) return false;
-  *name = m[1];
-  *index = m[3].matched ? std::atoi(m[3].str().c_str()) : -1;
-  return true;
-}
-
-bool LocateInRobot(RobotParams* p, const std::vector<std::string>& parts, std::size_t i, ParameterTarget* t,
-                   std::string* error) {
-  std::string name;
-  int index = -1;
-  if (i >= parts.size() || !Field(parts[i], &name, &index)) return false;
-  const std::string rest = i + 1 < parts.size() ? parts[i + 1] : "";
-  const bool last = i + 2 == parts.size();
-  if (name == "base" && index < 0 && last) {
-    if (rest == "mass_kg") return *t = &p->base_mass, true;
-    if (rest == "inertia_kgm2") return *t = &p->base_inertia, true;
-    return false;
-  }
-  if ((name == "mission_arm" || name == "balance_arm") && index < 0) {
-    ArmParams& arm = name == "mission_arm" ? p->mission_arm : p->balance_arm;
-    if (last && rest == "b0_m") return *t = &arm.b0, true;
-    std::string link_field;
-    int link = -1;
-    if (!Field(rest, &link_field, &link) || link_field != "links" || i + 3 != parts.size()) return false;
-    if (link < 0 || link >= static_cast<int>(arm.links.size())) {
-      *error = "the arm has links[0] to links[" + std::to_string(arm.links.size() - 1) + "]";
-      return false;
-    }
-    LinkParams& l = arm.links[link];
-    const std::string& leaf = parts[i + 2];
-    if (leaf == "mass_kg") return *t = &l.mass, true;
-    if (leaf == "inertia_kgm2") return *t = &l.inertia, true;
-    if (leaf == "a_m") return *t = &l.a, true;
-    if (leaf == "b_m") return *t = &l.b, true;
-    return false;
-  }
-  if (name == "wheels" && index >= 0 && last && rest == "spin_inertia_kgm2") {
-    if (index >= static_cast<int>(p->wheels.size())) return *error = "no such wheel", false;
-    return *t = &p->wheels[index].spin_inertia, true;
-  }
-  return false;
-}
-
-}  // namespace
-
-bool LocateParameter(TrialEdit* e, const std::string& name, ParameterTarget* t, std::string* error) {
-  std::vector<std::string> parts;
-  for (std::size_t start = 0;;) {
-    const std::size_t dot = name.find('.', start);
-    parts.push_back(name.substr(start, dot == std::string::npos ? std::string::npos : dot - start));
-    if (dot == std::string::npos) break;
-    start = dot + 1;
-  }
-  error->clear();
-  std::string head;
-  int index = -1;
-  bool found = false;
-  if (!Field(parts[0], &head, &index)) {
-    found = false;
-  } else if (head == "robot" && index < 0) {
-    found = LocateInRobot(&e->robot, parts, 1, t, error);
-  } else if (head == "plant_robot" && index < 0) {
-    found = LocateInRobot(&e->plant_robot, parts, 1, t, error);
-  } else if (head == "planner" && index < 0 && parts.size() == 2) {
-    PlannerOptions& p = e->scenario.planner;
-    if (parts[1] == "k_e_per_s") *t = &p.k_e, found = true;
-    if (parts[1] == "k_0_per_s") *t = &p.k_0, found = true;
-    if (parts[1] == "xi") *t = &p.xi, found = true;
-    if (parts[1] == "lambda_m") *t = &p.lambda_m, found = true;
-  } else if (head == "plant" && index < 0 && parts.size() == 2) {
-    PlantOptions& p = e->scenario.plant;
-    if (parts[1] == "joint_rate_limit_rad_s") *t = &p.joint_rate_limit, found = true;
-    if (parts[1] == "wheel_speed_limit_rad_s") *t = &p.wheel_speed_limit, found = true;
-    if (parts[1] == "actuator_time_constant_s") *t = &p.actuator_time_constant, found = true;
-    if (parts[1] == "base_position_noise_m") *t = &p.base_position_noise, found = true;
-    if (parts[1] == "base_attitude_noise_rad") *t = &p.base_attitude_noise, found = true;
-    if (parts[1] == "ee_position_noise_m") *t = &p.ee_position_noise, found = true;
-    if (parts[1] == "ee_attitude_noise_rad") *t = &p.ee_attitude_noise, found = true;
-  } else if (head == "disturbances" && index >= 0 && parts.size() == 2) {
-    auto& list = e->scenario.plant.disturbances;
-    if (index >= static_cast<int>(list.size())) {
-      *error = "the scenario has " + std::to_string(list.size()) + " disturbances";
-    } else {
-      Disturbance& d = list[index];
-      if (parts[1] == "start_s") *t = &d.start, found = true;
-      if (parts[1] == "duration_s") *t = &d.duration, found = true;
-      if (parts[1] == "linear_impulse_Ns") *t = &d.linear_impulse, found = true;
-      if (parts[1] == "angular_impulse_Nms") *t = &d.angular_impulse, found = true;
-    }
-  } else if (head == "path" && index < 0) {
-    if (parts.size() == 2 && parts[1] == "duration_s") *t = &e->scenario.path_duration, found = true;
-    if (parts.size() == 3 && parts[1] == "goal") {
-      std::string leaf;
-      int k = -1;
-      if (Field(parts[2], &leaf, &k) && leaf == "mission_arm_joints_rad" && e->scenario.goal.from_joints) {
-        Eigen::VectorXd& q = e->scenario.goal.mission_arm_joints;
-        if (k < 0) *t = &q, found = true;
-        else if (k < q.size()) *t = &q[k], found = true;
-      }
-      if (parts[2] == "turn_angle_rad") *t = &e->scenario.goal.turn_angle, found = true;
-      if (parts[2] == "crossing_family" && e->scenario.goal.from_joints) *t = &e->scenario.goal.crossing_family, found = true;
-      if (parts[2] == "crossing_offset_rad" && e->scenario.goal.from_joints) *t = &e->scenario.goal.crossing_offset, found = true;
-    }
-  } else if (head == "initial_state" && index < 0 && parts.size() == 2) {
-    std::string leaf;
-    int k = -1;
-    if (Field(parts[1], &leaf, &k) && k >= 0) {
-      Eigen::VectorXd* q = leaf == "mission_arm_joints_rad"   ? &e->scenario.initial.theta_a
-                           : leaf == "balance_arm_joints_rad" ? &e->scenario.initial.theta_b
-                                                              : nullptr;
-      if (q != nullptr && k < q->size()) *t = &(*q)[k], found = true;
-    }
-    if (parts[1] == "base_position_m") *t = &e->scenario.initial.p_NC0, found = true;
-  }
-  if (!found && error->empty()) *error = "no such parameter";
-  return found;
-}
-
-std::string ParameterDimension(const std::string& name) {
-  std::string leaf = name;
-  if (const std::size_t bracket = leaf.rfind('['); bracket != std::string::npos && leaf.back() == ']') {
-    leaf = leaf.substr(0, bracket);
-  }
-  auto leaf_ends = [&leaf](const char* suffix) {
-    const std::string s(suffix);
-    return leaf.size() >= s.size() && leaf.compare(leaf.size() - s.size(), s.size(), s) == 0;
-  };
-  if (leaf_ends("_kgm2")) return "inertia";
-  if (leaf_ends("_rad_s")) return "angular_rate";
-  if (leaf_ends("_per_s")) return "rate";
-  if (leaf_ends("_Nms")) return "angular_momentum";
-  if (leaf_ends("_Ns")) return "momentum";
-  if (leaf_ends("_kg")) return "mass";
-  if (leaf_ends("_rad")) return "angle";
-  if (leaf_ends("_m")) return "length";
-  if (leaf_ends("_s")) return "time";
-  return "1";
 }
 
 Eigen::VectorXd ReadTarget(const ParameterTarget& target) {

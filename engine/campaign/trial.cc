@@ -1,10 +1,11 @@
 #include "campaign/trial.h"
 
 #include <limits>
-#include <nlohmann/json.hpp>
 
 #include "campaign/metrics.h"
+#include "campaign/input_space.h"
 #include "campaign/parameters.h"
+#include "campaign/sampling_design.h"
 
 namespace dasr {
 
@@ -16,22 +17,6 @@ const char* ToString(TrialOutcome outcome) {
     case TrialOutcome::kTimedOut: return "timed_out";
   }
   return "?";
-}
-
-std::vector<AppliedValue> SampleTrial(const Campaign& campaign, std::int64_t index) {
-  TrialEdit edit(campaign.base);
-  std::vector<AppliedValue> values;
-  for (const Dispersion& d : campaign.dispersions) {
-    ParameterTarget target;
-    std::string why;
-    LocateParameter(&edit, d.parameter, &target, &why);  // bound at load time
-    const Eigen::VectorXd value = d.Sample(campaign.seed, static_cast<std::uint64_t>(index), ReadTarget(target));
-    WriteTarget(target, value);  // a later dispersion of the same parameter composes on this one
-    auto same = std::find_if(values.begin(), values.end(), [&d](const AppliedValue& v) { return v.parameter == d.parameter; });
-    if (same != values.end()) same->value = value;
-    else values.push_back({d.parameter, value});
-  }
-  return values;
 }
 
 namespace {
@@ -51,23 +36,14 @@ ScenarioMetrics UnrunMetrics() {
   return m;
 }
 
-std::string InputsJson(const std::vector<AppliedValue>& values) {
-  nlohmann::ordered_json j = nlohmann::ordered_json::object();
-  for (const AppliedValue& v : values) {
-    if (v.value.size() == 1) j[v.parameter] = v.value[0];
-    else j[v.parameter] = std::vector<double>(v.value.data(), v.value.data() + v.value.size());
-  }
-  return j.dump();
-}
-
 }  // namespace
 
-TrialRecord EvaluateTrial(const Scenario& base, const std::vector<AppliedValue>& values,
-                          const std::vector<Requirement>& requirements, const RunOptions& options) {
+TrialRecord EvaluateTrial(const Campaign& campaign, const Eigen::VectorXd& u, bool record_series) {
   TrialRecord record;
-  record.inputs_json = InputsJson(values);
-  TrialEdit edit(base);
-  for (const AppliedValue& v : values) edit.Apply(v.parameter, v.value);
+  record.index = -1;
+  record.u = u;
+  TrialEdit edit(campaign.base);
+  record.inputs_json = InputsJson(campaign.inputs.Apply(u, &edit));
   std::string why;
   Scenario scenario;
   const bool built = edit.Build(&scenario, &why);
@@ -77,6 +53,9 @@ TrialRecord EvaluateTrial(const Scenario& base, const std::vector<AppliedValue>&
     record.metrics = UnrunMetrics();
     return record;
   }
+  RunOptions options;
+  options.record_series = record_series;
+  options.max_wall_time_s = campaign.max_trial_wall_time_s;
   ScenarioResult result = RunScenario(scenario, options);
   record.metrics = result.metrics;
   record.series = std::move(result.series);
@@ -87,7 +66,7 @@ TrialRecord EvaluateTrial(const Scenario& base, const std::vector<AppliedValue>&
     record.outcome = TrialOutcome::kTimedOut;
     record.detail = result.message;
   } else {
-    for (const Requirement& r : requirements) {
+    for (const Requirement& r : campaign.requirements) {
       if (!r.HoldsFor(record.metrics)) record.detail += (record.detail.empty() ? "" : "; ") + r.text;
     }
     record.outcome = record.detail.empty() ? TrialOutcome::kPass : TrialOutcome::kRequirementViolated;
@@ -96,10 +75,9 @@ TrialRecord EvaluateTrial(const Scenario& base, const std::vector<AppliedValue>&
 }
 
 TrialRecord RunTrial(const Campaign& campaign, std::int64_t index, bool record_series) {
-  RunOptions options;
-  options.record_series = record_series;
-  options.max_wall_time_s = campaign.max_trial_wall_time_s;
-  TrialRecord record = EvaluateTrial(campaign.base, SampleTrial(campaign, index), campaign.requirements, options);
+  Eigen::VectorXd u;
+  campaign.design->Point(index, &u);
+  TrialRecord record = EvaluateTrial(campaign, u, record_series);
   record.index = index;
   return record;
 }

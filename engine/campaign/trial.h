@@ -10,17 +10,6 @@
 
 namespace dasr {
 
-/// A parameter's value as a trial applies it (flat, as parameters.h reads it).
-struct AppliedValue {
-  std::string parameter;
-  Eigen::VectorXd value;
-};
-
-/// Sampling, the step before a trial: the values of every dispersion for trial `index`, a pure
-/// function of (campaign seed, index, dispersion name). Dispersions of one parameter compose in
-/// file order.
-std::vector<AppliedValue> SampleTrial(const Campaign& campaign, std::int64_t index);
-
 enum class TrialOutcome { kPass, kRequirementViolated, kNumericalFailure, kTimedOut };
 const char* ToString(TrialOutcome outcome);
 
@@ -29,17 +18,20 @@ struct TrialRecord {
   TrialOutcome outcome = TrialOutcome::kPass;
   std::string detail;       ///< the violated requirements, or the failure's reason
   std::string inputs_json;  ///< the as-applied values, {"parameter": value or [values]}
+  Eigen::VectorXd u;        ///< the point of the input space it ran (campaign.inputs), standard normal
   ScenarioMetrics metrics;
   std::vector<SeriesRow> series;  ///< when asked for
 };
 
-/// A trial: a pure function of (base scenario, parameter values, requirements) to outcome and
-/// metrics, callable on its own (worst-case search, rare-event sampling). A failing trial is a
-/// result, never an exception. Thread-safe.
-TrialRecord EvaluateTrial(const Scenario& base, const std::vector<AppliedValue>& values,
-                          const std::vector<Requirement>& requirements, const RunOptions& options);
+/// A trial: the one entry point every sampler calls (Monte Carlo, designs, rare-event and search
+/// algorithms). A pure function of (campaign, u) to outcome and metrics, u in R^d a point of the
+/// campaign's input space (d = campaign.inputs.dimension(), independent standard normals), run
+/// with the campaign's wall-time budget. A failing trial is a result, never an exception; a u of
+/// the wrong size or with a non-finite entry throws std::invalid_argument. Thread-safe. The
+/// record's index is -1: the caller names it.
+TrialRecord EvaluateTrial(const Campaign& campaign, const Eigen::VectorXd& u, bool record_series);
 
-/// SampleTrial then EvaluateTrial with the campaign's budget.
+/// Trial `index` of the campaign: its design's point u, then EvaluateTrial.
 TrialRecord RunTrial(const Campaign& campaign, std::int64_t index, bool record_series);
 
 }  // namespace dasr

@@ -3,12 +3,17 @@
 
 #include <gtest/gtest.h>
 
+#include <SQLiteCpp/SQLiteCpp.h>
+#include <cmath>
+#include <cstring>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <fstream>
 
 #include "campaign/campaign.h"
 #include "campaign/ledger.h"
+#include "campaign/sampling_design.h"
 #include "campaign/trial.h"
 #include "common/builtin_files.h"
 #include "common/input_error.h"
@@ -36,7 +41,7 @@ TEST(Campaign, ShippedCampaignsLoadAndBind) {
     const Campaign c = LoadCampaign(name);
     EXPECT_EQ(c.name, name);
     EXPECT_GT(c.trials, 0);
-    EXPECT_FALSE(c.dispersions.empty()) << name;
+    EXPECT_GT(c.inputs.dimension(), 0) << name;
     EXPECT_FALSE(c.requirements.empty()) << name;
   }
 }
@@ -77,10 +82,14 @@ TEST(Campaign, ATrialIsAPureFunctionOfItsIndex) {
   EXPECT_EQ(first.inputs_json, again.inputs_json);
   EXPECT_EQ(first.metrics.max_position_error_m, again.metrics.max_position_error_m);
   EXPECT_NE(first.inputs_json, RunTrial(c, 6, false).inputs_json);
-  // Sampling and evaluation are separate: the same values through EvaluateTrial give the same row.
-  const TrialRecord direct = EvaluateTrial(c.base, SampleTrial(c, 5), c.requirements, RunOptions{});
+  // Sampling and evaluation are separate: the design's point through EvaluateTrial gives the same row.
+  Eigen::VectorXd u;
+  c.design->Point(5, &u);
+  EXPECT_EQ(u, first.u);
+  const TrialRecord direct = EvaluateTrial(c, u, false);
   EXPECT_EQ(direct.metrics.max_position_error_m, first.metrics.max_position_error_m);
   EXPECT_EQ(direct.outcome, first.outcome);
+  EXPECT_EQ(direct.inputs_json, first.inputs_json);
 }
 
 TEST(Campaign, ResumingAPartialLedgerGivesTheRowsOfAnUninterruptedRun) {
@@ -143,6 +152,96 @@ TEST(Campaign, EarlyStopIsTheSameForAnyThreadCountAndIsRecorded) {
   EXPECT_EQ(RunInto(c, a, 2).ran, 0);  // a stopped campaign stays stopped
 }
 
+// The small campaign with `[sampling] design = kind`.
+Campaign WithDesign(const std::string& kind) {
+  return ParseCampaign(ReadSource(kData + "small.toml") + "\n[sampling]\ndesign = \"" + kind + "\"\n", kData + "small.toml");
+}
+
+TEST(Campaign, EveryDesignGivesIdenticalRowsForAnyThreadCountAndStoresU) {
+  for (const char* kind : {"sobol", "lhs"}) {
+    const Campaign c = WithDesign(kind);
+    ASSERT_EQ(ToString(c.design->kind()), std::string(kind));
+    const std::string a = FreshDir(std::string(kind) + "1"), b = FreshDir(std::string(kind) + "2");
+    RunInto(c, a, 1);
+    RunInto(c, b, 2);
+    EXPECT_EQ(Ledger(a).ExportCsv(), Ledger(b).ExportCsv()) << kind;
+    // Each row holds its design point, which reads back bit for bit.
+    for (const Ledger::Row& row : Ledger(a).Rows()) {
+      Eigen::VectorXd u;
+      c.design->Point(row.trial, &u);
+      ASSERT_EQ(ParseU(row.u), u) << kind << " trial " << row.trial;
+    }
+  }
+  // The designs are different point sets.
+  EXPECT_NE(RunTrial(WithDesign("sobol"), 3, false).inputs_json, RunTrial(WithDesign("random"), 3, false).inputs_json);
+}
+
+TEST(Campaign, ATrialReplaysFromItsStoredUAndAnyUIsATrial) {
+  const Campaign c = LoadCampaign(kData + "small.toml");
+  const std::string dir = FreshDir("replay_u");
+  RunInto(c, dir, 2);
+  for (const Ledger::Row& stored : Ledger(dir).Rows()) {
+    TrialRecord again = EvaluateTrial(c, ParseU(stored.u), false);
+    again.index = stored.trial;
+    const Ledger::Row row = Ledger::RowOf(again);
+    EXPECT_EQ(row.inputs, stored.inputs);
+    EXPECT_EQ(row.outcome, stored.outcome);
+    ASSERT_EQ(row.metrics.size(), stored.metrics.size());
+    for (std::size_t i = 0; i < row.metrics.size(); ++i) {
+      EXPECT_TRUE(row.metrics[i] == stored.metrics[i] || (std::isnan(row.metrics[i]) && std::isnan(stored.metrics[i])))
+          << "trial " << stored.trial << " metric " << i;
+    }
+  }
+  // A point no design drew (as a search algorithm picks it): a trial like any other, deterministic.
+  const Eigen::VectorXd u = Eigen::VectorXd::LinSpaced(c.inputs.dimension(), -2.5, 2.5);
+  const TrialRecord a = EvaluateTrial(c, u, false), b = EvaluateTrial(c, u, false);
+  EXPECT_EQ(a.inputs_json, b.inputs_json);
+  EXPECT_EQ(a.metrics.max_position_error_m, b.metrics.max_position_error_m);
+  EXPECT_THROW(EvaluateTrial(c, Eigen::VectorXd::Zero(c.inputs.dimension() + 1), false), std::invalid_argument);
+  Eigen::VectorXd bad = u;
+  bad[0] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(EvaluateTrial(c, bad, false), std::invalid_argument);
+}
+
+TEST(Campaign, TheInputSpaceIsTheDispersionsInFileOrder) {
+  const Campaign c = LoadCampaign(kData + "small.toml");
+  // normal 1, inertia 6, rotation within 10 deg 3, truncated normal 1, log-normal 1, choice 1,
+  // uniform per component on a 3-vector 3, normal 1.
+  const std::vector<int> sizes = {1, 6, 3, 1, 1, 1, 3, 1};
+  ASSERT_EQ(c.inputs.inputs().size(), sizes.size());
+  int offset = 0;
+  for (std::size_t i = 0; i < sizes.size(); ++i) {
+    EXPECT_EQ(c.inputs.inputs()[i].size, sizes[i]) << i;
+    EXPECT_EQ(c.inputs.inputs()[i].offset, offset) << i;
+    offset += sizes[i];
+  }
+  EXPECT_EQ(c.inputs.dimension(), 17);
+  EXPECT_EQ(c.design->dimension(), 17);
+  EXPECT_NE(c.inputs.Describe().find("input space: d = 17 standard normals"), std::string::npos) << c.inputs.Describe();
+}
+
+TEST(Campaign, ULedgerTextRoundTripsEveryDouble) {
+  Eigen::VectorXd u(6);
+  u << 0.1, -0.0, 5e-324, std::nextafter(1.0, 2.0), -37.5, 1e308;
+  const Eigen::VectorXd back = ParseU(UJson(u));
+  ASSERT_EQ(back.size(), u.size());
+  for (int i = 0; i < u.size(); ++i) EXPECT_EQ(std::memcmp(&back[i], &u[i], sizeof(double)), 0) << i;
+  EXPECT_THROW(ParseU("{\"a\": 1}"), std::invalid_argument);
+  EXPECT_THROW(ParseU("[1, \"x\"]"), std::invalid_argument);
+}
+
+TEST(Campaign, ADatabaseOfAnOlderDasrIsRefusedWithAClearMessage) {
+  const Campaign c = LoadCampaign(kData + "small.toml");
+  const std::string dir = FreshDir("old_version");
+  RunInto(c, dir, 2);
+  {  // what an earlier dasr wrote: no u column
+    SQLite::Database db(dir + "/campaign.sqlite", SQLite::OPEN_READWRITE);
+    db.exec("ALTER TABLE trials DROP COLUMN u");
+  }
+  testing::ExpectInputError([&] { RunInto(c, dir, 2); }, "old_version", dir, {"older dasr", "no column u", "--fresh"});
+  testing::ExpectInputError([&] { Ledger{dir}; }, "old_version", dir, {"older dasr"});
+}
+
 using testing::MalformedCase;
 class BadCampaignTest : public ::testing::TestWithParam<MalformedCase> {};
 
@@ -169,6 +268,14 @@ INSTANTIATE_TEST_SUITE_P(
                     {"dispersions[0].distribution", "expected one of", "gaussian"}},
         MalformedCase{"bad_requirement", "max_position_error_m < 2e-3", "max_position_error < 2e-3",
                     {"requirements", "no metric 'max_position_error'"}},
+        MalformedCase{"bad_design", "random_count = 2", "random_count = 2\n[sampling]\ndesign = \"halton\"",
+                      {"sampling.design", "expected one of", "halton"}},
+        MalformedCase{"huge_index", "robot.mission_arm.links[1].mass_kg", "robot.mission_arm.links[4294967297].mass_kg",
+                      {"dispersions[3].parameter", "out of range", "4294967297"}},
+        MalformedCase{"index_past_the_arm", "robot.mission_arm.links[1].mass_kg", "robot.mission_arm.links[6].mass_kg",
+                      {"dispersions[3].parameter", "the arm has links 0 to 5"}},
+        MalformedCase{"same_input_twice", "parameter = \"planner.k_0_per_s\"", "parameter = \"planner.k_e_per_s\"",
+                      {"dispersions[5].parameter", "input name 'planner.k_e_per_s'", "its own 'name'"}},
         MalformedCase{"missing_scenario", "scenario = \"../short_S1.toml\"", "scenario = \"../nothing.toml\"",
                     {"nothing.toml", "cannot open"}}),
     [](const ::testing::TestParamInfo<MalformedCase>& info) { return info.param.name; });

@@ -1,0 +1,33 @@
+#include "cli/dry_run.h"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+#include <vector>
+
+#include "campaign/sampling_design.h"
+
+namespace dasr {
+
+std::string FormatDryRun(const Campaign& c) {
+  std::string out = fmt::format("campaign {}: {} trials of scenario {}, seed {}, design {} (nothing is run)\n", c.name, c.trials,
+                                c.base.name, c.seed, ToString(c.design->kind()));
+  out += c.inputs.Describe();
+  Eigen::VectorXd u;
+  c.design->Point(0, &u);
+  TrialEdit edit(c.base);
+  const std::vector<AppliedValue> values = c.inputs.Apply(u, &edit);
+  out += fmt::format("trial 0: u = {}\n", UJson(u));
+  for (std::size_t slot = 0; slot < values.size(); ++slot) {
+    const char* unit = "";
+    for (const Input& in : c.inputs.inputs()) {
+      if (in.slot == static_cast<int>(slot)) unit = in.unit();
+    }
+    const Eigen::VectorXd& v = values[slot].value;
+    const std::string shown = v.size() == 1 ? fmt::format("{:.6g}", v[0])
+                                            : fmt::format("[{:.6g}]", fmt::join(std::vector<double>(v.data(), v.data() + v.size()), ", "));
+    out += fmt::format("  {} = {}{}{}\n", values[slot].parameter, shown, *unit ? " " : "", unit);
+  }
+  return out;
+}
+
+}  // namespace dasr
