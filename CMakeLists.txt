@@ -29,9 +29,10 @@ find_package(MPI REQUIRED COMPONENTS CXX)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
+# Layers, each linking only those before it: engine <- analysis <- reports <- cli, engine <- cluster <- cli.
 add_subdirectory(engine)
-add_subdirectory(reports)
 add_subdirectory(analysis)
+add_subdirectory(reports)
 add_subdirectory(cluster)
 add_subdirectory(cli)
 

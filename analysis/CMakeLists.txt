@@ -1,5 +1,12 @@
-# dasr::analysis — rate identification (Ceres) and campaign statistics (Boost.Math).
-add_library(dasr_analysis STATIC linear_fit.cc rate_fit.cc statistics.cc)
+# dasr::analysis — statistics (Boost.Math), rate identification (Ceres), line fits, and what they
+# say about a campaign: its statistics, its identified rates, the early-stop rule the runner is handed.
+add_library(dasr_analysis STATIC
+  campaign_rates.cc
+  campaign_statistics.cc
+  early_stop.cc
+  linear_fit.cc
+  rate_fit.cc
+  statistics.cc)
 add_library(dasr::analysis ALIAS dasr_analysis)
 target_include_directories(dasr_analysis PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(dasr_analysis PRIVATE Boost::headers Ceres::ceres)
+target_link_libraries(dasr_analysis PUBLIC dasr::engine PRIVATE Boost::headers Ceres::ceres fmt::fmt nlohmann_json::nlohmann_json)

@@ -2,8 +2,8 @@
 
 #include <fmt/format.h>
 
-#include "reports/campaign_rates.h"
-#include "reports/campaign_statistics.h"
+#include "analysis/campaign_rates.h"
+#include "analysis/campaign_statistics.h"
 
 namespace dasr {
 
@@ -11,26 +11,26 @@ std::string FitCampaignText(const std::string& dir, double confidence) {
   Ledger ledger(dir);
   const Campaign campaign = StoredCampaign(ledger);
   const std::vector<Ledger::Row> rows = ledger.Rows();
-  const std::vector<ChannelRates> channels = IdentifyCampaignRates(ledger, rows, campaign, confidence);
+  const std::vector<analysis::ChannelRates> channels = analysis::IdentifyCampaignRates(ledger, rows, campaign, confidence);
   std::string out = fmt::format("campaign {}: rates identified from {} trials; gains as realised by a ZOH of {:g} s; "
                                 "confidence {:.0f}%\n\n", campaign.name, rows.size(), campaign.base.control_period,
                                 100 * confidence);
   out += fmt::format("{:<24} {:>6} {:>28} {:>28} {:>10}\n", "channel", "trials", "alpha [interval]", "beta [interval] 1/s",
                      "series fits");
-  for (const ChannelRates& c : channels) {
+  for (const analysis::ChannelRates& c : channels) {
     ledger.InOneTransaction([&] {
-      for (const TrialRate& r : c.trials) ledger.StoreTrialRate(r.trial, c.channel, r.k_hat, r.se, r.quality, r.source);
+      for (const analysis::TrialRate& r : c.trials) ledger.StoreTrialRate(r.trial, c.channel, r.k_hat, r.se, r.quality, r.source);
     });
     const analysis::LineFit& fit = c.fit;
     switch (c.kind) {
-      case ChannelRates::Kind::kNoWindows:
+      case analysis::ChannelRates::Kind::kNoWindows:
         out += fmt::format("{:<24} {:>6} {:>28}\n", c.channel, c.k.size(), "no decay windows");
         break;
-      case ChannelRates::Kind::kOneGain:  // alpha = mean k_hat / k, beta undefined
+      case analysis::ChannelRates::Kind::kOneGain:  // alpha = mean k_hat / k, beta undefined
         out += fmt::format("{:<24} {:>6}   {:.4f} [{:.4f}, {:.4f}]   (one gain, k = {:g}: alpha = mean k_hat / k) {:>4}\n",
                            c.channel, c.k.size(), c.ratio, c.ratio_lower, c.ratio_upper, c.k[0], c.from_series);
         break;
-      case ChannelRates::Kind::kLine:
+      case analysis::ChannelRates::Kind::kLine:
         out += fmt::format("{:<24} {:>6}   {:.4f} [{:.4f}, {:.4f}]   {:+.4f} [{:+.4f}, {:+.4f}] {:>10}\n", c.channel, fit.n,
                            fit.alpha, fit.alpha_lower, fit.alpha_upper, fit.beta, fit.beta_lower, fit.beta_upper, c.from_series);
         ledger.StoreFit(c.channel, fit.n, fit.alpha, fit.alpha_lower, fit.alpha_upper, fit.beta, fit.beta_lower, fit.beta_upper);

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <string>
 
+#include "analysis/early_stop.h"
 #include "campaign/campaign.h"
 #include "campaign/ledger.h"
 #include "campaign/metrics.h"
@@ -99,6 +100,7 @@ int RunCampaignCommand(const RunArgs& args) {
   options.out_dir = args.out.empty() ? "runs/" + campaign.name : args.out;
   options.threads = args.threads;
   options.fresh = args.fresh;
+  options.stop_rule = dasr::analysis::MakeEarlyStopRule;
   if (!args.shard.empty()) {
     int i = -1, n = -1;
     char slash = 0;

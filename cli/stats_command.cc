@@ -2,21 +2,21 @@
 
 #include <fmt/format.h>
 
-#include "reports/campaign_statistics.h"
+#include "analysis/campaign_statistics.h"
 
 namespace dasr {
 
 std::string CampaignStatsText(const std::string& dir, double confidence) {
   const Ledger ledger(dir);
   const Campaign campaign = StoredCampaign(ledger);
-  const CampaignStatistics s = ComputeCampaignStatistics(campaign, ledger.Rows(), confidence);
+  const analysis::CampaignStatistics s = analysis::ComputeCampaignStatistics(campaign, ledger.Rows(), confidence);
   std::string out = fmt::format("campaign {}: {} of {} trials recorded; confidence {:.0f}%\n", campaign.name, s.n,
                                 campaign.trials, 100 * confidence);
   if (s.n == 0) return out;
   out += fmt::format("pass rate {}/{} = {:.4f}, Clopper-Pearson interval [{:.4f}, {:.4f}]\n", s.passed, s.n, s.pass.estimate,
                      s.pass.lower, s.pass.upper);
   out += "\nrequirements\n";
-  for (const RequirementVerdict& v : s.requirements) {
+  for (const analysis::RequirementVerdict& v : s.requirements) {
     out += fmt::format("  {:<40} met {}/{}: in at least {:.2f}% of cases with {:.0f}% confidence (interval [{:.4f}, {:.4f}])\n",
                        v.text, v.met, v.n, 100 * v.lower_bound, 100 * confidence, v.rate.lower, v.rate.upper);
   }
@@ -25,7 +25,7 @@ std::string CampaignStatsText(const std::string& dir, double confidence) {
 
   out += fmt::format("\n{:<28} {:>12} {:>12} {:>27} {:>12} {:>27}\n", "metric", "mean", "sd", "mean interval", "median",
                      "95th percentile [bounds]");
-  for (const MetricSummary& m : s.metrics) {
+  for (const analysis::MetricSummary& m : s.metrics) {
     out += fmt::format("{:<28} {:>12.5g} {:>12.5g}   [{:>11.5g}, {:>11.5g}] {:>12.5g} {:>11.5g} [{:.5g}, {:.5g}]\n", m.name,
                        m.mean.mean, m.mean.sd, m.mean.lower, m.mean.upper, m.median.estimate, m.p95.estimate, m.p95.lower,
                        m.p95.upper);
@@ -36,7 +36,7 @@ std::string CampaignStatsText(const std::string& dir, double confidence) {
     out += fmt::format("  {:+.3f}  {} ~ {}\n", s.links[i].rho, s.links[i].input, s.links[i].target);
   }
   std::string failure_drivers;
-  for (const InputLink& l : s.links) {
+  for (const analysis::InputLink& l : s.links) {
     if (l.target == "failure") failure_drivers += fmt::format("{}{} ({:+.3f})", failure_drivers.empty() ? "" : ", ", l.input, l.rho);
   }
   out += "  with failure: " + (failure_drivers.empty() ? std::string("no failures or no variation") : failure_drivers) + "\n";

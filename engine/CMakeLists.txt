@@ -1,4 +1,5 @@
-# dasr::engine — robot model, kinematics and momentum, planners, plant, scenarios.
+# dasr::engine — robot model, kinematics and momentum, planners, plant, scenarios, the campaign
+# runner. The bottom layer: it links no other dasr target (tests/layers checks its includes).
 set(DASR_BUILTIN_FILES
   campaigns/robots/paper.toml
   campaigns/scenarios/S1.toml
@@ -48,5 +49,4 @@ add_library(dasr_engine STATIC
 add_library(dasr::engine ALIAS dasr_engine)
 target_include_directories(dasr_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(dasr_engine PUBLIC Eigen3::Eigen
-                      PRIVATE tomlplusplus::tomlplusplus fmt::fmt TBB::tbb SQLiteCpp nlohmann_json::nlohmann_json Boost::headers
-                              dasr::analysis)
+                      PRIVATE tomlplusplus::tomlplusplus fmt::fmt TBB::tbb SQLiteCpp nlohmann_json::nlohmann_json Boost::headers)

@@ -33,8 +33,8 @@ std::string Compact(const nlohmann::json& value) {
   return s + "]";
 }
 
-const MetricSummary* FindSummary(const CampaignStatistics& s, const std::string& name) {
-  for (const MetricSummary& m : s.metrics) {
+const analysis::MetricSummary* FindSummary(const analysis::CampaignStatistics& s, const std::string& name) {
+  for (const analysis::MetricSummary& m : s.metrics) {
     if (m.name == name) return &m;
   }
   return nullptr;
@@ -51,13 +51,13 @@ std::vector<Threshold> ThresholdsOf(const Campaign& campaign, const std::string&
 // The sentences at the top of the report.
 std::vector<std::string> Findings(const ReportContent& c) {
   std::vector<std::string> out;
-  const CampaignStatistics& s = c.stats;
+  const analysis::CampaignStatistics& s = c.stats;
   const double conf = 100 * s.confidence;
   if (s.n == 0) return {"No trials are recorded yet."};
   out.push_back(fmt::format("{} of {} trials pass every requirement: pass rate {:.1f}%, {:.0f}% interval [{:.1f}%, {:.1f}%].",
                             s.passed, s.n, 100 * s.pass.estimate, conf, 100 * s.pass.lower, 100 * s.pass.upper));
-  const RequirementVerdict* weakest = nullptr;
-  for (const RequirementVerdict& v : s.requirements) {
+  const analysis::RequirementVerdict* weakest = nullptr;
+  for (const analysis::RequirementVerdict& v : s.requirements) {
     if (weakest == nullptr || v.lower_bound < weakest->lower_bound) weakest = &v;
   }
   if (weakest != nullptr) {
@@ -66,7 +66,7 @@ std::vector<std::string> Findings(const ReportContent& c) {
   }
   for (std::size_t k = 0; k < c.campaign.requirements.size(); ++k) {
     const Requirement& r = c.campaign.requirements[k];
-    const MetricSummary* m = FindSummary(s, r.metric);
+    const analysis::MetricSummary* m = FindSummary(s, r.metric);
     // A margin only for a requirement every trial met (non-finite values are not in the summary).
     if (m == nullptr || r.op[0] != '<' || !(r.value > 0) || s.requirements[k].met != s.n) continue;
     const double worst = *std::max_element(m->values.begin(), m->values.end());
@@ -77,14 +77,14 @@ std::vector<std::string> Findings(const ReportContent& c) {
     }
   }
   if (!c.drivers.empty()) {
-    const InputLink& d = c.drivers.front();
+    const analysis::InputLink& d = c.drivers.front();
     out.push_back(c.drivers_target == "failure"
                       ? fmt::format("Failures rise with {} most (Spearman rho = {:+.3f}).", d.input, d.rho)
                       : fmt::format("No trial fails; the input that moves {} most is {} (Spearman rho = {:+.3f}).", d.target,
                                     d.input, d.rho));
   }
-  for (const ChannelRates& ch : c.rates) {
-    if (ch.kind != ChannelRates::Kind::kLine) continue;
+  for (const analysis::ChannelRates& ch : c.rates) {
+    if (ch.kind != analysis::ChannelRates::Kind::kLine) continue;
     out.push_back(fmt::format("The {} error decays at alpha = {:.3f} [{:.3f}, {:.3f}] times the chosen gain (beta {:+.3f} 1/s, "
                               "{} trials): the ideal is alpha = 1, beta = 0.",
                               ch.channel, ch.fit.alpha, ch.fit.alpha_lower, ch.fit.alpha_upper, ch.fit.beta, ch.fit.n));
@@ -104,7 +104,7 @@ void ChooseDrivers(ReportContent* c) {
     targets.insert(c->key_metric);
   }
   c->drivers_target = failures ? "failure" : "the requirements' metrics";
-  for (const InputLink& l : c->stats.links) {
+  for (const analysis::InputLink& l : c->stats.links) {
     if (targets.count(l.target) && c->drivers.size() < 10) c->drivers.push_back(l);
   }
 }
@@ -193,8 +193,8 @@ ReportSummary WriteCampaignReport(const std::string& dir, const ReportOptions& o
     c.manifest[key] = ledger.Manifest(key);
   }
   const std::vector<Ledger::Row> rows = ledger.Rows();
-  c.stats = ComputeCampaignStatistics(c.campaign, rows, options.confidence);
-  c.rates = IdentifyCampaignRates(ledger, rows, c.campaign, options.confidence);
+  c.stats = analysis::ComputeCampaignStatistics(c.campaign, rows, options.confidence);
+  c.rates = analysis::IdentifyCampaignRates(ledger, rows, c.campaign, options.confidence);
   c.key_metric = FindMetric(c.campaign.retention.worst_metric) != nullptr ? c.campaign.retention.worst_metric
                  : !c.campaign.requirements.empty()                        ? c.campaign.requirements.front().metric
                                                                            : "max_position_error_m";
@@ -229,11 +229,11 @@ ReportSummary WriteCampaignReport(const std::string& dir, const ReportOptions& o
   for (const std::string& m : primary) {
     if (std::find(order.begin(), order.end(), m) == order.end()) order.push_back(m);
   }
-  for (const MetricSummary& m : c.stats.metrics) {
+  for (const analysis::MetricSummary& m : c.stats.metrics) {
     if (std::find(order.begin(), order.end(), m.name) == order.end()) order.push_back(m.name);
   }
   for (std::size_t i = 0; i < order.size(); ++i) {
-    const MetricSummary* m = FindSummary(c.stats, order[i]);
+    const analysis::MetricSummary* m = FindSummary(c.stats, order[i]);
     if (m == nullptr) continue;
     const auto [lo, hi] = std::minmax_element(m->values.begin(), m->values.end());
     if (!(*hi - *lo > 1e-9 * std::max(std::abs(*hi), std::abs(*lo)))) continue;  // constant to rounding: the table says it
@@ -269,7 +269,7 @@ ReportSummary WriteCampaignReport(const std::string& dir, const ReportOptions& o
     }
   }
   std::vector<EnvelopePanel> panels;
-  for (const ErrorChannel& ch : ErrorChannels()) {
+  for (const analysis::ErrorChannel& ch : analysis::ErrorChannels()) {
     if (sample.empty()) break;
     EnvelopePanel panel{std::string(ch.name) + " error", ch.axis_label, MakeEnvelope(Traces(series, sample, ch.series_column), 400), {}};
     if (panel.envelope.t.size() < 2) continue;  // traces of trials that failed at once: nothing over time
@@ -290,9 +290,9 @@ ReportSummary WriteCampaignReport(const std::string& dir, const ReportOptions& o
   }
 
   // Rates against gains.
-  std::vector<const ChannelRates*> fitted;
-  for (const ChannelRates& ch : c.rates) {
-    if (ch.kind != ChannelRates::Kind::kNoWindows) fitted.push_back(&ch);
+  std::vector<const analysis::ChannelRates*> fitted;
+  for (const analysis::ChannelRates& ch : c.rates) {
+    if (ch.kind != analysis::ChannelRates::Kind::kNoWindows) fitted.push_back(&ch);
   }
   if (!fitted.empty()) {
     add("rates.svg", "Identified rate against chosen gain",
@@ -308,7 +308,7 @@ ReportSummary WriteCampaignReport(const std::string& dir, const ReportOptions& o
   std::set<std::string> used;
   std::vector<bool> failed;
   for (const Ledger::Row& r : rows) failed.push_back(r.outcome != "pass");
-  for (const InputLink& l : c.drivers) {
+  for (const analysis::InputLink& l : c.drivers) {
     if (scatter.size() == 3 || used.count(l.input)) continue;
     used.insert(l.input);
     const std::string metric = l.target == "failure" ? c.key_metric : l.target;

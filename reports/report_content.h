@@ -9,8 +9,8 @@
 
 #include "campaign/campaign.h"
 #include "campaign/ledger.h"
-#include "reports/campaign_rates.h"
-#include "reports/campaign_statistics.h"
+#include "analysis/campaign_rates.h"
+#include "analysis/campaign_statistics.h"
 #include "reports/campaign_report.h"
 
 namespace dasr {
@@ -35,11 +35,11 @@ struct ReportContent {
   std::string dir;  ///< the campaign folder as given
   Campaign campaign;
   std::map<std::string, std::string> manifest;
-  CampaignStatistics stats;
-  std::vector<ChannelRates> rates;
+  analysis::CampaignStatistics stats;
+  std::vector<analysis::ChannelRates> rates;
   std::string key_metric;  ///< what "worst" means: retention.worst_metric, else the first requirement's
   std::vector<std::string> findings;  ///< plain sentences, most important first
-  std::vector<InputLink> drivers;     ///< the rank correlations shown, strongest first
+  std::vector<analysis::InputLink> drivers;     ///< the rank correlations shown, strongest first
   std::string drivers_target;         ///< "failure", or the metric they are correlated with
   std::vector<WorstTrial> worst;
   std::vector<ReportFigure> figures;

@@ -147,13 +147,13 @@ std::string EnvelopeFigure(const std::string& svg, const std::vector<EnvelopePan
   return s + fmt::format("set multiplot layout {},2\n", rows) + plots + "unset multiplot\n";
 }
 
-std::string RateFigure(const std::string& svg, const std::vector<const ChannelRates*>& channels, double confidence) {
+std::string RateFigure(const std::string& svg, const std::vector<const analysis::ChannelRates*>& channels, double confidence) {
   const int columns = std::min<int>(2, static_cast<int>(channels.size()));
   const int rows = (static_cast<int>(channels.size()) + 1) / 2;
   std::string s = Header(svg, 540 * columns, 460 * rows);
   std::string plots;
   for (std::size_t c = 0; c < channels.size(); ++c) {
-    const ChannelRates& ch = *channels[c];
+    const analysis::ChannelRates& ch = *channels[c];
     const analysis::LineFit& f = ch.fit;
     s += Block(fmt::format("points{}", c), {ch.k, ch.k_hat});
     const auto [k_lo, k_hi] = std::minmax_element(ch.k.begin(), ch.k.end());

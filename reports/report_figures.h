@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "reports/campaign_rates.h"
+#include "analysis/campaign_rates.h"
 #include "reports/report_data.h"
 
 namespace dasr {
@@ -36,7 +36,7 @@ std::string EnvelopeFigure(const std::string& svg, const std::vector<EnvelopePan
 
 /// Identified rate against chosen gain per channel, with the fitted line, its band at
 /// `confidence` and the line k_hat = k.
-std::string RateFigure(const std::string& svg, const std::vector<const ChannelRates*>& channels, double confidence);
+std::string RateFigure(const std::string& svg, const std::vector<const analysis::ChannelRates*>& channels, double confidence);
 
 /// One scatter panel: an input against a metric, failing trials marked.
 struct ScatterPanel {

@@ -82,33 +82,33 @@ std::string Manifest(const ReportContent& c) {
 }
 
 // Each requirement's verdict, then the pass rate as the verdict on all of them together.
-std::vector<RequirementVerdict> AllVerdicts(const CampaignStatistics& s) {
-  std::vector<RequirementVerdict> all = s.requirements;
+std::vector<analysis::RequirementVerdict> AllVerdicts(const analysis::CampaignStatistics& s) {
+  std::vector<analysis::RequirementVerdict> all = s.requirements;
   all.push_back({"every requirement (trial passes)", s.passed, s.n, s.pass, analysis::LowerBound(s.passed, s.n, s.confidence)});
   return all;
 }
 
 // A channel's rate fit as table cells: trials, alpha [interval], beta [interval].
-std::array<std::string, 3> RateCells(const ChannelRates& ch) {
+std::array<std::string, 3> RateCells(const analysis::ChannelRates& ch) {
   switch (ch.kind) {
-    case ChannelRates::Kind::kLine:
+    case analysis::ChannelRates::Kind::kLine:
       return {std::to_string(ch.fit.n), fmt::format("{:.4f} [{:.4f}, {:.4f}]", ch.fit.alpha, ch.fit.alpha_lower, ch.fit.alpha_upper),
               fmt::format("{:+.4f} [{:+.4f}, {:+.4f}]", ch.fit.beta, ch.fit.beta_lower, ch.fit.beta_upper)};
-    case ChannelRates::Kind::kOneGain:
+    case analysis::ChannelRates::Kind::kOneGain:
       return {std::to_string(ch.k.size()),
               fmt::format("{:.4f} [{:.4f}, {:.4f}] (one gain k = {:g}: mean k_hat / k)", ch.ratio, ch.ratio_lower, ch.ratio_upper, ch.k[0]),
               "-"};
-    case ChannelRates::Kind::kNoWindows:
+    case analysis::ChannelRates::Kind::kNoWindows:
       break;
   }
   return {std::to_string(ch.k.size()), "no decay windows (nothing to recover from)", "-"};
 }
 
 std::string Verdicts(const ReportContent& c) {
-  const CampaignStatistics& s = c.stats;
+  const analysis::CampaignStatistics& s = c.stats;
   const std::string conf = fmt::format("{:.0f}%", 100 * s.confidence);
   std::string out = "<table>\n" + Row({"requirement", "met", "claim at " + conf + " confidence", "failure rate [" + conf + " interval]", ""}, true);
-  for (const RequirementVerdict& v : AllVerdicts(s)) {
+  for (const analysis::RequirementVerdict& v : AllVerdicts(s)) {
     out += Row({HtmlEscape(v.text), fmt::format("{} / {}", v.met, v.n), "met in &ge; " + Percent(v.lower_bound) + " of cases",
                 fmt::format("{} [{}, {}]", Percent(1 - v.rate.estimate), Percent(1 - v.rate.upper), Percent(1 - v.rate.lower)),
                 v.met == v.n ? "<span class=\"badge pass\">met in every trial</span>"
@@ -124,7 +124,7 @@ std::string Verdicts(const ReportContent& c) {
 std::string MetricTable(const ReportContent& c) {
   const std::string conf = fmt::format("{:.0f}%", 100 * c.stats.confidence);
   std::string s = "<table>\n" + Row({"metric", "unit", "mean [" + conf + "]", "median [" + conf + "]", "95th percentile [" + conf + "]", "min", "max"}, true);
-  for (const MetricSummary& m : c.stats.metrics) {
+  for (const analysis::MetricSummary& m : c.stats.metrics) {
     const auto [lo, hi] = std::minmax_element(m.values.begin(), m.values.end());
     auto iv = [](double e, double a, double b) { return Num(e) + " <span class=\"small\">[" + Num(a) + ", " + Num(b) + "]</span>"; };
     s += "<tr><td><code>" + m.name + "</code></td><td>" + MetricUnit(m.name) + "</td><td class=\"num\">" +
@@ -138,9 +138,9 @@ std::string MetricTable(const ReportContent& c) {
 
 std::string RateTable(const ReportContent& c) {
   std::string s = "<table>\n" + Row({"channel", "trials", "alpha [interval]", "beta [interval] 1/s", "rates from series fits"}, true);
-  for (const ChannelRates& ch : c.rates) {
+  for (const analysis::ChannelRates& ch : c.rates) {
     const auto [trials, alpha, beta] = RateCells(ch);
-    s += Row({ch.channel, trials, alpha, beta, ch.kind == ChannelRates::Kind::kNoWindows ? "-" : std::to_string(ch.from_series)});
+    s += Row({ch.channel, trials, alpha, beta, ch.kind == analysis::ChannelRates::Kind::kNoWindows ? "-" : std::to_string(ch.from_series)});
   }
   return s + "</table>\n";
 }
@@ -148,7 +148,7 @@ std::string RateTable(const ReportContent& c) {
 std::string DriverTable(const ReportContent& c) {
   if (c.drivers.empty()) return "<p>No dispersed input varies with " + HtmlEscape(c.drivers_target) + ".</p>\n";
   std::string s = "<table>\n" + Row({"input", "with", "Spearman rho"}, true);
-  for (const InputLink& l : c.drivers) {
+  for (const analysis::InputLink& l : c.drivers) {
     s += Row({"<code>" + HtmlEscape(l.input) + "</code>", HtmlEscape(l.target), fmt::format("{:+.3f}", l.rho)});
   }
   return s + "</table>\n";
@@ -173,7 +173,7 @@ std::string WorstTable(const ReportContent& c) {
 }  // namespace
 
 std::string ReportHtml(const ReportContent& c, const std::map<std::string, std::string>& svg) {
-  const CampaignStatistics& s = c.stats;
+  const analysis::CampaignStatistics& s = c.stats;
   const bool all_pass = s.n > 0 && s.passed == s.n;
   std::string h = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>dasr report: " +
                   HtmlEscape(c.campaign.name) + "</title>\n<style>" + kStyle + "</style>\n</head>\n<body>\n<main>\n";
@@ -203,13 +203,13 @@ std::string ReportHtml(const ReportContent& c, const std::map<std::string, std::
 }
 
 std::string ReportMarkdown(const ReportContent& c) {
-  const CampaignStatistics& s = c.stats;
+  const analysis::CampaignStatistics& s = c.stats;
   const std::string conf = fmt::format("{:.0f}%", 100 * s.confidence);
   auto e = MarkdownEscape;
   std::string m = "# Campaign " + e(c.campaign.name) + "\n\n";
   for (const std::string& f : c.findings) m += "- " + e(f) + "\n";
   m += "\n## Requirement verdicts\n\n| requirement | met | claim at " + conf + " confidence | failure rate [" + conf + " interval] |\n|---|---|---|---|\n";
-  for (const RequirementVerdict& v : AllVerdicts(s)) {
+  for (const analysis::RequirementVerdict& v : AllVerdicts(s)) {
     m += fmt::format("| {} | {} / {} | met in >= {} of cases | {} [{}, {}] |\n", e(v.text), v.met, v.n, Percent(v.lower_bound),
                      Percent(1 - v.rate.estimate), Percent(1 - v.rate.upper), Percent(1 - v.rate.lower));
   }
@@ -221,17 +221,17 @@ std::string ReportMarkdown(const ReportContent& c) {
   m += "\n| parameter | distribution |\n|---|---|\n";
   for (const Dispersion& d : c.campaign.dispersions) m += "| " + e(d.parameter) + " | " + e(d.Describe()) + " |\n";
   m += "\n## Metrics\n\n| metric | mean [" + conf + "] | median [" + conf + "] | 95th percentile [" + conf + "] |\n|---|---|---|---|\n";
-  for (const MetricSummary& x : s.metrics) {
+  for (const analysis::MetricSummary& x : s.metrics) {
     m += fmt::format("| {} | {} [{}, {}] | {} [{}, {}] | {} [{}, {}] |\n", e(x.name), Num(x.mean.mean), Num(x.mean.lower), Num(x.mean.upper),
                      Num(x.median.estimate), Num(x.median.lower), Num(x.median.upper), Num(x.p95.estimate), Num(x.p95.lower), Num(x.p95.upper));
   }
   m += "\n## Convergence rate against gain (k_hat = alpha k + beta)\n\n| channel | trials | alpha | beta [1/s] |\n|---|---|---|---|\n";
-  for (const ChannelRates& ch : c.rates) {
+  for (const analysis::ChannelRates& ch : c.rates) {
     const auto [trials, alpha, beta] = RateCells(ch);
     m += fmt::format("| {} | {} | {} | {} |\n", ch.channel, trials, alpha, beta);
   }
   m += "\n## What drives " + e(c.drivers_target) + "\n\n| input | with | Spearman rho |\n|---|---|---|\n";
-  for (const InputLink& l : c.drivers) m += fmt::format("| {} | {} | {:+.3f} |\n", e(l.input), e(l.target), l.rho);
+  for (const analysis::InputLink& l : c.drivers) m += fmt::format("| {} | {} | {:+.3f} |\n", e(l.input), e(l.target), l.rho);
   m += "\n## Worst trials\n\n| trial | outcome | " + e(c.key_metric) + " | reproduce with |\n|---|---|---|---|\n";
   for (const WorstTrial& w : c.worst) {
     std::string command;  // in a code span a table still needs its pipes escaped

@@ -23,7 +23,7 @@ dasr_add_test(damped_inverse_test SOURCES engine/damped_inverse_test.cc DEPS das
 dasr_add_test(path_test SOURCES engine/path_test.cc DEPS dasr::engine)
 dasr_add_test(singular_crossing_test SOURCES engine/singular_crossing_test.cc DEPS dasr::engine)
 dasr_add_test(dispersion_test SOURCES campaign/dispersion_test.cc DEPS dasr::engine)
-dasr_add_test(campaign_test SOURCES campaign/campaign_test.cc DEPS dasr_test_support)
+dasr_add_test(campaign_test SOURCES campaign/campaign_test.cc DEPS dasr_test_support dasr::analysis)
 dasr_add_test(properties_test SOURCES properties/properties_test.cc DEPS dasr::properties rapidcheck_gtest)
 dasr_add_test(statistics_test SOURCES analysis/statistics_test.cc DEPS dasr::analysis)
 dasr_add_test(linear_fit_test SOURCES analysis/linear_fit_test.cc DEPS dasr::analysis)
@@ -45,3 +45,23 @@ target_include_directories(mpi_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(mpi_test PRIVATE DASR_BINARY="$<TARGET_FILE:dasr>")
 add_dependencies(mpi_test dasr)
 dasr_add_test(wire_test SOURCES cluster/wire_test.cc DEPS dasr::cluster)
+
+# The layers (README "Layout"): each folder includes and links only the folders below it.
+function(dasr_add_layer_check folder target)
+  set(links ${CMAKE_CURRENT_BINARY_DIR}/layers/${folder}_links.txt)
+  file(GENERATE OUTPUT ${links} CONTENT "$<TARGET_PROPERTY:${target},LINK_LIBRARIES>")
+  add_test(NAME layers.${folder}
+           COMMAND ${CMAKE_COMMAND} -DFOLDER=${PROJECT_SOURCE_DIR}/${folder} "-DFORBIDDEN=${ARGN}" -DLINKS=${links}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers.cmake)
+endfunction()
+dasr_add_layer_check(engine dasr_engine analysis reports cluster cli properties)
+dasr_add_layer_check(analysis dasr_analysis reports cluster cli properties)
+dasr_add_layer_check(reports dasr_reports cluster cli properties)
+dasr_add_layer_check(cluster dasr_cluster analysis reports cli properties)
+dasr_add_layer_check(properties dasr_properties analysis reports cluster cli)
+# The check has teeth: an engine header that includes analysis/ is rejected.
+add_test(NAME layers.check_rejects_an_upward_include
+         COMMAND ${CMAKE_COMMAND} -DFOLDER=${CMAKE_CURRENT_SOURCE_DIR}/layers/violation/engine
+                 "-DFORBIDDEN=analysis;reports;cluster;cli" -P ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers.cmake)
+set_tests_properties(layers.check_rejects_an_upward_include
+                     PROPERTIES PASS_REGULAR_EXPRESSION "reaches_up[.]h: #include .analysis/statistics[.]h.")

@@ -2,11 +2,10 @@
 
 #include <chrono>
 #include <cstdio>
-#include <fmt/format.h>
 #include <set>
+#include <stdexcept>
 #include <unistd.h>
 
-#include "analysis/statistics.h"
 #include "campaign/metrics.h"
 
 namespace dasr {
@@ -49,59 +48,6 @@ class Progress {
   Clock::time_point start_, last_;
 };
 
-// The early-stop rule over the first n trials, n = check_every, 2 check_every, ...: only complete
-// prefixes count, so the stopping point is the same for any thread count or order.
-class StopRule {
- public:
-  StopRule(const Campaign& c) : c_(c), pass_(c.trials, -1), met_(c.trials, -1), next_(c.early_stop.check_every) {}
-  void Record(std::int64_t index, bool pass, bool met) {
-    pass_[index] = pass;
-    met_[index] = met;
-  }
-  /// The n at which to stop (and why), or -1.
-  std::int64_t Check(std::string* reason) {
-    while (next_ <= c_.trials) {
-      for (; known_ < next_; ++known_) {  // extend the complete prefix and its running sums
-        if (pass_[known_] < 0) return -1;
-        passed_ += pass_[known_];
-        met_count_ += met_[known_];
-      }
-      const std::int64_t n = next_, k = passed_, m = met_count_;
-      next_ += c_.early_stop.check_every;
-      const EarlyStop& e = c_.early_stop;
-      const analysis::Proportion rate = analysis::ClopperPearson(k, n, e.confidence);
-      if (e.pass_rate_width > 0 && rate.upper - rate.lower < e.pass_rate_width) {
-        *reason = fmt::format("pass-rate interval [{:.4f}, {:.4f}] narrower than {} after {} trials", rate.lower, rate.upper,
-                              e.pass_rate_width, n);
-        return n;
-      }
-      if (e.requirement >= 0) {
-        const std::string& text = c_.requirements[e.requirement].text;
-        const double lower = analysis::LowerBound(m, n, e.confidence);
-        const double upper = analysis::ClopperPearson(m, n, 2 * e.confidence - 1).upper;  // one-sided at confidence
-        if (lower >= e.at_least) {
-          *reason = fmt::format("proved after {} trials: '{}' met in at least {:.4f} of cases at {:.0f}% confidence", n, text,
-                                lower, 100 * e.confidence);
-          return n;
-        }
-        if (upper < e.at_least) {
-          *reason = fmt::format("refuted after {} trials: '{}' met in at most {:.4f} of cases at {:.0f}% confidence", n, text,
-                                upper, 100 * e.confidence);
-          return n;
-        }
-      }
-    }
-    return -1;
-  }
-
- private:
-  const Campaign& c_;
-  std::vector<signed char> pass_, met_;
-  std::int64_t next_, known_ = 0;
-  std::int64_t passed_ = 0, met_count_ = 0;  // over trials [0, known_)
-};
-
-
 namespace {
 
 // Whether a row meets the requirement the early-stop rule watches.
@@ -111,18 +57,26 @@ bool RequirementMet(const Campaign& c, const Ledger::Row& row) {
   return r.Holds(row.metrics[r.column]);
 }
 
+// `options`, demanding a stop rule where one is needed (before any file is made).
+const CampaignRunOptions& Checked(const Campaign& c, const CampaignRunOptions& options) {
+  if (c.early_stop.enabled && options.shard_count == 1 && !options.stop_rule) {
+    throw std::invalid_argument("campaign " + c.name + ": [early_stop] needs CampaignRunOptions::stop_rule");
+  }
+  return options;
+}
+
 }  // namespace
 
 CampaignCoordinator::CampaignCoordinator(const Campaign& campaign, const CampaignRunOptions& options)
-    : campaign_(campaign), options_(options), start_(Clock::now()), ledger_(options.out_dir, campaign, options.fresh) {
+    : campaign_(campaign), options_(Checked(campaign, options)), start_(Clock::now()), ledger_(options.out_dir, campaign, options.fresh) {
   const std::vector<std::int64_t> done_list = ledger_.DoneTrials();
   const std::set<std::int64_t> done(done_list.begin(), done_list.end());
   // Early stop works on the whole campaign in one ledger (not on shards).
   early_stop_ = campaign.early_stop.enabled && options.shard_count == 1;
   const std::string stopped_at_text = ledger_.Manifest("stopped_at");
   stop_at_ = stopped_at_text.empty() ? campaign.trials : std::stoll(stopped_at_text);
-  rule_ = std::make_unique<StopRule>(campaign);
   if (early_stop_) {
+    rule_ = options.stop_rule(campaign);
     for (const Ledger::Row& row : ledger_.Rows()) rule_->Record(row.trial, row.outcome == "pass", RequirementMet(campaign, row));
     if (stopped_at_text.empty()) {
       const std::int64_t n = rule_->Check(&stop_reason_);

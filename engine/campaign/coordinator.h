@@ -9,18 +9,19 @@
 
 #include "campaign/ledger.h"
 #include "campaign/run_campaign.h"
+#include "campaign/stop_rule.h"
 
 namespace dasr {
 
 class Progress;
-class StopRule;
 
 /// The bookkeeping of one campaign run, shared by the local runner and the MPI one: the ledger,
 /// the trials still to run, the early-stop rule, the progress display, retention and totals.
 /// Used from one thread (the writer); StopAt() may be read from any.
 class CampaignCoordinator {
  public:
-  /// Opens (or creates) the ledger of options.out_dir; throws InputError as Ledger does.
+  /// Opens (or creates) the ledger of options.out_dir; throws InputError as Ledger does, and
+  /// std::invalid_argument for an early-stopping campaign run whole without options.stop_rule.
   CampaignCoordinator(const Campaign& campaign, const CampaignRunOptions& options);
   ~CampaignCoordinator();
 

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "campaign/campaign.h"
+#include "campaign/stop_rule.h"
 
 namespace dasr {
 
@@ -15,6 +16,9 @@ struct CampaignRunOptions {
   bool progress = true;      ///< a live bar on a terminal, a line every few seconds otherwise
   int shard_index = 0;       ///< run only trials with index % shard_count == shard_index
   int shard_count = 1;
+  /// Makes the early-stop rule of a campaign with `[early_stop]` (analysis::MakeEarlyStopRule is
+  /// dasr's); needed only then: such a campaign run whole without one is a std::invalid_argument.
+  StopRuleFactory stop_rule;
 };
 
 struct CampaignSummary {

@@ -4,9 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <stdexcept>
 #include <map>
 #include <fstream>
 
+#include "analysis/early_stop.h"
 #include "campaign/campaign.h"
 #include "campaign/ledger.h"
 #include "campaign/trial.h"
@@ -27,6 +29,7 @@ CampaignSummary RunInto(const Campaign& c, const std::string& dir, int threads) 
   options.out_dir = dir;
   options.threads = threads;
   options.progress = false;
+  options.stop_rule = analysis::MakeEarlyStopRule;
   return RunCampaign(c, options);
 }
 
@@ -141,6 +144,15 @@ TEST(Campaign, EarlyStopIsTheSameForAnyThreadCountAndIsRecorded) {
   EXPECT_EQ(Ledger(a).Manifest("stopped_at"), "25");
   EXPECT_NE(Ledger(a).Manifest("stop_reason").find("proved after 25 trials"), std::string::npos);
   EXPECT_EQ(RunInto(c, a, 2).ran, 0);  // a stopped campaign stays stopped
+}
+
+TEST(Campaign, AnEarlyStoppingCampaignNeedsAStopRuleAndMakesNoFileWithout) {
+  const Campaign c = LoadCampaign(kData + "early_stop.toml");
+  CampaignRunOptions options;
+  options.out_dir = FreshDir("no_rule");
+  options.progress = false;
+  EXPECT_THROW(RunCampaign(c, options), std::invalid_argument);
+  EXPECT_FALSE(std::filesystem::exists(std::filesystem::path(options.out_dir) / "campaign.sqlite"));
 }
 
 using testing::MalformedCase;

@@ -1,4 +1,4 @@
-#include "reports/campaign_rates.h"
+#include "analysis/campaign_rates.h"
 
 #include <cmath>
 #include <nlohmann/json.hpp>
@@ -8,18 +8,18 @@
 #include "campaign/metrics.h"
 #include "scenario/series_csv.h"
 
-namespace dasr {
+namespace dasr::analysis {
 namespace {
 
 // The Ceres fit over the same window as the running estimate, from a retained series.
-analysis::RateFit SeriesRate(const SeriesTable& series, int column, double window_start, bool with_floor) {
+RateFit SeriesRate(const SeriesTable& series, int column, double window_start, bool with_floor) {
   std::vector<double> t, e;
   for (const std::vector<double>& row : series.rows) {
     if (row[0] >= window_start && row[0] < window_start + 0.5) t.push_back(row[0]), e.push_back(row[column]);
   }
-  analysis::RateFitOptions options;
+  RateFitOptions options;
   options.with_floor = with_floor;
-  return analysis::FitDecayRate(t, e, options);
+  return FitDecayRate(t, e, options);
 }
 
 // Measurement noise sets a floor under the error: the plant's noise, as dispersed in this trial.
@@ -80,7 +80,7 @@ std::vector<ChannelRates> IdentifyCampaignRates(const Ledger& ledger, const std:
       const double start = ch.end_effector ? (std::isfinite(r.metrics[singular_end]) ? r.metrics[singular_end] : 0.0) + 0.1
                                            : pulse_end + 0.1;
       if ((ch.end_effector || pulse_end >= 0) && series) {
-        const analysis::RateFit fitted = SeriesRate(*series, series->Column(ch.series_column), start, noisy);
+        const RateFit fitted = SeriesRate(*series, series->Column(ch.series_column), start, noisy);
         if (fitted.converged && fitted.samples >= 10) {
           rate = {r.trial, fitted.k, fitted.k_se, fitted.rms_log_residual, "ceres"};
           ++channel.from_series;
@@ -92,16 +92,16 @@ std::vector<ChannelRates> IdentifyCampaignRates(const Ledger& ledger, const std:
       const Vector6d& nominal = ch.end_effector ? campaign.base.planner.k_e : campaign.base.planner.k_0;
       const double gain = inputs.contains(ch.gain_key) ? inputs[ch.gain_key][ch.gain_axis].get<double>() : nominal[ch.gain_axis];
       channel.k.push_back(gain);
-      channel.k_hat.push_back(analysis::GainForRate(rate.k_hat, h));
+      channel.k_hat.push_back(GainForRate(rate.k_hat, h));
     }
   }
   for (ChannelRates& channel : out) {
-    channel.fit = analysis::FitLine(channel.k, channel.k_hat, confidence);
+    channel.fit = FitLine(channel.k, channel.k_hat, confidence);
     if (channel.fit.valid) {
       channel.kind = ChannelRates::Kind::kLine;
     } else if (channel.k.size() >= 3) {
       channel.kind = ChannelRates::Kind::kOneGain;
-      const analysis::MeanInterval mean = analysis::StudentT(channel.k_hat, confidence);
+      const MeanInterval mean = StudentT(channel.k_hat, confidence);
       const double k = channel.k[0];
       channel.ratio = mean.mean / k, channel.ratio_lower = mean.lower / k, channel.ratio_upper = mean.upper / k;
     }
@@ -109,4 +109,4 @@ std::vector<ChannelRates> IdentifyCampaignRates(const Ledger& ledger, const std:
   return out;
 }
 
-}  // namespace dasr
+}  // namespace dasr::analysis

@@ -9,14 +9,14 @@
 #include "campaign/campaign.h"
 #include "campaign/ledger.h"
 
-namespace dasr {
+namespace dasr::analysis {
 
 /// One requirement over the recorded trials: how often it held, with a Clopper-Pearson interval
 /// and the one-sided lower bound ("met in at least lower_bound of cases with `confidence`").
 struct RequirementVerdict {
   std::string text;
   std::int64_t met = 0, n = 0;
-  analysis::Proportion rate;
+  Proportion rate;
   double lower_bound = 0.0;
 };
 
@@ -24,8 +24,8 @@ struct RequirementVerdict {
 struct MetricSummary {
   std::string name;
   std::vector<double> values;  ///< the finite values, in trial order
-  analysis::MeanInterval mean;
-  analysis::QuantileInterval median, p95;
+  MeanInterval mean;
+  QuantileInterval median, p95;
 };
 
 /// Spearman's rank correlation of one dispersed input with one metric or with failure.
@@ -39,7 +39,7 @@ struct InputLink {
 struct CampaignStatistics {
   double confidence = 0.9;
   std::int64_t n = 0, passed = 0;
-  analysis::Proportion pass;
+  Proportion pass;
   std::vector<RequirementVerdict> requirements;
   std::vector<MetricSummary> metrics;  ///< NumericMetrics() order, metrics without finite values left out
   /// Each dispersed input per trial (row order): a scalar as it is, a vector by its norm.
@@ -51,4 +51,4 @@ struct CampaignStatistics {
 CampaignStatistics ComputeCampaignStatistics(const Campaign& campaign, const std::vector<Ledger::Row>& rows,
                                              double confidence);
 
-}  // namespace dasr
+}  // namespace dasr::analysis

@@ -9,7 +9,7 @@
 #include "campaign/campaign.h"
 #include "campaign/ledger.h"
 
-namespace dasr {
+namespace dasr::analysis {
 
 /// One trial's identified decay rate of one error channel.
 struct TrialRate {
@@ -43,7 +43,7 @@ struct ChannelRates {
   /// kLine: the gains vary and `fit` holds the line; kOneGain: one gain k = k[0] in at least 3
   /// trials, `ratio` holds alpha = mean k_hat / k with its interval; kNoWindows: fewer than 3 rates.
   enum class Kind { kNoWindows, kOneGain, kLine } kind = Kind::kNoWindows;
-  analysis::LineFit fit;
+  LineFit fit;
   double ratio = 0, ratio_lower = 0, ratio_upper = 0;
 };
 
@@ -54,4 +54,4 @@ struct ChannelRates {
 std::vector<ChannelRates> IdentifyCampaignRates(const Ledger& ledger, const std::vector<Ledger::Row>& rows,
                                                 const Campaign& campaign, double confidence);
 
-}  // namespace dasr
+}  // namespace dasr::analysis

@@ -1,4 +1,4 @@
-#include "reports/campaign_statistics.h"
+#include "analysis/campaign_statistics.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 
 #include "campaign/metrics.h"
 
-namespace dasr {
+namespace dasr::analysis {
 
 CampaignStatistics ComputeCampaignStatistics(const Campaign& campaign, const std::vector<Ledger::Row>& rows,
                                              double confidence) {
@@ -16,12 +16,12 @@ CampaignStatistics ComputeCampaignStatistics(const Campaign& campaign, const std
   s.n = static_cast<std::int64_t>(rows.size());
   if (s.n == 0) return s;
   s.passed = std::count_if(rows.begin(), rows.end(), [](const Ledger::Row& r) { return r.outcome == "pass"; });
-  s.pass = analysis::ClopperPearson(s.passed, s.n, confidence);
+  s.pass = ClopperPearson(s.passed, s.n, confidence);
   for (const Requirement& req : campaign.requirements) {
     RequirementVerdict v{req.text, 0, s.n, {}, 0.0};
     for (const Ledger::Row& r : rows) v.met += req.Holds(r.metrics[req.column]) ? 1 : 0;
-    v.rate = analysis::ClopperPearson(v.met, s.n, confidence);
-    v.lower_bound = analysis::LowerBound(v.met, s.n, confidence);
+    v.rate = ClopperPearson(v.met, s.n, confidence);
+    v.lower_bound = LowerBound(v.met, s.n, confidence);
     s.requirements.push_back(v);
   }
 
@@ -33,9 +33,9 @@ CampaignStatistics ComputeCampaignStatistics(const Campaign& campaign, const std
       if (std::isfinite(r.metrics[m])) summary.values.push_back(r.metrics[m]);
     }
     if (summary.values.empty()) continue;
-    summary.mean = analysis::StudentT(summary.values, confidence);
-    summary.median = analysis::OrderStatisticInterval(summary.values, 0.5, confidence);
-    summary.p95 = analysis::OrderStatisticInterval(summary.values, 0.95, confidence);
+    summary.mean = StudentT(summary.values, confidence);
+    summary.median = OrderStatisticInterval(summary.values, 0.5, confidence);
+    summary.p95 = OrderStatisticInterval(summary.values, 0.95, confidence);
     s.metrics.push_back(std::move(summary));
   }
 
@@ -67,13 +67,13 @@ CampaignStatistics ComputeCampaignStatistics(const Campaign& campaign, const std
   for (const Ledger::Row& r : rows) failed.push_back(r.outcome == "pass" ? 0.0 : 1.0);
   for (const auto& [name, x] : s.inputs) {
     if (x.size() != rows.size()) continue;
-    s.links.push_back({analysis::Spearman(x, failed), name, "failure"});
+    s.links.push_back({Spearman(x, failed), name, "failure"});
     for (std::size_t m = 0; m < metrics.size(); ++m) {
       std::vector<double> a, b;
       for (std::size_t i = 0; i < rows.size(); ++i) {
         if (std::isfinite(rows[i].metrics[m])) a.push_back(x[i]), b.push_back(rows[i].metrics[m]);
       }
-      if (a.size() >= 3) s.links.push_back({analysis::Spearman(a, b), name, metrics[m].name});
+      if (a.size() >= 3) s.links.push_back({Spearman(a, b), name, metrics[m].name});
     }
   }
   s.links.erase(std::remove_if(s.links.begin(), s.links.end(), [](const InputLink& l) { return !std::isfinite(l.rho); }),
@@ -83,4 +83,4 @@ CampaignStatistics ComputeCampaignStatistics(const Campaign& campaign, const std
   return s;
 }
 
-}  // namespace dasr
+}  // namespace dasr::analysis

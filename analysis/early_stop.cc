@@ -1,0 +1,76 @@
+#include "analysis/early_stop.h"
+
+#include <fmt/format.h>
+#include <string>
+#include <vector>
+
+#include "analysis/statistics.h"
+#include "campaign/campaign.h"
+
+namespace dasr::analysis {
+namespace {
+
+// Each trial's outcome as it arrives; the complete prefix [0, known_) summed as it grows.
+class ClopperPearsonStopRule final : public StopRule {
+ public:
+  explicit ClopperPearsonStopRule(const Campaign& c) : c_(c), pass_(c.trials, -1), met_(c.trials, -1), next_(c.early_stop.check_every) {}
+
+  void Record(std::int64_t index, bool pass, bool met) override {
+    pass_[index] = pass;
+    met_[index] = met;
+  }
+
+  std::int64_t Check(std::string* reason) override {
+    while (next_ <= c_.trials) {
+      for (; known_ < next_; ++known_) {  // extend the complete prefix and its running sums
+        if (pass_[known_] < 0) return -1;
+        passed_ += pass_[known_];
+        met_count_ += met_[known_];
+      }
+      const std::int64_t n = next_;
+      next_ += c_.early_stop.check_every;
+      if (Decide(n, reason)) return n;
+    }
+    return -1;
+  }
+
+ private:
+  // Whether the first n trials (passed_ passes, met_count_ meeting the requirement) settle it.
+  bool Decide(std::int64_t n, std::string* reason) const {
+    const EarlyStop& e = c_.early_stop;
+    const Proportion rate = ClopperPearson(passed_, n, e.confidence);
+    if (e.pass_rate_width > 0 && rate.upper - rate.lower < e.pass_rate_width) {
+      *reason = fmt::format("pass-rate interval [{:.4f}, {:.4f}] narrower than {} after {} trials", rate.lower, rate.upper,
+                            e.pass_rate_width, n);
+      return true;
+    }
+    if (e.requirement < 0) return false;
+    const std::string& text = c_.requirements[e.requirement].text;
+    const double lower = LowerBound(met_count_, n, e.confidence);
+    const double upper = ClopperPearson(met_count_, n, 2 * e.confidence - 1).upper;  // one-sided at confidence
+    if (lower >= e.at_least) {
+      *reason = fmt::format("proved after {} trials: '{}' met in at least {:.4f} of cases at {:.0f}% confidence", n, text, lower,
+                            100 * e.confidence);
+      return true;
+    }
+    if (upper < e.at_least) {
+      *reason = fmt::format("refuted after {} trials: '{}' met in at most {:.4f} of cases at {:.0f}% confidence", n, text, upper,
+                            100 * e.confidence);
+      return true;
+    }
+    return false;
+  }
+
+  const Campaign& c_;
+  std::vector<signed char> pass_, met_;  // -1: not recorded yet
+  std::int64_t next_, known_ = 0;
+  std::int64_t passed_ = 0, met_count_ = 0;  // over trials [0, known_)
+};
+
+}  // namespace
+
+std::unique_ptr<StopRule> MakeEarlyStopRule(const Campaign& campaign) {
+  return std::make_unique<ClopperPearsonStopRule>(campaign);
+}
+
+}  // namespace dasr::analysis

@@ -1,0 +1,32 @@
+# cmake -DFOLDER=<dir> -DFORBIDDEN=<a;b;...> [-DLINKS=<file>] -P check_layers.cmake
+# Fails (exit code 1) if a source or header under FOLDER includes a header of a FORBIDDEN folder
+# (`#include "analysis/..."` or `<dasr/analysis/...>`), or if LINKS (the target's LINK_LIBRARIES,
+# written at generate time) names a FORBIDDEN folder's target (dasr::analysis, dasr_analysis, ...).
+# Prints every offending line.
+string(REPLACE ";" "|" alternatives "${FORBIDDEN}")
+file(GLOB_RECURSE sources "${FOLDER}/*.h" "${FOLDER}/*.cc" "${FOLDER}/*.h.in")
+set(offences "")
+foreach(source IN LISTS sources)
+  file(STRINGS "${source}" lines REGEX "^[ \t]*#[ \t]*include")
+  foreach(line IN LISTS lines)
+    if(line MATCHES "#[ \t]*include[ \t]*[\"<](dasr/)?(${alternatives})/")
+      string(APPEND offences "  ${source}: ${line}\n")
+    endif()
+  endforeach()
+endforeach()
+if(DEFINED LINKS)
+  file(READ "${LINKS}" libraries)
+  foreach(library IN LISTS libraries)
+    if(library MATCHES "^dasr(::|_)(${alternatives})")
+      string(APPEND offences "  ${LINKS}: links ${library}\n")
+    endif()
+  endforeach()
+endif()
+list(LENGTH sources count)
+if(count EQUAL 0)
+  message(FATAL_ERROR "${FOLDER}: no sources found")
+endif()
+if(offences)
+  message(FATAL_ERROR "${FOLDER} must not depend on ${FORBIDDEN}:\n${offences}")
+endif()
+message(STATUS "${FOLDER}: ${count} files, none includes or links ${FORBIDDEN}")
