@@ -180,10 +180,8 @@ fs::path ReportFolder(const std::string& dir, const std::string& out_dir) {
   return out;
 }
 
-}  // namespace
-
-ReportSummary WriteCampaignReport(const std::string& dir, const ReportOptions& options) {
-  const Ledger ledger(dir);
+// The content read from the ledger as stored: the options, the campaign and its manifest.
+ReportContent LoadContent(const Ledger& ledger, const std::string& dir, const ReportOptions& options) {
   ReportContent c;
   c.options = options;
   c.dir = dir;
@@ -192,122 +190,178 @@ ReportSummary WriteCampaignReport(const std::string& dir, const ReportOptions& o
                           "start_time", "finish_time", "run_seconds", "host", "stopped_at", "stop_reason"}) {
     c.manifest[key] = ledger.Manifest(key);
   }
-  const std::vector<Ledger::Row> rows = ledger.Rows();
-  c.stats = analysis::ComputeCampaignStatistics(c.campaign, rows, options.confidence);
-  c.rates = analysis::IdentifyCampaignRates(ledger, rows, c.campaign, options.confidence);
-  c.key_metric = FindMetric(c.campaign.retention.worst_metric) != nullptr ? c.campaign.retention.worst_metric
-                 : !c.campaign.requirements.empty()                        ? c.campaign.requirements.front().metric
-                                                                           : "max_position_error_m";
-  ChooseDrivers(&c);
-  const std::vector<std::int64_t> worst = ledger.Worst(c.key_metric, static_cast<int>(rows.size()));
-  GatherWorst(ledger, rows, worst, &c);
-  c.findings = Findings(c);
+  return c;
+}
 
-  const fs::path out = ReportFolder(dir, options.out_dir);
+// What "worst" means: retention.worst_metric, else the first requirement's metric, else the largest position error.
+std::string KeyMetric(const Campaign& campaign) {
+  if (FindMetric(campaign.retention.worst_metric) != nullptr) return campaign.retention.worst_metric;
+  return !campaign.requirements.empty() ? campaign.requirements.front().metric : "max_position_error_m";
+}
+
+// Fills the statistics, rates, drivers, worst trials and findings of `rows`; returns every trial
+// with a key metric, worst first.
+std::vector<std::int64_t> ComputeContent(const Ledger& ledger, const std::vector<Ledger::Row>& rows, ReportContent* c) {
+  c->stats = analysis::ComputeCampaignStatistics(c->campaign, rows, c->options.confidence);
+  c->rates = analysis::IdentifyCampaignRates(ledger, rows, c->campaign, c->options.confidence);
+  c->key_metric = KeyMetric(c->campaign);
+  ChooseDrivers(c);
+  std::vector<std::int64_t> worst = ledger.Worst(c->key_metric, static_cast<int>(rows.size()));
+  GatherWorst(ledger, rows, worst, c);
+  c->findings = Findings(*c);
+  return worst;
+}
+
+// An empty OUT.partial beside OUT, with its figures/ folder; throws InputError if it cannot be made.
+fs::path MakePartialFolder(const fs::path& out) {
   const fs::path partial = out.string() + ".partial";
   std::error_code ec;
   fs::remove_all(partial, ec);
   fs::create_directories(partial / "figures", ec);
   if (ec) throw InputError(partial.string() + ": cannot create the report folder (" + ec.message() + ")");
-  // Absolute: an output name gnuplot reads as "|command" can then not occur.
-  auto svg_path = [&](const std::string& name) { return fs::absolute(partial / "figures" / name).string(); };
-  std::string script;
-  auto add = [&](const std::string& file, const std::string& title, const std::string& caption, const std::string& section,
-                 const std::string& figure_script) {
-    c.figures.push_back({file, title, caption, section});
-    script += figure_script;
-  };
+  return partial;
+}
 
-  // Distributions: the requirements' metrics and the largest errors first, every other varying metric after.
-  std::vector<std::string> primary;
-  for (const Requirement& r : c.campaign.requirements) primary.push_back(r.metric);
+// The report's figures as they are added: their entries in the content, one gnuplot script for all.
+struct FigureScript {
+  fs::path folder;  ///< OUT.partial/figures
+  std::string script;
+  /// Where figure `name` is drawn; absolute, so that gnuplot cannot read an output name as "|command".
+  std::string Svg(const std::string& name) const { return fs::absolute(folder / name).string(); }
+  /// Appends `figure` to the content's list and its gnuplot text to the script.
+  void Add(ReportContent* c, ReportFigure figure, const std::string& figure_script) {
+    c->figures.push_back(std::move(figure));
+    script += figure_script;
+  }
+};
+
+// The metrics whose distributions are drawn: the requirements' metrics and the largest errors
+// first (also listed in `*primary`, repeats kept), every other summarised metric after.
+std::vector<std::string> DistributionOrder(const ReportContent& c, std::vector<std::string>* primary) {
+  for (const Requirement& r : c.campaign.requirements) primary->push_back(r.metric);
   for (const char* m : {c.key_metric.c_str(), "max_position_error_m", "max_attitude_error_deg", "max_base_position_error_m",
                         "max_base_attitude_error_deg"}) {
-    primary.push_back(m);
+    primary->push_back(m);
   }
   std::vector<std::string> order;
-  for (const std::string& m : primary) {
+  for (const std::string& m : *primary) {
     if (std::find(order.begin(), order.end(), m) == order.end()) order.push_back(m);
   }
   for (const analysis::MetricSummary& m : c.stats.metrics) {
     if (std::find(order.begin(), order.end(), m.name) == order.end()) order.push_back(m.name);
   }
+  return order;
+}
+
+// One histogram + empirical CDF figure per metric that varies, the primary ones in section "metrics".
+void AddDistributionFigures(ReportContent* c, FigureScript* figures) {
+  std::vector<std::string> primary;
+  const std::vector<std::string> order = DistributionOrder(*c, &primary);
+  const double confidence = c->options.confidence;
   for (std::size_t i = 0; i < order.size(); ++i) {
-    const analysis::MetricSummary* m = FindSummary(c.stats, order[i]);
+    const analysis::MetricSummary* m = FindSummary(c->stats, order[i]);
     if (m == nullptr) continue;
     const auto [lo, hi] = std::minmax_element(m->values.begin(), m->values.end());
     if (!(*hi - *lo > 1e-9 * std::max(std::abs(*hi), std::abs(*lo)))) continue;  // constant to rounding: the table says it
     const bool is_primary = i < primary.size() && std::find(primary.begin(), primary.end(), m->name) != primary.end();
-    const std::vector<Threshold> thresholds = ThresholdsOf(c.campaign, m->name);
-    add("dist_" + m->name + ".svg", m->name,
-        fmt::format("{} trials. Left: histogram{}. Right: empirical CDF with its {:.0f}% Dvoretzky-Kiefer-Wolfowitz band (the "
-                    "true CDF lies inside it with {:.0f}% confidence).{}",
-                    m->values.size(), WantsLogAxis(m->values) ? " (bins equal in log x)" : "", 100 * options.confidence,
-                    100 * options.confidence, thresholds.empty() ? "" : " Dashed red: the requirement."),
-        is_primary ? "metrics" : "other_metrics",
-        DistributionFigure(svg_path("dist_" + m->name + ".svg"), m->name, m->values, thresholds, options.confidence));
+    const std::vector<Threshold> thresholds = ThresholdsOf(c->campaign, m->name);
+    const std::string file = "dist_" + m->name + ".svg";
+    figures->Add(c,
+                 {file, m->name,
+                  fmt::format("{} trials. Left: histogram{}. Right: empirical CDF with its {:.0f}% Dvoretzky-Kiefer-Wolfowitz "
+                              "band (the true CDF lies inside it with {:.0f}% confidence).{}",
+                              m->values.size(), WantsLogAxis(m->values) ? " (bins equal in log x)" : "", 100 * confidence,
+                              100 * confidence, thresholds.empty() ? "" : " Dashed red: the requirement."),
+                  is_primary ? "metrics" : "other_metrics"},
+                 DistributionFigure(figures->Svg(file), m->name, m->values, thresholds, confidence));
   }
+}
 
-  // Envelopes from the retained traces: the random sample where there is one (unbiased), the worst overlaid.
+// The retained trials an envelope is drawn from, and the worst ones drawn over it.
+struct EnvelopeTrials {
+  std::vector<std::int64_t> sample;   ///< the random sample where it has >= 3 retained trials, else every retained one
+  bool unbiased = false;              ///< whether `sample` is the random sample
+  std::vector<std::int64_t> overlay;  ///< up to 3 retained trials, worst first
+};
+
+// Chooses the envelope's trials from the retained ones; `worst` is every trial, worst first.
+EnvelopeTrials ChooseEnvelopeTrials(const Ledger& ledger, const ReportContent& c, const std::vector<std::int64_t>& worst) {
   const std::vector<std::int64_t> kept_list = ledger.SeriesTrials();
   const std::set<std::int64_t> kept(kept_list.begin(), kept_list.end());
-  const std::int64_t effective = c.manifest["stopped_at"].empty() ? c.campaign.trials : std::stoll(c.manifest["stopped_at"]);
-  std::vector<std::int64_t> sample;
+  const std::string& stopped_at = c.manifest.at("stopped_at");
+  const std::int64_t effective = stopped_at.empty() ? c.campaign.trials : std::stoll(stopped_at);
+  EnvelopeTrials e;
   for (std::int64_t t : RandomlyRetainedTrials(c.campaign, effective)) {
-    if (kept.count(t)) sample.push_back(t);
+    if (kept.count(t)) e.sample.push_back(t);
   }
-  const bool unbiased = sample.size() >= 3;
-  if (!unbiased) sample = kept_list;
-  std::vector<std::int64_t> overlay;
+  e.unbiased = e.sample.size() >= 3;
+  if (!e.unbiased) e.sample = kept_list;
   for (std::int64_t t : worst) {
-    if (kept.count(t) && overlay.size() < 3) overlay.push_back(t);
+    if (kept.count(t) && e.overlay.size() < 3) e.overlay.push_back(t);
   }
+  return e;
+}
+
+// One panel per error channel with anything over time: the envelope of the sample, the overlay drawn over it.
+std::vector<EnvelopePanel> EnvelopePanels(const Ledger& ledger, const EnvelopeTrials& e, const std::string& key_metric) {
   std::map<std::int64_t, SeriesTable> series;  // only the traces drawn
-  for (const std::vector<std::int64_t>* trials : {&sample, &overlay}) {
+  for (const std::vector<std::int64_t>* trials : {&e.sample, &e.overlay}) {
     for (std::int64_t t : *trials) {
       if (!series.count(t)) series.emplace(t, ParseSeriesCsv(ledger.Series(t)));
     }
   }
   std::vector<EnvelopePanel> panels;
   for (const analysis::ErrorChannel& ch : analysis::ErrorChannels()) {
-    if (sample.empty()) break;
-    EnvelopePanel panel{std::string(ch.name) + " error", ch.axis_label, MakeEnvelope(Traces(series, sample, ch.series_column), 400), {}};
+    if (e.sample.empty()) break;
+    EnvelopePanel panel{std::string(ch.name) + " error", ch.axis_label, MakeEnvelope(Traces(series, e.sample, ch.series_column), 400), {}};
     if (panel.envelope.t.size() < 2) continue;  // traces of trials that failed at once: nothing over time
-    const std::vector<Trace> worst_traces = Traces(series, overlay, ch.series_column);
-    for (std::size_t k = 0; k < overlay.size(); ++k) {
+    const std::vector<Trace> worst_traces = Traces(series, e.overlay, ch.series_column);
+    for (std::size_t k = 0; k < e.overlay.size(); ++k) {
       if (worst_traces[k].t.size() < 2) continue;
-      panel.overlays.emplace_back(fmt::format("trial {} (worst {} #{})", overlay[k], c.key_metric, k + 1), worst_traces[k]);
+      panel.overlays.emplace_back(fmt::format("trial {} (worst {} #{})", e.overlay[k], key_metric, k + 1), worst_traces[k]);
     }
     panels.push_back(std::move(panel));
   }
-  if (!panels.empty()) {
-    add("envelopes.svg", "Errors over time",
-        fmt::format("Median and 5-95% band over time of {} {} trials' retained traces (every {}th sample), log scale; the {} "
-                    "trials worst by {} drawn over them.",
-                    sample.size(), unbiased ? "randomly chosen" : "retained (failures and worst first: biased)",
-                    c.campaign.retention.stride, overlay.size(), c.key_metric),
-        "envelopes", EnvelopeFigure(svg_path("envelopes.svg"), panels));
-  }
+  return panels;
+}
 
-  // Rates against gains.
+// The errors over time, from the retained traces, if any are usable.
+void AddEnvelopeFigure(const Ledger& ledger, const std::vector<std::int64_t>& worst, ReportContent* c, FigureScript* figures) {
+  const EnvelopeTrials e = ChooseEnvelopeTrials(ledger, *c, worst);
+  const std::vector<EnvelopePanel> panels = EnvelopePanels(ledger, e, c->key_metric);
+  if (panels.empty()) return;
+  figures->Add(c,
+               {"envelopes.svg", "Errors over time",
+                fmt::format("Median and 5-95% band over time of {} {} trials' retained traces (every {}th sample), log scale; "
+                            "the {} trials worst by {} drawn over them.",
+                            e.sample.size(), e.unbiased ? "randomly chosen" : "retained (failures and worst first: biased)",
+                            c->campaign.retention.stride, e.overlay.size(), c->key_metric),
+                "envelopes"},
+               EnvelopeFigure(figures->Svg("envelopes.svg"), panels));
+}
+
+// Identified rate against chosen gain, for the channels with rates.
+void AddRateFigure(ReportContent* c, FigureScript* figures) {
   std::vector<const analysis::ChannelRates*> fitted;
-  for (const analysis::ChannelRates& ch : c.rates) {
+  for (const analysis::ChannelRates& ch : c->rates) {
     if (ch.kind != analysis::ChannelRates::Kind::kNoWindows) fitted.push_back(&ch);
   }
-  if (!fitted.empty()) {
-    add("rates.svg", "Identified rate against chosen gain",
-        fmt::format("Each point is one trial: its identified decay rate, expressed as the gain a zero-order hold of {:g} s "
-                    "needs for it, against the gain it was given. Solid: least-squares line with its {:.0f}% band; dashed: "
-                    "k_hat = k, a loop that decays exactly as designed.",
-                    c.campaign.base.control_period, 100 * options.confidence),
-        "rates", RateFigure(svg_path("rates.svg"), fitted, options.confidence));
-  }
+  if (fitted.empty()) return;
+  figures->Add(c,
+               {"rates.svg", "Identified rate against chosen gain",
+                fmt::format("Each point is one trial: its identified decay rate, expressed as the gain a zero-order hold of {:g} "
+                            "s needs for it, against the gain it was given. Solid: least-squares line with its {:.0f}% band; "
+                            "dashed: k_hat = k, a loop that decays exactly as designed.",
+                            c->campaign.base.control_period, 100 * c->options.confidence),
+                "rates"},
+               RateFigure(figures->Svg("rates.svg"), fitted, c->options.confidence));
+}
 
-  // Scatter plots of the strongest drivers (distinct inputs), against the key metric when the target is failure.
+// Scatter panels of the strongest drivers (distinct inputs, at most 3), against the key metric
+// when the target is failure.
+std::vector<ScatterPanel> DriverPanels(const ReportContent& c, const std::vector<Ledger::Row>& rows) {
   std::vector<ScatterPanel> scatter;
   std::set<std::string> used;
-  std::vector<bool> failed;
-  for (const Ledger::Row& r : rows) failed.push_back(r.outcome != "pass");
   for (const analysis::InputLink& l : c.drivers) {
     if (scatter.size() == 3 || used.count(l.input)) continue;
     used.insert(l.input);
@@ -317,30 +371,49 @@ ReportSummary WriteCampaignReport(const std::string& dir, const ReportOptions& o
     const std::vector<double>& x = c.stats.inputs.at(l.input);
     for (std::size_t i = 0; i < rows.size(); ++i) {
       if (!std::isfinite(rows[i].metrics[column])) continue;
-      panel.x.push_back(x[i]), panel.y.push_back(rows[i].metrics[column]), panel.failed.push_back(failed[i]);
+      panel.x.push_back(x[i]), panel.y.push_back(rows[i].metrics[column]), panel.failed.push_back(rows[i].outcome != "pass");
     }
     const std::vector<Threshold> t = ThresholdsOf(c.campaign, metric);
     if (!t.empty()) panel.threshold = t.front();
     if (panel.x.size() >= 2) scatter.push_back(std::move(panel));
   }
-  if (!scatter.empty()) {
-    add("drivers.svg", "Strongest drivers",
-        "The dispersed inputs most rank-correlated with " + c.drivers_target + ", one trial per point (red: trials that did not pass).",
-        "drivers", ScatterFigure(svg_path("drivers.svg"), scatter));
-  }
+  return scatter;
+}
 
-  if (!script.empty()) RunGnuplot(script);
+// The strongest drivers' scatter plots, if any has two points.
+void AddDriverFigure(const std::vector<Ledger::Row>& rows, ReportContent* c, FigureScript* figures) {
+  const std::vector<ScatterPanel> scatter = DriverPanels(*c, rows);
+  if (scatter.empty()) return;
+  figures->Add(c,
+               {"drivers.svg", "Strongest drivers",
+                "The dispersed inputs most rank-correlated with " + c->drivers_target +
+                    ", one trial per point (red: trials that did not pass).",
+                "drivers"},
+               ScatterFigure(figures->Svg("drivers.svg"), scatter));
+}
+
+// Runs gnuplot once over the script and returns each figure's SVG text by file name; throws
+// std::runtime_error if gnuplot fails or leaves a figure without an SVG.
+std::map<std::string, std::string> DrawFigures(const FigureScript& figures, const ReportContent& c) {
+  if (!figures.script.empty()) RunGnuplot(figures.script);
   std::map<std::string, std::string> svg;
-  ReportSummary summary;
   for (const ReportFigure& f : c.figures) {
-    svg[f.file] = ReadText(svg_path(f.file));
-    if (svg[f.file].find("<svg") == std::string::npos) throw std::runtime_error("gnuplot wrote no SVG to " + svg_path(f.file));
-    summary.figures.push_back((out / "figures" / f.file).string());
+    svg[f.file] = ReadText(figures.Svg(f.file));
+    if (svg[f.file].find("<svg") == std::string::npos) throw std::runtime_error("gnuplot wrote no SVG to " + figures.Svg(f.file));
   }
-  WriteFileAtomically((partial / "report.html").string(), ReportHtml(c, svg));
-  WriteFileAtomically((partial / "report.md").string(), ReportMarkdown(c));
+  return svg;
+}
 
-  // Into place whole: the old report (if any) aside, the new one in, the old one gone (or back).
+// report.html (figures inline) and report.md into `folder`.
+void WritePages(const ReportContent& c, const std::map<std::string, std::string>& svg, const fs::path& folder) {
+  WriteFileAtomically((folder / "report.html").string(), ReportHtml(c, svg));
+  WriteFileAtomically((folder / "report.md").string(), ReportMarkdown(c));
+}
+
+// Moves `partial` to `out` whole: the old report (if any) aside, the new one in, the old one gone
+// (or back, if the move fails: then InputError).
+void MoveIntoPlace(const fs::path& partial, const fs::path& out) {
+  std::error_code ec;
   const fs::path old = out.string() + ".old";
   fs::remove_all(old, ec);
   const bool replacing = fs::exists(out, ec);
@@ -353,8 +426,30 @@ ReportSummary WriteCampaignReport(const std::string& dir, const ReportOptions& o
     throw InputError(out.string() + ": cannot write the report (" + ec.message() + ")");
   }
   fs::remove_all(old, ec);
+}
+
+}  // namespace
+
+ReportSummary WriteCampaignReport(const std::string& dir, const ReportOptions& options) {
+  const Ledger ledger(dir);
+  const std::vector<Ledger::Row> rows = ledger.Rows();
+  ReportContent c = LoadContent(ledger, dir, options);
+  const std::vector<std::int64_t> worst = ComputeContent(ledger, rows, &c);
+
+  const fs::path out = ReportFolder(dir, options.out_dir);
+  const fs::path partial = MakePartialFolder(out);
+  FigureScript figures{partial / "figures", ""};
+  AddDistributionFigures(&c, &figures);
+  AddEnvelopeFigure(ledger, worst, &c, &figures);
+  AddRateFigure(&c, &figures);
+  AddDriverFigure(rows, &c, &figures);
+  WritePages(c, DrawFigures(figures, c), partial);
+  MoveIntoPlace(partial, out);
+
+  ReportSummary summary;
   summary.html = (out / "report.html").string();
   summary.markdown = (out / "report.md").string();
+  for (const ReportFigure& f : c.figures) summary.figures.push_back((out / "figures" / f.file).string());
   return summary;
 }
 

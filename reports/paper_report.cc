@@ -76,13 +76,37 @@ double SettlingTime(const std::vector<SeriesRow>& series, double fraction) {
   return series.empty() ? -1.0 : series.front().t;
 }
 
-PaperReport WritePaperReport(const std::string& outdir_as_given) {
-  // Absolute: an output name gnuplot reads as "|command" can then not occur.
+namespace {
+
+using Columns = std::vector<std::pair<int, std::string>>;
+
+// One panel of a figure: a run's columns, scaled, titled.
+struct PanelSpec {
+  const PaperRun* run;
+  std::string title, ylabel;
+  Columns columns;
+  double scale;
+  bool log_y = false;
+};
+
+// One figure: its file name and its panels, top to bottom.
+struct FigureSpec {
+  std::string file;
+  std::vector<PanelSpec> panels;
+};
+
+// OUT as an absolute path (so that gnuplot cannot read an output name as "|command"), created if
+// missing; throws InputError if it cannot be.
+std::string MakeOutputFolder(const std::string& outdir_as_given) {
   const std::string outdir = std::filesystem::absolute(outdir_as_given).string();
   std::error_code ec;
   std::filesystem::create_directories(outdir, ec);
   if (ec) throw InputError(outdir + ": cannot create directory (" + ec.message() + ")");
-  PaperReport report;
+  return outdir;
+}
+
+// Runs S1 and S2 with each planner, recording the series, and writes each run's CSV into `outdir`.
+void RunExperiments(const std::string& outdir, PaperReport* report) {
   for (const char* scenario_name : {"S1", "S2"}) {
     for (const char* planner : {"pose_feedback", "open_loop"}) {
       Scenario scenario = LoadScenario(scenario_name);
@@ -93,37 +117,28 @@ PaperReport WritePaperReport(const std::string& outdir_as_given) {
       for (const Disturbance& d : scenario.plant.disturbances) run.pulse_starts.push_back(d.start);
       const std::string csv = (std::filesystem::path(outdir) / CsvName(run)).string();
       WriteSeriesCsv(csv, run.result.series);
-      report.files.push_back(csv);
-      report.runs.push_back(std::move(run));
+      report->files.push_back(csv);
+      report->runs.push_back(std::move(run));
     }
   }
-  const PaperRun& s1 = Find(report.runs, "S1", "pose_feedback");
-  const PaperRun& s1x = Find(report.runs, "S1", "open_loop");
-  const PaperRun& s2 = Find(report.runs, "S2", "pose_feedback");
-  const PaperRun& s2x = Find(report.runs, "S2", "open_loop");
-  const std::string pf = "pose feedback", ol = "open loop (stand-in for Xu et al.)";
-  auto svg = [&](const std::string& name) {
-    const std::string path = (std::filesystem::path(outdir) / name).string();
-    report.files.push_back(path);
-    return path;
-  };
-  const std::vector<std::pair<int, std::string>> ee_p = {{kEeX, "e_x"}, {kEeY, "e_y"}, {kEeZ, "e_z"}, {kEeNorm, "|e_{p}|"}};
-  const std::vector<std::pair<int, std::string>> ee_r = {{kEeRx, "r_x"}, {kEeRy, "r_y"}, {kEeRz, "r_z"}, {kEeAngle, "angle"}};
-  const std::vector<std::pair<int, std::string>> v = {{kVx, "v_x"}, {kVy, "v_y"}, {kVz, "v_z"}};
-  const std::vector<std::pair<int, std::string>> w = {{kWx, "w_x"}, {kWy, "w_y"}, {kWz, "w_z"}};
-  const std::vector<std::pair<int, std::string>> b_p = {{kBaseX, "e_x"}, {kBaseY, "e_y"}, {kBaseZ, "e_z"}, {kBaseNorm, "|e_{p}|"}};
-  const std::vector<std::pair<int, std::string>> b_r = {{kBaseRx, "r_x"}, {kBaseRy, "r_y"}, {kBaseRz, "r_z"}, {kBaseAngle, "angle"}};
-  const std::string note = " (grey: σ_{min}(J_{m}) < ξ)";
+}
 
-  struct PanelSpec {
-    const PaperRun* run;
-    std::string title, ylabel;
-    std::vector<std::pair<int, std::string>> columns;
-    double scale;
-    bool log_y = false;
-  };
+// The figures mirroring the paper's Figures 3-8, and the S2 end-effector errors, from `runs`.
+std::vector<FigureSpec> PaperFigures(const std::vector<PaperRun>& runs) {
+  const PaperRun& s1 = Find(runs, "S1", "pose_feedback");
+  const PaperRun& s1x = Find(runs, "S1", "open_loop");
+  const PaperRun& s2 = Find(runs, "S2", "pose_feedback");
+  const PaperRun& s2x = Find(runs, "S2", "open_loop");
+  const std::string pf = "pose feedback", ol = "open loop (stand-in for Xu et al.)";
+  const Columns ee_p = {{kEeX, "e_x"}, {kEeY, "e_y"}, {kEeZ, "e_z"}, {kEeNorm, "|e_{p}|"}};
+  const Columns ee_r = {{kEeRx, "r_x"}, {kEeRy, "r_y"}, {kEeRz, "r_z"}, {kEeAngle, "angle"}};
+  const Columns v = {{kVx, "v_x"}, {kVy, "v_y"}, {kVz, "v_z"}};
+  const Columns w = {{kWx, "w_x"}, {kWy, "w_y"}, {kWz, "w_z"}};
+  const Columns b_p = {{kBaseX, "e_x"}, {kBaseY, "e_y"}, {kBaseZ, "e_z"}, {kBaseNorm, "|e_{p}|"}};
+  const Columns b_r = {{kBaseRx, "r_x"}, {kBaseRy, "r_y"}, {kBaseRz, "r_z"}, {kBaseAngle, "angle"}};
+  const std::string note = " (grey: σ_{min}(J_{m}) < ξ)";
   constexpr double kDeg = 57.29577951308232;
-  const std::vector<std::pair<std::string, std::vector<PanelSpec>>> figures = {
+  return {
       {"fig3_S1_end_effector_position_error.svg",
        {{&s1, "Fig. 3 - S1 end-effector position error, " + pf + note, "error [mm]", ee_p, 1e3},
         {&s1x, "S1 end-effector position error, " + ol, "error [mm]", ee_p, 1e3}}},
@@ -149,19 +164,33 @@ PaperReport WritePaperReport(const std::string& outdir_as_given) {
        {{&s2, "S2 end-effector position error, " + pf, "error [mm]", ee_p, 1e3},
         {&s2, "S2 end-effector attitude error, " + pf, "error [deg]", ee_r, 1.0}}},
   };
+}
+
+// Draws `figures` into `outdir` with one gnuplot run, listing each SVG in report->files; throws
+// std::runtime_error if gnuplot fails.
+void DrawPaperFigures(const std::string& outdir, const std::vector<FigureSpec>& figures, PaperReport* report) {
   std::string script;
-  for (const auto& [name, panels] : figures) {
-    script += Figure(svg(name), static_cast<int>(panels.size()));
-    for (const PanelSpec& p : panels) script += Panel(outdir, *p.run, p.title, p.ylabel, p.columns, p.scale, p.log_y);
+  for (const FigureSpec& f : figures) {
+    const std::string path = (std::filesystem::path(outdir) / f.file).string();
+    report->files.push_back(path);
+    script += Figure(path, static_cast<int>(f.panels.size()));
+    for (const PanelSpec& p : f.panels) script += Panel(outdir, *p.run, p.title, p.ylabel, p.columns, p.scale, p.log_y);
     script += "unset multiplot\n";
   }
   RunGnuplot(script);
+}
 
+// The Markdown table setting the paper's numbers beside ours.
+std::string ComparisonTable(const std::vector<PaperRun>& runs) {
+  const PaperRun& s1 = Find(runs, "S1", "pose_feedback");
   auto interval = [](const ScenarioMetrics& m) {
     return m.singular_interval_s ? fmt::format("{:.3f}-{:.3f} s", m.singular_interval_s->first, m.singular_interval_s->second)
                                  : std::string("none");
   };
-  const ScenarioMetrics &a = s1.result.metrics, &b = s1x.result.metrics, &c = s2.result.metrics, &d = s2x.result.metrics;
+  const ScenarioMetrics& a = s1.result.metrics;
+  const ScenarioMetrics& b = Find(runs, "S1", "open_loop").result.metrics;
+  const ScenarioMetrics& c = Find(runs, "S2", "pose_feedback").result.metrics;
+  const ScenarioMetrics& d = Find(runs, "S2", "open_loop").result.metrics;
   const double settle = SettlingTime(s1.result.series, 0.01);
   std::string t = "| experiment | quantity | paper | dasr |\n|---|---|---|---|\n";
   t += fmt::format("| S1, pose feedback | max end-effector position error | 4.521e-4 m | {} m |\n", Sci(a.max_position_error_m));
@@ -179,13 +208,16 @@ PaperReport WritePaperReport(const std::string& outdir_as_given) {
   t += fmt::format("| S2, comparison (Xu) | max end-effector position error | 4e-3 m | {} m |\n", Sci(d.max_position_error_m));
   t += fmt::format("| S2, comparison (Xu) | max end-effector attitude error | 0.126 deg | {:.4f} deg |\n", d.max_attitude_error_deg);
   t += fmt::format("| S2, comparison (Xu) | final errors | error stays | {} m, {:.4f} deg |\n", Sci(d.final_position_error_m), d.final_attitude_error_deg);
-  report.table_markdown = t;
+  return t;
+}
 
+// comparison.md: what was run, the table, why the numbers differ, links to the SVGs among `files`.
+std::string ComparisonMarkdown(const std::string& table, const std::vector<std::string>& files) {
   std::string md = "# dasr paper: the paper's experiments beside ours\n\n";
   md += "Generated by `dasr paper`. S1 and S2 are the reference scenarios of ../shared/REFERENCE.md, run with the\n"
         "pose-feedback planner (eqs. 19-29 with ERRATA E1-E5) and the comparison planner `open_loop`\n"
         "(k_e = k_0 = 0, the stand-in for Xu et al., ERRATA P3). Time series: the CSV files beside this one.\n\n";
-  md += t;
+  md += table;
   md += "\nThe numbers cannot match the paper's exactly: the paper does not give its joint axes (G1), its Euler\n"
         "convention (G2), the numeric desired path of its Figure 2 (G3), its gains, threshold, damping and control\n"
         "period (G4), or the size, direction and duration of its disturbance and how the planner knew P and L (G5);\n"
@@ -198,12 +230,23 @@ PaperReport WritePaperReport(const std::string& outdir_as_given) {
         "Once the balance arm has folded (theta3b near -pi) its damped inverse chatters at the control rate\n"
         "(Figure 6 after about 12 s): ERRATA P2's caveat that the proved decay holds only outside singular regions.\n\n";
   md += "Figures: ";
-  for (const std::string& f : report.files) {
-    if (f.size() > 4 && f.substr(f.size() - 4) == ".svg") md += "[" + std::filesystem::path(f).filename().string() + "](" + std::filesystem::path(f).filename().string() + ") ";
+  for (const std::string& f : files) {
+    const std::string name = std::filesystem::path(f).filename().string();
+    if (f.size() > 4 && f.substr(f.size() - 4) == ".svg") md += "[" + name + "](" + name + ") ";
   }
-  md += "\n";
+  return md + "\n";
+}
+
+}  // namespace
+
+PaperReport WritePaperReport(const std::string& outdir_as_given) {
+  const std::string outdir = MakeOutputFolder(outdir_as_given);
+  PaperReport report;
+  RunExperiments(outdir, &report);
+  DrawPaperFigures(outdir, PaperFigures(report.runs), &report);
+  report.table_markdown = ComparisonTable(report.runs);
   const std::string md_path = (std::filesystem::path(outdir) / "comparison.md").string();
-  WriteFileAtomically(md_path, md);
+  WriteFileAtomically(md_path, ComparisonMarkdown(report.table_markdown, report.files));
   report.files.push_back(md_path);
   return report;
 }
