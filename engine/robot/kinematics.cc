@@ -20,8 +20,8 @@ Kinematics::Kinematics(const Robot& robot)
 
 namespace {
 
-// Poses of one arm's links: R_N,Li = R_N,L(i-1) Rot(u_i, theta_i), c_i = p_Ji + R_N,Li a_i,
-// p_J(i+1) = c_i + R_N,Li b_i (REFERENCE.md, Geometry). Returns the point after the last b.
+// Poses of one arm's links: R_NLi = R_NL(i-1) Rot(u_i, theta_i), p_NCi = p_NJi + R_NLi a_i,
+// p_NJ(i+1) = p_NCi + R_NLi b_i (REFERENCE.md, Geometry). Returns the point after the last b.
 Eigen::Vector3d ArmPoses(const Robot& robot, ArmId id, const Eigen::VectorXd& theta, Kinematics* kin) {
   const ArmParams& arm = robot.arm(id);
   Eigen::Matrix3d R_NL = kin->R_NB * robot.R_BM(id);
@@ -79,7 +79,7 @@ const Kinematics& ComputeKinematics(const Robot& robot, const RobotState& state,
   for (int b = 0; b < robot.num_bodies(); ++b) moment += robot.body_mass(b) * kin->p_NCm[b];
   kin->p_NScm = moment / robot.total_mass();
 
-  // eq. (1): J0 carries the base twist to the end-effector; Jm column j = [z_j x (p_E - p_Jj); z_j].
+  // eq. (1): J0 carries the base twist to the end-effector; Jm column j = [z_j x (p_NE - p_NJj); z_j].
   kin->J0.setIdentity();
   kin->J0.topRightCorner<3, 3>() = -Skew(kin->p_NE - kin->p_NC0);
   for (int j = 0; j < robot.num_joints(ArmId::kMission); ++j) {

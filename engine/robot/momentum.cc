@@ -11,8 +11,8 @@ Vector6d MomentumFromMap(const Kinematics& kin, const RobotVelocity& velocity) {
 
 namespace {
 
-// Adds one arm's bodies: velocities propagate outwards, w_i = w_(i-1) + z_i theta_dot_i and the
-// joint point moves with the parent, so v_Ci = v_Ji + w_i x (c_i - p_Ji).
+// Adds one arm's bodies: velocities propagate outwards, w_NLi = w_NL(i-1) + z_i theta_dot_i and the
+// joint point moves with the parent, so v_NCi = v_NJi + w_NLi x (p_NCi - p_NJi).
 void AddArm(const Robot& robot, ArmId id, const Kinematics& kin, const RobotVelocity& velocity,
             const Eigen::VectorXd& theta_dot, Vector6d* F, double* largest) {
   const Eigen::Vector3d v0 = velocity.V0.head<3>();
@@ -23,17 +23,17 @@ void AddArm(const Robot& robot, ArmId id, const Kinematics& kin, const RobotVelo
   Eigen::Vector3d v_prev = v0;
   for (int i = 0; i < static_cast<int>(arm.links.size()); ++i) {
     const int body = robot.body_index(id, i);
-    const Eigen::Vector3d v_J = v_prev + w.cross(kin.p_NJ[body] - p_prev);
+    const Eigen::Vector3d v_NJ = v_prev + w.cross(kin.p_NJ[body] - p_prev);
     w += kin.z_N[body] * theta_dot[i];
     const Eigen::Vector3d& c = kin.p_NCm[body];
-    const Eigen::Vector3d v_c = v_J + w.cross(c - kin.p_NJ[body]);
+    const Eigen::Vector3d v_NC = v_NJ + w.cross(c - kin.p_NJ[body]);
     const double m = robot.body_mass(body);
     const Eigen::Matrix3d I_N = kin.R_NL[body] * robot.body_inertia(body) * kin.R_NL[body].transpose();
-    F->head<3>() += m * v_c;
-    F->tail<3>() += I_N * w + m * c.cross(v_c);
-    *largest = std::max(*largest, m * v_c.norm());
+    F->head<3>() += m * v_NC;
+    F->tail<3>() += I_N * w + m * c.cross(v_NC);
+    *largest = std::max(*largest, m * v_NC.norm());
     p_prev = kin.p_NJ[body];
-    v_prev = v_J;
+    v_prev = v_NJ;
   }
 }
 

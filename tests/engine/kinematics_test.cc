@@ -73,7 +73,7 @@ TEST_P(KinematicsRegimeTest, JacobiansAndMomentumMapMatchCentralDifferences) {
     for (int k = 0; k < n; ++k) {
       const RobotVelocity e_k = RobotVelocity::FromStacked(robot, Eigen::VectorXd::Unit(n, k));
       const testing::DifferencedVelocities d = testing::DifferenceVelocities(robot, state, e_k, kFdStep);
-      if (k < 6 + na) J_fd.col(k) << d.v_E, d.w_E;
+      if (k < 6 + na) J_fd.col(k) << d.v_NE, d.w_NE;
       H_fd.col(k) = testing::DifferencedMomentum(robot, state, e_k, kFdStep);
     }
     EXPECT_LT(jm(RelativeError(kin.Jm, J_fd.rightCols(na))), kTolJacobian)

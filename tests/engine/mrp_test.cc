@@ -51,18 +51,18 @@ TEST(Mrp, GInverseIsGTransposeOverOnePlusNormSquaredSquared) {
 }
 
 TEST(Mrp, KinematicsHoldWithAngularVelocityInTheMovingFrame) {
-  // ERRATA E5: sigma_dot = 1/4 G(sigma) w_E with w in the moving frame; check by differencing.
+  // ERRATA E5: sigma_dot = 1/4 G(sigma) w_NE_E, the angular velocity in the moving frame; check by differencing.
   std::mt19937_64 rng(4);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   const double h = 1e-6;
   for (int i = 0; i < 100; ++i) {
     const Eigen::Quaterniond qd = RandomQuaternion(rng);
     const Eigen::Quaterniond q = qd * Eigen::Quaterniond(Eigen::AngleAxisd(2.0 * u(rng), Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized()));
-    const Eigen::Vector3d w_N(u(rng), u(rng), u(rng));  // angular velocity of E in N, expressed in N
-    auto turned = [&](double t) { return Eigen::Quaterniond(Eigen::AngleAxisd(t * w_N.norm(), w_N.normalized())) * q; };
+    const Eigen::Vector3d w_NE(u(rng), u(rng), u(rng));  // angular velocity of E in N, expressed in N
+    auto turned = [&](double t) { return Eigen::Quaterniond(Eigen::AngleAxisd(t * w_NE.norm(), w_NE.normalized())) * q; };
     const Eigen::Vector3d sigma_dot = (MrpError(qd, turned(h)) - MrpError(qd, turned(-h))) / (2 * h);
     const Eigen::Vector3d sigma = MrpError(qd, q);
-    const Eigen::Vector3d expected = 0.25 * MrpG(sigma) * (q.toRotationMatrix().transpose() * w_N);
+    const Eigen::Vector3d expected = 0.25 * MrpG(sigma) * (q.toRotationMatrix().transpose() * w_NE);
     EXPECT_LT((sigma_dot - expected).norm(), 1e-7 * expected.norm());
   }
 }

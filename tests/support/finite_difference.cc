@@ -26,11 +26,11 @@ DifferencedVelocities DifferenceVelocities(const Robot& robot, const RobotState&
   };
   DifferencedVelocities out;
   for (int b = 0; b < robot.num_bodies(); ++b) {
-    out.v_Cm.push_back((plus.p_NCm[b] - minus.p_NCm[b]) / (2.0 * h));
+    out.v_NCm.push_back((plus.p_NCm[b] - minus.p_NCm[b]) / (2.0 * h));
     out.w.push_back(omega(plus.R_NL[b], minus.R_NL[b], here.R_NL[b]));
   }
-  out.v_E = (plus.p_NE - minus.p_NE) / (2.0 * h);
-  out.w_E = omega(plus.R_NE, minus.R_NE, here.R_NE);
+  out.v_NE = (plus.p_NE - minus.p_NE) / (2.0 * h);
+  out.w_NE = omega(plus.R_NE, minus.R_NE, here.R_NE);
   return out;
 }
 
@@ -42,8 +42,8 @@ Vector6d DifferencedMomentum(const Robot& robot, const RobotState& state, const 
   for (int b = 0; b < robot.num_bodies(); ++b) {
     const double m = robot.body_mass(b);
     const Eigen::Matrix3d I_N = kin.R_NL[b] * robot.body_inertia(b) * kin.R_NL[b].transpose();
-    F.head<3>() += m * d.v_Cm[b];
-    F.tail<3>() += I_N * d.w[b] + m * kin.p_NCm[b].cross(d.v_Cm[b]);
+    F.head<3>() += m * d.v_NCm[b];
+    F.tail<3>() += I_N * d.w[b] + m * kin.p_NCm[b].cross(d.v_NCm[b]);
   }
   for (int k = 0; k < robot.num_wheels(); ++k) {
     const WheelParams& wheel = robot.params().wheels[k];

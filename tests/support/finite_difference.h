@@ -14,10 +14,10 @@ RobotState Advance(const RobotState& state, const RobotVelocity& velocity, doubl
 /// Every body's velocity and the end-effector's, by central differences of forward kinematics
 /// (positions and rotation matrices at t = +-h), with no use of any Jacobian. All in N.
 struct DifferencedVelocities {
-  std::vector<Eigen::Vector3d> v_Cm;  ///< per body centre of mass [m/s]
-  std::vector<Eigen::Vector3d> w;     ///< per body [rad/s]
-  Eigen::Vector3d v_E;
-  Eigen::Vector3d w_E;
+  std::vector<Eigen::Vector3d> v_NCm;  ///< per body centre of mass [m/s]
+  std::vector<Eigen::Vector3d> w;      ///< per body [rad/s]
+  Eigen::Vector3d v_NE;
+  Eigen::Vector3d w_NE;
 };
 DifferencedVelocities DifferenceVelocities(const Robot& robot, const RobotState& state,
                                            const RobotVelocity& velocity, double h);
