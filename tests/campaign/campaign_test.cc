@@ -8,9 +8,11 @@
 #include <cstring>
 #include <filesystem>
 #include <limits>
+#include <stdexcept>
 #include <map>
 #include <fstream>
 
+#include "analysis/early_stop.h"
 #include "campaign/campaign.h"
 #include "campaign/ledger.h"
 #include "campaign/sampling_design.h"
@@ -32,6 +34,7 @@ CampaignSummary RunInto(const Campaign& c, const std::string& dir, int threads) 
   options.out_dir = dir;
   options.threads = threads;
   options.progress = false;
+  options.stop_rule = analysis::MakeEarlyStopRule;
   return RunCampaign(c, options);
 }
 
@@ -240,6 +243,15 @@ TEST(Campaign, ADatabaseOfAnOlderDasrIsRefusedWithAClearMessage) {
   }
   testing::ExpectInputError([&] { RunInto(c, dir, 2); }, "old_version", dir, {"older dasr", "no column u", "--fresh"});
   testing::ExpectInputError([&] { Ledger{dir}; }, "old_version", dir, {"older dasr"});
+}
+
+TEST(Campaign, AnEarlyStoppingCampaignNeedsAStopRuleAndMakesNoFileWithout) {
+  const Campaign c = LoadCampaign(kData + "early_stop.toml");
+  CampaignRunOptions options;
+  options.out_dir = FreshDir("no_rule");
+  options.progress = false;
+  EXPECT_THROW(RunCampaign(c, options), std::invalid_argument);
+  EXPECT_FALSE(std::filesystem::exists(std::filesystem::path(options.out_dir) / "campaign.sqlite"));
 }
 
 using testing::MalformedCase;
