@@ -1,7 +1,9 @@
 #include "analysis/early_stop.h"
 
 #include <fmt/format.h>
+#include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "analysis/statistics.h"
@@ -10,22 +12,24 @@
 namespace dasr::analysis {
 namespace {
 
-// Each trial's outcome as it arrives; the complete prefix [0, known_) summed as it grows.
+// Each trial's outcome as it arrives; the complete prefix [0, known_) summed as it grows, and only
+// the outcomes past it kept (memory in the trials out of order, not in the campaign's trial count).
 class ClopperPearsonStopRule final : public StopRule {
  public:
-  explicit ClopperPearsonStopRule(const Campaign& c) : c_(c), pass_(c.trials, -1), met_(c.trials, -1), next_(c.early_stop.check_every) {}
+  explicit ClopperPearsonStopRule(const Campaign& c) : c_(c), next_(c.early_stop.check_every) {}
 
   void Record(std::int64_t index, bool pass, bool met) override {
-    pass_[index] = pass;
-    met_[index] = met;
+    if (index >= known_) ahead_[index] = {pass, met};
   }
 
   std::int64_t Check(std::string* reason) override {
     while (next_ <= c_.trials) {
       for (; known_ < next_; ++known_) {  // extend the complete prefix and its running sums
-        if (pass_[known_] < 0) return -1;
-        passed_ += pass_[known_];
-        met_count_ += met_[known_];
+        const auto it = ahead_.find(known_);
+        if (it == ahead_.end()) return -1;
+        passed_ += it->second.first;
+        met_count_ += it->second.second;
+        ahead_.erase(it);
       }
       const std::int64_t n = next_;
       next_ += c_.early_stop.check_every;
@@ -62,7 +66,7 @@ class ClopperPearsonStopRule final : public StopRule {
   }
 
   const Campaign& c_;
-  std::vector<signed char> pass_, met_;  // -1: not recorded yet
+  std::map<std::int64_t, std::pair<bool, bool>> ahead_;  // (pass, met) of recorded trials >= known_
   std::int64_t next_, known_ = 0;
   std::int64_t passed_ = 0, met_count_ = 0;  // over trials [0, known_)
 };

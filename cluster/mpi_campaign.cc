@@ -97,30 +97,28 @@ void RethrowEverywhere(const std::string& error) {
 // or a worker rank), never past the early-stop point.
 class Dispenser {
  public:
-  Dispenser(const std::vector<std::int64_t>& indices, std::function<std::int64_t()> stop_at)
-      : indices_(indices), stop_at_(std::move(stop_at)) {}
+  Dispenser(TrialQueue queue, std::function<std::int64_t()> stop_at) : queue_(std::move(queue)), stop_at_(std::move(stop_at)) {}
   std::vector<std::int64_t> Take(std::size_t k) {
     std::lock_guard<std::mutex> lock(mutex_);
     std::vector<std::int64_t> out;
-    while (out.size() < k && next_ < indices_.size() && indices_[next_] < stop_at_()) out.push_back(indices_[next_++]);
+    for (std::optional<std::int64_t> i; out.size() < k && (i = queue_.Next(stop_at_()));) out.push_back(*i);
     return out;
   }
 
  private:
-  const std::vector<std::int64_t>& indices_;
+  TrialQueue queue_;
   std::function<std::int64_t()> stop_at_;
   std::mutex mutex_;
-  std::size_t next_ = 0;
 };
 
 // Rank 0's side of a phase: serve requests, take results, and compute on its own threads too.
 // Returns how many trials each rank computed.
 std::vector<std::int64_t> RootPhase(int phase, const MpiSession& mpi, tbb::task_arena& arena, int threads,
-                                    const Campaign& campaign, const std::vector<std::int64_t>& indices, bool record_series,
+                                    const Campaign& campaign, TrialQueue indices, bool record_series,
                                     std::function<std::int64_t()> stop_at,
                                     const std::function<void(const TrialOutput&)>& write) {
   std::vector<std::int64_t> counted(static_cast<std::size_t>(mpi.size()), 0);  // trials each rank computed
-  Dispenser dispenser(indices, std::move(stop_at));
+  Dispenser dispenser(std::move(indices), std::move(stop_at));
   BackgroundTrials local(arena, threads, campaign, record_series, [&]() -> std::optional<std::int64_t> {
     const std::vector<std::int64_t> one = dispenser.Take(1);
     return one.empty() ? std::nullopt : std::optional<std::int64_t>(one[0]);
@@ -324,8 +322,7 @@ CampaignSummary RunCampaignMpi(const Campaign& campaign, const CampaignRunOption
     const std::vector<std::int64_t> per_rank =
         RootPhase(1, mpi, arena, threads, campaign, coordinator->Todo(), false, [&] { return coordinator->StopAt(); },
                   [&](const TrialOutput& out) { coordinator->Record(out.row); });
-    const std::vector<std::int64_t> keep = coordinator->EndRows();
-    RootPhase(2, mpi, arena, threads, campaign, keep, true, [] { return std::numeric_limits<std::int64_t>::max(); },
+    RootPhase(2, mpi, arena, threads, campaign, coordinator->EndRows(), true, [] { return std::numeric_limits<std::int64_t>::max(); },
               [&](const TrialOutput& out) { coordinator->RecordSeries(out.row.trial, out.series); });
     CampaignSummary summary = coordinator->Finish();
     summary.per_rank = per_rank;

@@ -25,6 +25,7 @@ add_library(dasr_engine STATIC
   campaign/run_campaign.cc
   campaign/sampling_design.cc
   campaign/trial.cc
+  campaign/trial_queue.cc
   common/builtin_files.cc
   common/counter_rng.cc
   common/toml_reader.cc

@@ -25,6 +25,7 @@ dasr_add_test(singular_crossing_test SOURCES engine/singular_crossing_test.cc DE
 dasr_add_test(dispersion_test SOURCES campaign/dispersion_test.cc DEPS dasr::engine)
 dasr_add_test(sampling_design_test SOURCES campaign/sampling_design_test.cc DEPS dasr::engine Boost::headers)
 dasr_add_test(parameters_test SOURCES campaign/parameters_test.cc DEPS dasr::engine)
+dasr_add_test(trial_queue_test SOURCES campaign/trial_queue_test.cc DEPS dasr_test_support dasr::analysis)
 dasr_add_test(campaign_test SOURCES campaign/campaign_test.cc DEPS dasr_test_support dasr::analysis SQLiteCpp)
 dasr_add_test(properties_test SOURCES properties/properties_test.cc DEPS dasr::properties rapidcheck_gtest)
 dasr_add_test(statistics_test SOURCES analysis/statistics_test.cc DEPS dasr::analysis)

@@ -69,8 +69,6 @@ const CampaignRunOptions& Checked(const Campaign& c, const CampaignRunOptions& o
 
 CampaignCoordinator::CampaignCoordinator(const Campaign& campaign, const CampaignRunOptions& options)
     : campaign_(campaign), options_(Checked(campaign, options)), start_(Clock::now()), ledger_(options.out_dir, campaign, options.fresh) {
-  const std::vector<std::int64_t> done_list = ledger_.DoneTrials();
-  const std::set<std::int64_t> done(done_list.begin(), done_list.end());
   // Early stop works on the whole campaign in one ledger (not on shards).
   early_stop_ = campaign.early_stop.enabled && options.shard_count == 1;
   const std::string stopped_at_text = ledger_.Manifest("stopped_at");
@@ -83,17 +81,22 @@ CampaignCoordinator::CampaignCoordinator(const Campaign& campaign, const Campaig
       if (n >= 0) stop_at_ = n;
     }
   }
-  for (std::int64_t i = 0; i < stop_at_.load(); ++i) {
-    if (i % options.shard_count != options.shard_index) continue;
-    ++in_shard_;
-    if (done.count(i) == 0) todo_.push_back(i);
+  // This shard's trials below the stop: k, k + n, ... (counted, not listed: O(1) in the trial count).
+  const std::int64_t k = options.shard_index, n = options.shard_count, end = stop_at_.load();
+  in_shard_ = end > k ? (end - 1 - k) / n + 1 : 0;
+  for (const std::int64_t i : ledger_.DoneTrials()) {
+    if (i % n == k && i < end) done_.push_back(i);
   }
-  progress_ = std::make_unique<Progress>(options.progress, in_shard_, in_shard_ - static_cast<std::int64_t>(todo_.size()));
+  progress_ = std::make_unique<Progress>(options.progress, in_shard_, static_cast<std::int64_t>(done_.size()));
   summary_.trials = campaign.trials;
   summary_.database = ledger_.path();
 }
 
 CampaignCoordinator::~CampaignCoordinator() = default;
+
+TrialQueue CampaignCoordinator::Todo() {
+  return TrialQueue::Shard(campaign_.trials, options_.shard_index, options_.shard_count, done_);
+}
 
 void CampaignCoordinator::Record(const Ledger::Row& row) {
   ledger_.InsertRow(row);  // autocommit: one durable row per finished trial
@@ -104,10 +107,10 @@ void CampaignCoordinator::Record(const Ledger::Row& row) {
     const std::int64_t n = rule_->Check(&stop_reason_);
     if (n >= 0) stop_at_ = n;
   }
-  progress_->Update(in_shard_ - static_cast<std::int64_t>(todo_.size()) + recorded_now_, failures_);
+  progress_->Update(static_cast<std::int64_t>(done_.size()) + recorded_now_, failures_);
 }
 
-std::vector<std::int64_t> CampaignCoordinator::EndRows() {
+TrialQueue CampaignCoordinator::EndRows() {
   summary_.ran = recorded_now_;
   if (!stop_reason_.empty()) {
     // Rows past the stopping point (computed in parallel before it was known) are not part of it.
@@ -130,7 +133,7 @@ std::vector<std::int64_t> CampaignCoordinator::EndRows() {
   for (std::int64_t i : keep) {
     if (i % options_.shard_count == options_.shard_index && !ledger_.HasSeries(i)) to_record.push_back(i);
   }
-  return to_record;
+  return TrialQueue::List(std::move(to_record));
 }
 
 void CampaignCoordinator::RecordSeries(std::int64_t trial, const std::string& csv) { ledger_.InsertSeries(trial, csv); }

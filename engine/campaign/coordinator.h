@@ -9,6 +9,7 @@
 
 #include "campaign/ledger.h"
 #include "campaign/run_campaign.h"
+#include "campaign/trial_queue.h"
 #include "campaign/stop_rule.h"
 
 namespace dasr {
@@ -25,15 +26,15 @@ class CampaignCoordinator {
   CampaignCoordinator(const Campaign& campaign, const CampaignRunOptions& options);
   ~CampaignCoordinator();
 
-  /// The trials of this shard still to run, in index order.
-  const std::vector<std::int64_t>& Todo() const { return todo_; }
+  /// The trials of this shard still to run, in index order, streamed (call once).
+  TrialQueue Todo();
   /// Trials at or past this index are not part of the campaign (it stopped early); any thread.
   std::int64_t StopAt() const { return stop_at_.load(std::memory_order_relaxed); }
   /// Commits one finished trial's row, durably, and advances the stop rule and the progress display.
   void Record(const Ledger::Row& row);
   /// After the last row: drops rows past an early stop and returns the trials of this shard whose
   /// series the retention rule keeps and the ledger lacks (failures, the worst, a seeded sample).
-  std::vector<std::int64_t> EndRows();
+  TrialQueue EndRows();
   void RecordSeries(std::int64_t trial, const std::string& csv);
   /// Totals over every recorded row; adds this run's time to the manifest.
   CampaignSummary Finish();
@@ -43,7 +44,7 @@ class CampaignCoordinator {
   CampaignRunOptions options_;
   std::chrono::steady_clock::time_point start_;
   Ledger ledger_;
-  std::vector<std::int64_t> todo_;
+  std::vector<std::int64_t> done_;  ///< trials of this shard recorded before this run, sorted
   std::int64_t in_shard_ = 0, recorded_now_ = 0, failures_ = 0;
   bool early_stop_ = false;
   std::string stop_reason_;

@@ -100,15 +100,10 @@ BackgroundTrials::Poll BackgroundTrials::TryPop(TrialOutput* out) {
 
 namespace {
 
-// Computes `indices` (those before stop_at()) on the arena while this thread writes each output.
-void ComputeAndWrite(tbb::task_arena& arena, int threads, const Campaign& campaign, const std::vector<std::int64_t>& indices,
-                     bool record_series, const std::function<std::int64_t()>& stop_at,
-                     const std::function<void(const TrialOutput&)>& write) {
-  std::size_t cursor = 0;
-  BackgroundTrials trials(arena, 2 * threads, campaign, record_series, [&]() -> std::optional<std::int64_t> {
-    if (cursor == indices.size() || indices[cursor] >= stop_at()) return std::nullopt;  // done, or stopped early
-    return indices[cursor++];
-  });
+// Computes the queue's trials (those before stop_at()) on the arena while this thread writes each output.
+void ComputeAndWrite(tbb::task_arena& arena, int threads, const Campaign& campaign, TrialQueue queue, bool record_series,
+                     const std::function<std::int64_t()>& stop_at, const std::function<void(const TrialOutput&)>& write) {
+  BackgroundTrials trials(arena, 2 * threads, campaign, record_series, [&] { return queue.Next(stop_at()); });
   for (TrialOutput out; trials.Pop(&out);) write(out);
 }
 
@@ -122,8 +117,7 @@ CampaignSummary RunCampaign(const Campaign& campaign, const CampaignRunOptions& 
   auto stop_at = [&] { return coordinator.StopAt(); };
   ComputeAndWrite(arena, threads, campaign, coordinator.Todo(), false, stop_at,
                   [&](const TrialOutput& out) { coordinator.Record(out.row); });
-  const std::vector<std::int64_t> keep = coordinator.EndRows();
-  ComputeAndWrite(arena, threads, campaign, keep, true, [] { return std::numeric_limits<std::int64_t>::max(); },
+  ComputeAndWrite(arena, threads, campaign, coordinator.EndRows(), true, [] { return std::numeric_limits<std::int64_t>::max(); },
                   [&](const TrialOutput& out) { coordinator.RecordSeries(out.row.trial, out.series); });
   return coordinator.Finish();
 }
