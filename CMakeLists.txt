@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(dasr VERSION 0.1.0 LANGUAGES CXX
+project(dasr VERSION 0.2.0 LANGUAGES CXX
         DESCRIPTION "Monte Carlo robustness and verification harness for a dual-arm free-floating space robot")
 
 set(CMAKE_CXX_STANDARD 20)
@@ -35,6 +35,7 @@ add_subdirectory(analysis)
 add_subdirectory(reports)
 add_subdirectory(cluster)
 add_subdirectory(cli)
+include(DasrInstall)
 
 if(DASR_BUILD_TESTS)
   enable_testing()

@@ -8,5 +8,5 @@ add_library(dasr_analysis STATIC
   rate_fit.cc
   statistics.cc)
 add_library(dasr::analysis ALIAS dasr_analysis)
-target_include_directories(dasr_analysis PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(dasr_analysis PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/dasr>)
 target_link_libraries(dasr_analysis PUBLIC dasr::engine PRIVATE Boost::headers Ceres::ceres fmt::fmt nlohmann_json::nlohmann_json)

@@ -21,6 +21,7 @@
 #include "cli/scenario_json.h"
 #include "cli/stats_command.h"
 #include "common/input_error.h"
+#include "common/version.h"
 #include "reports/campaign_report.h"
 #include "reports/paper_report.h"
 #include "scenario/series_csv.h"
@@ -195,6 +196,7 @@ int WritePaper(const std::string& outdir) {
 int main(int argc, char** argv) {
   CLI::App app{"dasr: Monte Carlo robustness and verification harness for a dual-arm free-floating space robot"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", std::string(dasr::kVersionLine), "Print the version (dasr x.y.z) and exit");
 
   RunArgs run_args;
   CLI::App* run = app.add_subcommand("run", "Run a campaign (default: the built-in 'default' campaign) into a database");

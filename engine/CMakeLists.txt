@@ -47,6 +47,13 @@ add_library(dasr_engine STATIC
   scenario/series_csv.cc
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_files_data.cc)
 add_library(dasr::engine ALIAS dasr_engine)
-target_include_directories(dasr_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${PROJECT_SOURCE_DIR})
+# The version, declared once (project() in the top-level CMakeLists.txt), as common/version.h.
+configure_file(common/version.h.in ${PROJECT_BINARY_DIR}/include/common/version.h @ONLY)
+# Engine headers are included relative to engine/ ("campaign/campaign.h"); installed under
+# include/dasr/, so that both "campaign/campaign.h" and <dasr/campaign/campaign.h> work outside.
+target_include_directories(dasr_engine PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+                                              $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
+                                              $<INSTALL_INTERFACE:include/dasr> $<INSTALL_INTERFACE:include>)
+target_compile_features(dasr_engine PUBLIC cxx_std_20)
 target_link_libraries(dasr_engine PUBLIC Eigen3::Eigen
                       PRIVATE tomlplusplus::tomlplusplus fmt::fmt TBB::tbb SQLiteCpp nlohmann_json::nlohmann_json Boost::headers)

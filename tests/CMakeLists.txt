@@ -65,3 +65,11 @@ add_test(NAME layers.check_rejects_an_upward_include
                  "-DFORBIDDEN=analysis;reports;cluster;cli" -P ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers.cmake)
 set_tests_properties(layers.check_rejects_an_upward_include
                      PROPERTIES PASS_REGULAR_EXPRESSION "reaches_up[.]h: #include .analysis/statistics[.]h.")
+
+# The install (README "Using dasr as a library"): into a fresh prefix, `dasr --version`, and an
+# outside project that finds the package, links dasr::engine and dasr::analysis, builds and runs.
+add_test(NAME install.consumer
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test
+                 -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install/consumer -DVERSION=${PROJECT_VERSION}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run_install_test.cmake)
+set_tests_properties(install.consumer PROPERTIES TIMEOUT 300)

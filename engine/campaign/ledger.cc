@@ -12,11 +12,12 @@
 
 #include "campaign/metrics.h"
 #include "common/input_error.h"
+#include "common/version.h"
 
 namespace dasr {
 namespace {
 
-constexpr const char* kProgramVersion = "dasr 0.1.0";
+constexpr const char* kProgramVersion = kVersionLine;
 
 std::string Host() {
   char name[256] = {};
