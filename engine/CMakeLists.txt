@@ -27,6 +27,7 @@ add_library(dasr_engine STATIC
   common/toml_reader.cc
   math/damped_inverse.cc
   math/mrp.cc
+  math/smallest_singular_value.cc
   math/so3.cc
   path/line_slerp_path.cc
   path/pose.cc

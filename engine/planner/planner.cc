@@ -5,6 +5,7 @@
 #include <fmt/ranges.h>
 
 #include "common/input_error.h"
+#include "math/smallest_singular_value.h"
 #include "planner/sdls.h"
 
 namespace dasr {
@@ -104,8 +105,15 @@ const PlannerCommand& Planner::Plan(const PlannerInput& in, PlannerWorkspace* ws
   const SmallVector rhs_b = in.F.head<3>() - sign28 * (kin.H0.topRows<3>() * cmd.V0_cmd) -
                             kin.Ha.topRows<3>() * cmd.theta_dot_a;
   SmallVector theta_dot_b;
-  cmd.balance = ApplyDampedInverse(kin.Hb.topRows<3>(), rhs_b, paper, &theta_dot_b);
+  const SmallMatrix JTwb = kin.Hb.topRows<3>();
+  cmd.balance = ApplyDampedInverse(JTwb, rhs_b, paper, &theta_dot_b);
   cmd.theta_dot_b = theta_dot_b;
+  if (!cmd.balance.sigma_min_exact && JTwb.cols() == 3) {
+    // The LU shortcut gave the bound 1/|J^-1|_F (> xi, so nothing was damped); report the true value.
+    // The rates are unchanged: the bound and the true value are on the same side of xi.
+    cmd.balance.sigma_min = SmallestSingularValue3(Eigen::Matrix3d(JTwb));
+    cmd.balance.sigma_min_exact = true;
+  }
 
   // Wheels, eq. (29) with ERRATA E2: w_c = (H_w^w)^# (L - H_0w V0_cmd - H_wphi^a theta_dot_a - H_wphi^b theta_dot_b).
   if (robot_.num_wheels() > 0) {

@@ -58,8 +58,11 @@ struct PlannerCommand {
   Vector6d V0_cmd = Vector6d::Zero();   ///< commanded base twist -J_e^-1 k_0 e_0 (+ desired), in N
   Vector6d e_ee = Vector6d::Zero();     ///< end-effector pose error [m; MRP]
   Vector6d e_base = Vector6d::Zero();   ///< base pose error [m; MRP]
-  DampedInverseInfo mission;            ///< sigma_min of J_m and whether it was damped
-  DampedInverseInfo balance;            ///< sigma_min of J_Tw^b
+  /// sigma_min of J_m and whether it was damped. sigma_min is exact below xi (the SVD ran) and the
+  /// lower bound 1/|J_m^-1|_F above it (sigma_min_exact false; SDLS: always exact).
+  DampedInverseInfo mission;
+  /// sigma_min of J_Tw^b [kg m], always exact: the SVD's below xi, SmallestSingularValue3 above it.
+  DampedInverseInfo balance;
 };
 
 /// Per-thread scratch of one planner.

@@ -5,8 +5,10 @@
 
 #include <Eigen/LU>
 #include <Eigen/SVD>
+#include <cstdio>
 #include <random>
 
+#include "math/smallest_singular_value.h"
 #include "planner/sdls.h"
 
 namespace dasr {
@@ -140,6 +142,59 @@ TEST(Sdls, ClampsEachJointStepAtGammaMax) {
   EXPECT_TRUE(info.damped);
   EXPECT_LE((y * h).cwiseAbs().maxCoeff(), gamma_max * (1 + 1e-12));
   EXPECT_NEAR(info.sigma_min, 1e-6, 1e-12);
+}
+
+// SmallestSingularValue3 against Eigen's JacobiSVD, in three regimes: identity and zero, random
+// (condition numbers up to 1e3), near-singular and with two singular values that coincide.
+constexpr double kTolSigmaRelative = 1e-12;
+
+Eigen::Matrix3d With3SingularValues(const Eigen::Vector3d& s, std::mt19937_64& rng) {
+  std::normal_distribution<double> n(0.0, 1.0);
+  Eigen::Matrix3d a, b;
+  for (int i = 0; i < 9; ++i) a(i) = n(rng), b(i) = n(rng);
+  const Eigen::Matrix3d U = Eigen::HouseholderQR<Eigen::Matrix3d>(a).householderQ();
+  const Eigen::Matrix3d V = Eigen::HouseholderQR<Eigen::Matrix3d>(b).householderQ();
+  return U * s.asDiagonal() * V.transpose();
+}
+
+double SvdSmallest(const Eigen::Matrix3d& A) { return Eigen::JacobiSVD<Eigen::Matrix3d>(A).singularValues()[2]; }
+
+TEST(SmallestSingularValue3, IsExactAtTheIdentityAndZero) {
+  EXPECT_EQ(SmallestSingularValue3(Eigen::Matrix3d::Identity()), 1.0);
+  EXPECT_EQ(SmallestSingularValue3(Eigen::Matrix3d::Zero()), 0.0);
+  EXPECT_NEAR(SmallestSingularValue3(Eigen::Vector3d(4.0, 0.5, 2.0).asDiagonal()), 0.5, 0.5 * kTolSigmaRelative);
+}
+
+TEST(SmallestSingularValue3, EqualsTheSvdsAtRandomMatrices) {
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> n(0.0, 1.0);
+  double worst = 0.0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    Eigen::Matrix3d A;
+    for (int i = 0; i < 9; ++i) A(i) = n(rng);
+    const double svd = SvdSmallest(A);
+    if (svd < 1e-3 * Eigen::JacobiSVD<Eigen::Matrix3d>(A).singularValues()[0]) continue;  // the next test's regime
+    const double ours = SmallestSingularValue3(A);
+    worst = std::max(worst, std::abs(ours - svd) / svd);
+    ASSERT_NEAR(ours, svd, kTolSigmaRelative * svd) << "A =\n" << A;
+  }
+  std::printf("agreement: SmallestSingularValue3 vs JacobiSVD, random 3x3: worst relative difference %.3e\n", worst);
+}
+
+TEST(SmallestSingularValue3, EqualsTheSvdsNearSingularAndWithARepeatedValue) {
+  std::mt19937_64 rng(8);
+  // (3, 1, 0.9994) and (3, 1, 0.9996): either side of the switch to the SVD at a relative gap of 1e-3 in sigma^2.
+  for (const Eigen::Vector3d& s : {Eigen::Vector3d(5.0, 2.0, 0.05), Eigen::Vector3d(5.0, 2.0, 1e-3), Eigen::Vector3d(3.0, 1.0, 1.0),
+                                   Eigen::Vector3d(3.0, 1.0, 0.9994), Eigen::Vector3d(3.0, 1.0, 0.9996), Eigen::Vector3d(3.0, 1.0, 0.99),
+                                   Eigen::Vector3d(3.0, 3.0, 1.0), Eigen::Vector3d(2.0, 2.0, 2.0)}) {
+    for (int trial = 0; trial < 100; ++trial) {
+      const Eigen::Matrix3d A = With3SingularValues(s, rng);
+      const double svd = SvdSmallest(A);
+      // Round-off in A itself moves sigma_min by about eps |A|: relative to it, eps times the condition number.
+      const double tol = kTolSigmaRelative * svd * std::max(1.0, s[0] / s[2] / 100.0);
+      ASSERT_NEAR(SmallestSingularValue3(A), svd, tol) << "singular values " << s.transpose();
+    }
+  }
 }
 
 }  // namespace

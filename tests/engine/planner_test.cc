@@ -4,6 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/SVD>
+#include <cstdio>
+#include <random>
+
 #include "path/pose.h"
 #include "plant/plant.h"
 #include "robot/robot_file.h"
@@ -81,6 +85,57 @@ TEST(PoseFeedbackPlanner, OpenLoopFollowsTheDesiredTwistOnly) {
   const StepResult r = StepOnce(PlannerOptions::ForName("open_loop", PlannerOptions{}), 1e-7);
   EXPECT_LT(r.e_ee_dot.norm(), 1e-5);  // no feedback: the error does not move
   EXPECT_LT(r.e_base_dot.norm(), 1e-6);
+}
+
+// What the planner reports as sigma_min, against an SVD of the same matrices at the initial state,
+// at random joint angles and base attitudes, and near the wrist singularity: J_Tw^b's is exact,
+// J_m's exact below xi and otherwise a lower bound.
+TEST(PoseFeedbackPlanner, ReportsTheTrueSigmaMinOfJTwbAndABoundOnJmsAboveXi) {
+  constexpr double kTolSigmaRelative = 1e-12;
+  const Robot robot = DefaultRobot();
+  const Planner planner(robot, PlannerOptions{});
+  PlannerWorkspace ws(robot);
+  std::mt19937_64 rng(12);
+  std::uniform_real_distribution<double> angle(-3.14159, 3.14159);
+  double worst = 0.0;
+  int bounds = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    RobotState state = RobotState::Initial(robot);
+    if (trial > 0) {
+      for (Eigen::Index i = 0; i < state.theta_a.size(); ++i) state.theta_a[i] = angle(rng);
+      for (Eigen::Index i = 0; i < state.theta_b.size(); ++i) state.theta_b[i] = angle(rng);
+      state.q_NB = Eigen::Quaterniond(Eigen::AngleAxisd(angle(rng), Eigen::Vector3d(angle(rng), angle(rng), angle(rng)).normalized()));
+      if (trial % 4 == 0) state.theta_a[4] = 1e-3 * angle(rng);  // near the wrist singularity: the SVD runs
+    }
+    const Kinematics& kin = planner.Observe(state, &ws);
+    PlannerInput in;
+    in.measured = &state;
+    in.p_NE = kin.p_NE;
+    in.q_NE = Eigen::Quaterniond(kin.R_NE);
+    in.desired_ee.p_NX = kin.p_NE;
+    in.desired_ee.q_NX = in.q_NE;
+    in.desired_base.p_NX = state.p_NC0;
+    in.desired_base.q_NX = state.q_NB;
+    const PlannerCommand& cmd = planner.Plan(in, &ws);
+    const Eigen::Matrix3d JTwb = kin.Hb.topRows<3>();
+    const double svd_b = Eigen::JacobiSVD<Eigen::Matrix3d>(JTwb).singularValues()[2];
+    EXPECT_TRUE(cmd.balance.sigma_min_exact);
+    EXPECT_NEAR(cmd.balance.sigma_min, svd_b, kTolSigmaRelative * svd_b) << "trial " << trial;
+    worst = std::max(worst, std::abs(cmd.balance.sigma_min - svd_b) / svd_b);
+    const Eigen::Matrix<double, 6, 6> Jm = kin.Jm;
+    const double svd_m = Eigen::JacobiSVD<Eigen::Matrix<double, 6, 6>>(Jm).singularValues()[5];
+    if (cmd.mission.sigma_min_exact) {
+      EXPECT_NEAR(cmd.mission.sigma_min, svd_m, kTolSigmaRelative * svd_m) << "trial " << trial;
+    } else {
+      ++bounds;
+      EXPECT_GT(cmd.mission.sigma_min, PlannerOptions{}.xi);
+      EXPECT_LE(cmd.mission.sigma_min, svd_m * (1 + kTolSigmaRelative)) << "trial " << trial;
+    }
+  }
+  std::printf("agreement: planner sigma_min(J_Tw^b) vs JacobiSVD at 200 states: worst relative difference %.3e; "
+              "%d of 200 J_m values were the lower bound\n", worst, bounds);
+  EXPECT_GT(bounds, 0);
+  EXPECT_LT(bounds, 200);
 }
 
 TEST(PlannerOptions, UnknownNamesAndBadGainsAreRejected) {
