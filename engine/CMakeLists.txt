@@ -41,9 +41,11 @@ add_library(dasr_engine STATIC
   robot/robot_file.cc
   robot/state.cc
   robot/summary.cc
+  scenario/metrics.cc
   scenario/run_scenario.cc
   scenario/scenario.cc
   scenario/scenario_file.cc
+  scenario/scenario_run.cc
   scenario/series_csv.cc
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_files_data.cc)
 add_library(dasr::engine ALIAS dasr_engine)

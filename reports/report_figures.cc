@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fmt/format.h>
 
+#include "campaign/metrics.h"
 #include "reports/gnuplot.h"
 
 namespace dasr {
@@ -61,6 +62,7 @@ std::string AxisLabel(const std::string& name) {
 }  // namespace
 
 std::string MetricUnit(const std::string& metric) {
+  if (const MetricDef* m = FindMetric(metric)) return m->unit;  // a trial metric: its unit from the table
   auto ends = [&](const std::string& suffix) {
     return metric.size() > suffix.size() && metric.compare(metric.size() - suffix.size(), suffix.size(), suffix) == 0;
   };

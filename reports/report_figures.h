@@ -13,7 +13,8 @@ namespace dasr {
 // inline data blocks of numbers only; every label passes through GnuplotQuote and is drawn
 // noenhanced, so names with _ ^ { } @ print as written.
 
-/// The unit a metric's name ends in ("m", "deg", "s", "1/s", "N s", "rad/s"), or "".
+/// A trial metric's unit from the metric table (campaign/metrics.h); for any other name (a series
+/// column) the unit its name ends in ("m", "deg", "s", "1/s", "N s", "rad/s"), or "".
 std::string MetricUnit(const std::string& metric);
 
 /// A threshold drawn on a figure (a requirement's value), with its text ("< 1e-06").

@@ -123,11 +123,13 @@ std::string Verdicts(const ReportContent& c) {
 
 std::string MetricTable(const ReportContent& c) {
   const std::string conf = fmt::format("{:.0f}%", 100 * c.stats.confidence);
-  std::string s = "<table>\n" + Row({"metric", "unit", "mean [" + conf + "]", "median [" + conf + "]", "95th percentile [" + conf + "]", "min", "max"}, true);
+  std::string s = "<table>\n" + Row({"metric", "what it is", "unit", "mean [" + conf + "]", "median [" + conf + "]", "95th percentile [" + conf + "]", "min", "max"}, true);
   for (const MetricSummary& m : c.stats.metrics) {
     const auto [lo, hi] = std::minmax_element(m.values.begin(), m.values.end());
     auto iv = [](double e, double a, double b) { return Num(e) + " <span class=\"small\">[" + Num(a) + ", " + Num(b) + "]</span>"; };
-    s += "<tr><td><code>" + m.name + "</code></td><td>" + MetricUnit(m.name) + "</td><td class=\"num\">" +
+    const MetricDef* def = FindMetric(m.name);
+    s += "<tr><td><code>" + m.name + "</code></td><td>" + HtmlEscape(def != nullptr ? def->label : "") + "</td><td>" +
+         HtmlEscape(MetricUnit(m.name)) + "</td><td class=\"num\">" +
          iv(m.mean.mean, m.mean.lower, m.mean.upper) + "</td><td class=\"num\">" + iv(m.median.estimate, m.median.lower, m.median.upper) +
          "</td><td class=\"num\">" + iv(m.p95.estimate, m.p95.lower, m.p95.upper) + "</td><td class=\"num\">" + Num(*lo) +
          "</td><td class=\"num\">" + Num(*hi) + "</td></tr>\n";
@@ -220,9 +222,9 @@ std::string ReportMarkdown(const ReportContent& c) {
   }
   m += "\n| parameter | distribution |\n|---|---|\n";
   for (const Dispersion& d : c.campaign.dispersions) m += "| " + e(d.parameter) + " | " + e(d.Describe()) + " |\n";
-  m += "\n## Metrics\n\n| metric | mean [" + conf + "] | median [" + conf + "] | 95th percentile [" + conf + "] |\n|---|---|---|---|\n";
+  m += "\n## Metrics\n\n| metric | unit | mean [" + conf + "] | median [" + conf + "] | 95th percentile [" + conf + "] |\n|---|---|---|---|---|\n";
   for (const MetricSummary& x : s.metrics) {
-    m += fmt::format("| {} | {} [{}, {}] | {} [{}, {}] | {} [{}, {}] |\n", e(x.name), Num(x.mean.mean), Num(x.mean.lower), Num(x.mean.upper),
+    m += fmt::format("| {} | {} | {} [{}, {}] | {} [{}, {}] | {} [{}, {}] |\n", e(x.name), e(MetricUnit(x.name)), Num(x.mean.mean), Num(x.mean.lower), Num(x.mean.upper),
                      Num(x.median.estimate), Num(x.median.lower), Num(x.median.upper), Num(x.p95.estimate), Num(x.p95.lower), Num(x.p95.upper));
   }
   m += "\n## Convergence rate against gain (k_hat = alpha k + beta)\n\n| channel | trials | alpha | beta [1/s] |\n|---|---|---|---|\n";

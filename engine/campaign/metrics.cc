@@ -1,34 +1,58 @@
 #include "campaign/metrics.h"
 
+#include <deque>
 #include <limits>
+#include <string>
+#include <type_traits>
 
 namespace dasr {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// `name` kept for the program's lifetime (MetricDef holds const char*). Only called while
+// NumericMetrics() builds its table, once (a thread-safe static initialisation).
+const char* Keep(std::string name) {
+  static std::deque<std::string> kept;
+  return kept.emplace_back(std::move(name)).c_str();
+}
+
+// "X_interval_s" -> "X" + suffix.
+const char* IntervalColumn(const char* interval_name, const char* suffix) {
+  const std::string name = interval_name;
+  return Keep(name.substr(0, name.rfind("_interval_s")) + suffix);
+}
+
+// The ledger columns of the table entry `Member`: one for a number or count, two for an interval,
+// none for text.
+template <auto Member>
+void AddColumns(const MetricInfo& info, std::vector<MetricDef>* out) {
+  using T = std::remove_cvref_t<decltype(std::declval<const ScenarioMetrics&>().*Member)>;
+  if constexpr (std::is_same_v<T, double>) {
+    out->push_back({info.name, info.unit, info.label, [](const ScenarioMetrics& m) { return m.*Member; }});
+  } else if constexpr (std::is_same_v<T, long long>) {
+    out->push_back({info.name, info.unit, info.label, [](const ScenarioMetrics& m) { return static_cast<double>(m.*Member); }});
+  } else if constexpr (std::is_same_v<T, MetricInterval>) {
+    out->push_back({IntervalColumn(info.name, "_start_s"), info.unit, info.label,
+                    [](const ScenarioMetrics& m) { return (m.*Member) ? (m.*Member)->first : kNaN; }});
+    out->push_back({IntervalColumn(info.name, "_end_s"), info.unit, info.label,
+                    [](const ScenarioMetrics& m) { return (m.*Member) ? (m.*Member)->second : kNaN; }});
+  } else {
+    static_assert(std::is_same_v<T, std::string>, "a metric is a double, a long long, a MetricInterval or a std::string");
+  }
+}
+
+}  // namespace
 
 const std::vector<MetricDef>& NumericMetrics() {
-  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-  static const std::vector<MetricDef> metrics = {
-      {"max_position_error_m", [](const ScenarioMetrics& m) { return m.max_position_error_m; }},
-      {"max_attitude_error_deg", [](const ScenarioMetrics& m) { return m.max_attitude_error_deg; }},
-      {"final_position_error_m", [](const ScenarioMetrics& m) { return m.final_position_error_m; }},
-      {"final_attitude_error_deg", [](const ScenarioMetrics& m) { return m.final_attitude_error_deg; }},
-      {"singular_start_s", [](const ScenarioMetrics& m) { return m.singular_interval_s ? m.singular_interval_s->first : kNaN; }},
-      {"singular_end_s", [](const ScenarioMetrics& m) { return m.singular_interval_s ? m.singular_interval_s->second : kNaN; }},
-      {"singular_time_s", [](const ScenarioMetrics& m) { return m.singular_time_s; }},
-      {"max_base_position_error_m", [](const ScenarioMetrics& m) { return m.max_base_position_error_m; }},
-      {"max_base_attitude_error_deg", [](const ScenarioMetrics& m) { return m.max_base_attitude_error_deg; }},
-      {"momentum_residual", [](const ScenarioMetrics& m) { return m.momentum_residual; }},
-      {"max_body_momentum_Ns", [](const ScenarioMetrics& m) { return m.max_body_momentum; }},
-      {"peak_joint_rate_rad_s", [](const ScenarioMetrics& m) { return m.peak_joint_rate_rad_s; }},
-      {"peak_wheel_speed_rad_s", [](const ScenarioMetrics& m) { return m.peak_wheel_speed_rad_s; }},
-      {"min_sigma_Jm", [](const ScenarioMetrics& m) { return m.min_sigma_Jm; }},
-      {"min_sigma_JTwb", [](const ScenarioMetrics& m) { return m.min_sigma_JTwb; }},
-      {"base_hold_s", [](const ScenarioMetrics& m) { return m.base_hold_s; }},
-      {"steps", [](const ScenarioMetrics& m) { return static_cast<double>(m.steps); }},
-      {"rate_ee_position_per_s", [](const ScenarioMetrics& m) { return m.rate_ee_position; }},
-      {"rate_ee_attitude_per_s", [](const ScenarioMetrics& m) { return m.rate_ee_attitude; }},
-      {"rate_base_position_per_s", [](const ScenarioMetrics& m) { return m.rate_base_position; }},
-      {"rate_base_attitude_per_s", [](const ScenarioMetrics& m) { return m.rate_base_attitude; }},
-  };
+  static const std::vector<MetricDef> metrics = [] {
+    std::vector<MetricDef> out;
+#define DASR_METRIC_COLUMNS(name, type, phase, rule, sample, unit, label) \
+  AddColumns<&ScenarioMetrics::name>(MetricInfo{#name, unit, label}, &out);
+    DASR_SCENARIO_METRICS(DASR_METRIC_COLUMNS)
+#undef DASR_METRIC_COLUMNS
+    return out;
+  }();
   return metrics;
 }
 

@@ -4,18 +4,23 @@
 #include <string>
 #include <vector>
 
-#include "scenario/run_scenario.h"
+#include "scenario/metrics.h"
 
 namespace dasr {
 
-/// One numeric trial metric: its name (the key of `dasr scenario --json`, with the singular
-/// interval as two columns) and how to read it. The one list that requirements, the campaign
-/// database, exports and retention all use.
+/// One numeric trial metric, from the table DASR_SCENARIO_METRICS (scenario/metrics.h): its name (the
+/// key of `dasr scenario --json`, with the singular interval as the two columns singular_start_s and
+/// singular_end_s), unit, label and how to read it. The one list that requirements, the campaign
+/// database, exports, retention and reports all use.
 struct MetricDef {
   const char* name;
+  const char* unit;   ///< for people: "m", "deg", "s", "N s", "rad/s", "1/s", "kg m", "1"
+  const char* label;  ///< a short description
   double (*get)(const ScenarioMetrics&);  ///< NaN where the metric does not exist (no singular interval)
 };
 
+/// Every numeric table entry in table order (text metrics are not here: the ledger keeps base_hold_end
+/// in a column of its own).
 const std::vector<MetricDef>& NumericMetrics();
 /// The metric called `name`, or nullptr.
 const MetricDef* FindMetric(const std::string& name);

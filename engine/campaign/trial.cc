@@ -1,6 +1,5 @@
 #include "campaign/trial.h"
 
-#include <limits>
 #include <nlohmann/json.hpp>
 
 #include "campaign/metrics.h"
@@ -35,21 +34,6 @@ std::vector<AppliedValue> SampleTrial(const Campaign& campaign, std::int64_t ind
 }
 
 namespace {
-
-// A trial that never ran has no metrics: NaN everywhere (NULL in the ledger), zero steps.
-ScenarioMetrics UnrunMetrics() {
-  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-  ScenarioMetrics m;
-  for (double* x : {&m.max_position_error_m, &m.max_attitude_error_deg, &m.final_position_error_m,
-                    &m.final_attitude_error_deg, &m.singular_time_s, &m.max_base_position_error_m,
-                    &m.max_base_attitude_error_deg, &m.momentum_residual, &m.max_body_momentum, &m.peak_joint_rate_rad_s,
-                    &m.peak_wheel_speed_rad_s, &m.min_sigma_Jm, &m.min_sigma_JTwb, &m.base_hold_s, &m.rate_ee_position,
-                    &m.rate_ee_attitude, &m.rate_base_position, &m.rate_base_attitude}) {
-    *x = kNaN;
-  }
-  m.base_hold_end = "not_run";
-  return m;
-}
 
 std::string InputsJson(const std::vector<AppliedValue>& values) {
   nlohmann::ordered_json j = nlohmann::ordered_json::object();

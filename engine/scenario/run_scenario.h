@@ -5,6 +5,7 @@
 #include <utility>
 #include <vector>
 
+#include "scenario/metrics.h"
 #include "scenario/scenario.h"
 
 namespace dasr {
@@ -17,7 +18,8 @@ struct RunOptions {
 enum class RunOutcome { kCompleted, kNumericalFailure, kTimedOut };
 const char* ToString(RunOutcome outcome);
 
-/// One sample at the end of a control period, against the desired pose at that instant.
+/// One sample at the end of a control period, against the desired pose at that instant. Vector
+/// sizes follow the robot: n_a, n_b joints, n_w wheels.
 struct SeriesRow {
   double t = 0.0;                                      ///< [s]
   Eigen::Vector3d ee_position_error = Eigen::Vector3d::Zero();  ///< p - p_d [m], in N
@@ -25,41 +27,28 @@ struct SeriesRow {
   Vector6d V0 = Vector6d::Zero();                      ///< base twist [m/s; rad/s], in N
   Eigen::Vector3d base_position_error = Eigen::Vector3d::Zero();  ///< [m]
   Eigen::Vector3d base_rotation_error_deg = Eigen::Vector3d::Zero();  ///< [deg]
-  double sigma_min_Jm = 0.0;       ///< at the start of the period (a lower bound when far from singular)
+  /// sigma_min(J_m) at the start of the period, as the planner's damped inverse found it: exact below
+  /// xi (the SVD ran), the lower bound 1/|J_m^-1|_F above (an LU solve, no SVD).
+  double sigma_min_Jm_lower_bound = 0.0;
   double momentum_residual = 0.0;  ///< [N s, N m s]
-};
-
-/// Everything `dasr scenario --json` prints, and the campaign metrics (issue 4).
-struct ScenarioMetrics {
-  double max_position_error_m = 0.0;
-  double max_attitude_error_deg = 0.0;
-  double final_position_error_m = 0.0;
-  double final_attitude_error_deg = 0.0;
-  std::optional<std::pair<double, double>> singular_interval_s;  ///< [first, last] period start with sigma_min(J_m) < xi
-  double singular_time_s = 0.0;
-  double max_base_position_error_m = 0.0;
-  double max_base_attitude_error_deg = 0.0;
-  double momentum_residual = 0.0;       ///< largest |F body by body - (F0 + impulses)| [N s]
-  double max_body_momentum = 0.0;       ///< largest |m_i v_i| of any body [N s]: the residual's scale
-  double peak_joint_rate_rad_s = 0.0;   ///< over both arms, as applied
-  double peak_wheel_speed_rad_s = 0.0;
-  double min_sigma_Jm = 0.0;            ///< smallest met (exact whenever it is below xi)
-  double min_sigma_JTwb = 0.0;          ///< of the balance arm's J_Tw^b
-  double base_hold_s = 0.0;             ///< after the last disturbance (or t = 0): how long within tolerance
-  std::string base_hold_end;            ///< horizon, never_held, balance_arm_singular, joint_rate_limit, wheel_speed_limit, drift
-  /// Running estimates of the observed decay rates [1/s]: minus the least-squares slope of ln|e|
-  /// over the 0.5 s that start 0.1 s after the arm last left the singular region (end effector) or
-  /// after the last disturbance ended (base); NaN where there is no such window.
-  double rate_ee_position = 0.0, rate_ee_attitude = 0.0, rate_base_position = 0.0, rate_base_attitude = 0.0;
-  long long steps = 0;
+  double sigma_min_JTwb = 0.0;     ///< exact smallest singular value of J_Tw^b at the start of the period [kg m]
+  Eigen::VectorXd theta_b;         ///< balance-arm joint angles at the end of the period [rad], n_b
+  Eigen::VectorXd theta_dot_a, theta_dot_b;  ///< joint rates applied over the period [rad/s], n_a and n_b
+  Eigen::VectorXd wheel_speeds;    ///< wheel speeds applied over the period [rad/s], n_w
+  /// The momentum the planner used over the period, [P [N s]; L about N's origin [N m s]] in N: its
+  /// filtered estimate F_hat, or the plant's exact momentum when the scenario's momentum is exact.
+  Vector6d F_hat = Vector6d::Zero();
 };
 
 struct ScenarioResult {
   RunOutcome outcome = RunOutcome::kCompleted;
   std::string message;                  ///< the reason, when not completed
   std::string planner;
+  int disturbances = 0;                 ///< how many pulses the scenario applies (Brief() then reports the base hold)
   ScenarioMetrics metrics;
   std::vector<SeriesRow> series;
+  /// One line: the planner, outcome, end-effector errors, singular interval, base errors, momentum
+  /// residual and, with disturbances, the base hold time and what ended it.
   std::string Brief() const;
 };
 

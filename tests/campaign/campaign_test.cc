@@ -9,9 +9,11 @@
 
 #include "campaign/campaign.h"
 #include "campaign/ledger.h"
+#include "campaign/metrics.h"
 #include "campaign/trial.h"
 #include "common/builtin_files.h"
 #include "common/input_error.h"
+#include "scenario/series_csv.h"
 #include "support/input_error_matcher.h"
 #include "support/program.h"
 
@@ -127,6 +129,39 @@ TEST(Campaign, NumericalFailuresAreRecordedAndTheCampaignCompletes) {
   const std::string csv = Ledger(dir).ExportCsv();
   EXPECT_NE(csv.find("numerical_failure,\"sampled robot is not physical: robot: base mass"), std::string::npos) << csv;
   EXPECT_EQ(s.series_kept, s.failed);  // failures keep their time series
+}
+
+// The metric table reaches the ledger: its columns (read back through SQL by ExportCsv), the
+// requirement parser and the retained series' columns.
+TEST(Campaign, EveryTableMetricIsALedgerColumnARequirementAndTheSeriesHasItsNewColumns) {
+  const Campaign c = LoadCampaign(kData + "small.toml");
+  const std::string dir = FreshDir("metric_columns");
+  RunInto(c, dir, 2);
+  const Ledger ledger(dir);
+  const std::string csv = ledger.ExportCsv();
+  std::string header = "trial,outcome,detail,inputs";
+  for (const MetricDef& m : NumericMetrics()) header += std::string(",") + m.name;
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), header + ",base_hold_end");
+  for (const MetricDef& m : NumericMetrics()) {
+    std::string text = testing::TestCampaignText("small");
+    const std::string requirement = "max_position_error_m < 2e-3";
+    text.replace(text.find(requirement), requirement.size(), std::string(m.name) + " >= 0");
+    const Campaign parsed = ParseCampaign(text, "metric_requirement.toml");
+    ASSERT_EQ(parsed.requirements.size(), 1u);
+    EXPECT_EQ(parsed.requirements[0].column, MetricIndex(m.name)) << m.name;
+  }
+  const std::vector<std::int64_t> kept = ledger.SeriesTrials();
+  ASSERT_FALSE(kept.empty());
+  bool ran = false;
+  for (const std::int64_t trial : kept) {
+    const SeriesTable series = ParseSeriesCsv(ledger.Series(trial));
+    ran = ran || !series.rows.empty();
+    for (const char* column : {"sigma_min_Jm_lower_bound", "sigma_min_JTwb", "theta_b3_rad", "theta_dot_a6_rad_s", "wheel_speed1_rad_s",
+                               "F_hat_P1_Ns", "F_hat_L3_Nms"}) {
+      EXPECT_NO_THROW(series.Column(column)) << column;
+    }
+  }
+  EXPECT_TRUE(ran);
 }
 
 TEST(Campaign, EarlyStopIsTheSameForAnyThreadCountAndIsRecorded) {

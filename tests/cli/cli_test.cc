@@ -9,6 +9,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <set>
+#include <sstream>
+#include <vector>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -74,6 +77,44 @@ TEST(Cli, ScenarioJsonHasEveryKeyOfTheIssue) {
   ASSERT_TRUE(j["singular_interval_s"].is_array());
   EXPECT_LT(j["singular_interval_s"][0].get<double>(), j["singular_interval_s"][1].get<double>());
   EXPECT_LT(j["final_position_error_m"].get<double>(), 1e-9);
+}
+
+// One metric table feeds both: every metric column of `dasr export` is a key of `dasr scenario --json`
+// (the singular interval's two columns are its one pair), and the JSON has no metric the ledger lacks.
+TEST(Cli, ScenarioJsonKeysAreTheLedgersMetricColumns) {
+  const std::filesystem::path dir = TempDir("json_keys");
+  ASSERT_EQ(Dasr("run " + std::string(DASR_SOURCE_DIR) + "/tests/data/campaigns/failing.toml --no-report --out " + dir.string()).exit_code, 0);
+  const std::filesystem::path csv = dir / "trials.csv";
+  ASSERT_EQ(Dasr("export " + dir.string() + " --output " + csv.string()).exit_code, 0);
+  std::ifstream in(csv);
+  std::string header;
+  std::getline(in, header);
+  std::vector<std::string> columns;
+  std::stringstream cells(header);
+  for (std::string cell; std::getline(cells, cell, ',');) columns.push_back(cell);
+  ASSERT_GT(columns.size(), 5u);
+  ASSERT_EQ(std::vector<std::string>(columns.begin(), columns.begin() + 4),
+            (std::vector<std::string>{"trial", "outcome", "detail", "inputs"}));
+  const Result run = Dasr("scenario S1 --json");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const nlohmann::json j = nlohmann::json::parse(run.output);
+  std::set<std::string> keys;
+  for (std::size_t i = 4; i < columns.size(); ++i) {
+    std::string key = columns[i];
+    for (const char* end : {"_start_s", "_end_s"}) {
+      const std::string suffix = end;
+      if (key.size() > suffix.size() && key.compare(key.size() - suffix.size(), suffix.size(), suffix) == 0 &&
+          key != "base_hold_end") {
+        key = key.substr(0, key.size() - suffix.size()) + "_interval_s";
+      }
+    }
+    EXPECT_TRUE(j.contains(key)) << columns[i] << " (as " << key << ")";
+    keys.insert(key);
+  }
+  for (const auto& [key, value] : j.items()) {
+    if (key == "scenario" || key == "planner" || key == "outcome" || key == "message") continue;
+    EXPECT_TRUE(keys.count(key)) << key << " is in the JSON but not a ledger column";
+  }
 }
 
 TEST(Cli, ScenarioPlannerOverrideAndSeries) {

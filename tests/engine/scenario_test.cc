@@ -2,11 +2,18 @@
 #include "scenario/run_scenario.h"
 
 #include <gtest/gtest.h>
+#include <gmock/gmock.h>
+
+#include <Eigen/SVD>
+#include <algorithm>
 
 #include <cmath>
 #include <cstdio>
 
+#include "campaign/metrics.h"
+#include "robot/kinematics.h"
 #include "scenario/scenario_file.h"
+#include "scenario/series_csv.h"
 
 namespace dasr {
 namespace {
@@ -98,12 +105,12 @@ TEST(S1, MomentumSummedBodyByBodyStaysAtItsInitialValue) {
     Scenario scenario = LoadScenario("S1");
     scenario.planner = PlannerOptions::ForName(planner, scenario.planner);
     const ScenarioResult result = RunScenario(scenario);
-    ASSERT_GT(result.metrics.max_body_momentum, 0.1) << planner;
+    ASSERT_GT(result.metrics.max_body_momentum_Ns, 0.1) << planner;
     std::printf("measured: S1 %s momentum residual %.3e N s, largest body momentum %.3e N s\n", planner,
-                result.metrics.momentum_residual, result.metrics.max_body_momentum);
-    EXPECT_LT(result.metrics.momentum_residual, 1e-12 * result.metrics.max_body_momentum)
+                result.metrics.momentum_residual, result.metrics.max_body_momentum_Ns);
+    EXPECT_LT(result.metrics.momentum_residual, 1e-12 * result.metrics.max_body_momentum_Ns)
         << planner << ": residual " << result.metrics.momentum_residual << " N s, largest body momentum "
-        << result.metrics.max_body_momentum << " N s";
+        << result.metrics.max_body_momentum_Ns << " N s";
   }
 }
 
@@ -135,7 +142,136 @@ TEST(S2, TheKnockIsAbsorbedUntilTheBalanceArmRunsOutOfWorkspace) {
   const SeriesRow& before_loss = At(result.series, 6.05 + result.metrics.base_hold_s - 0.5);
   EXPECT_LT(before_loss.base_position_error.norm(), 1e-3);
   // The momentum residual stays at round-off across the pulse, relative to the body momenta.
-  EXPECT_LT(result.metrics.momentum_residual, 1e-12 * result.metrics.max_body_momentum);
+  EXPECT_LT(result.metrics.momentum_residual, 1e-12 * result.metrics.max_body_momentum_Ns);
+}
+
+// sigma_min(J_Tw^b) from an SVD at the robot's initial state with the balance arm at theta_b: it
+// depends on the base attitude only through a rotation, and not on the mission arm.
+double SvdSigmaJTwb(const Scenario& scenario, const Eigen::VectorXd& theta_b) {
+  RobotState state = scenario.initial;
+  state.theta_b = theta_b;
+  Kinematics kin(*scenario.robot);
+  ComputeKinematics(*scenario.robot, state, &kin);
+  const Eigen::Matrix3d JTwb = kin.Hb.topRows<3>();
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(JTwb);
+  return svd.singularValues()[2];
+}
+
+TEST(S1, MinSigmaJTwbIsTheTrueSmallestSingularValueWhereItIsAttained) {
+  constexpr double kTolSigmaRelative = 1e-12;
+  const Scenario scenario = LoadScenario("S1");
+  const ScenarioResult result = RunWithSeries(scenario);
+  const std::vector<SeriesRow>& series = result.series;
+  ASSERT_EQ(series.size(), 20000u);
+  const auto at = std::min_element(series.begin(), series.end(),
+                                   [](const SeriesRow& a, const SeriesRow& b) { return a.sigma_min_JTwb < b.sigma_min_JTwb; });
+  EXPECT_EQ(at->sigma_min_JTwb, result.metrics.min_sigma_JTwb);
+  // The sample is taken at the period's start: the balance arm is where the previous row left it.
+  const Eigen::VectorXd theta_b = at == series.begin() ? scenario.initial.theta_b : std::prev(at)->theta_b;
+  const double svd = SvdSigmaJTwb(scenario, theta_b);
+  std::printf("measured: S1 min_sigma_JTwb %.6f kg m at t = %.3f s (JacobiSVD there: %.6f)\n", result.metrics.min_sigma_JTwb,
+              at->t - scenario.control_period, svd);
+  EXPECT_NEAR(result.metrics.min_sigma_JTwb, svd, kTolSigmaRelative * svd);
+  EXPECT_NEAR(series.front().sigma_min_JTwb, SvdSigmaJTwb(scenario, scenario.initial.theta_b),
+              kTolSigmaRelative * series.front().sigma_min_JTwb);
+  // J_m: the run goes below xi, so its smallest value is exact (an SVD's).
+  EXPECT_LT(result.metrics.min_sigma_Jm, scenario.planner.xi);
+}
+
+TEST(Series, HasTheBalanceArmRatesWheelsAndMomentumColumnsSizedByTheRobot) {
+  const Scenario scenario = LoadScenario("S1");
+  Scenario short_run = scenario;
+  short_run.horizon = 0.05;
+  const ScenarioResult result = RunWithSeries(short_run);
+  const SeriesTable table = ParseSeriesCsv(SeriesCsvText(result.series));
+  for (const char* column : {"sigma_min_Jm_lower_bound", "sigma_min_JTwb", "theta_b1_rad", "theta_b3_rad", "theta_dot_a1_rad_s",
+                             "theta_dot_a6_rad_s", "theta_dot_b3_rad_s", "wheel_speed3_rad_s", "F_hat_P1_Ns", "F_hat_L3_Nms",
+                             "ee_position_error_m", "base_attitude_error_deg", "momentum_residual"}) {
+    EXPECT_NO_THROW(table.Column(column)) << column;
+  }
+  EXPECT_THROW(table.Column("theta_b4_rad"), std::out_of_range);
+  EXPECT_THROW(table.Column("sigma_min_Jm"), std::out_of_range);  // named for what it is: a bound above xi
+  ASSERT_EQ(table.rows.size(), result.series.size());
+  for (std::size_t i = 0; i < table.rows.size(); ++i) {
+    ASSERT_EQ(table.rows[i].size(), table.columns.size()) << "row " << i;
+    const SeriesRow& r = result.series[i];
+    EXPECT_NEAR(table.rows[i][table.Column("theta_dot_a6_rad_s")], r.theta_dot_a[5], 1e-8 * std::abs(r.theta_dot_a[5]));
+    EXPECT_NEAR(table.rows[i][table.Column("theta_b2_rad")], r.theta_b[1], 1e-8 * std::abs(r.theta_b[1]));
+  }
+  // The applied rates are the planner's (no limits or lag in S1), the joints their integral.
+  const SeriesRow& last = result.series.back();
+  Eigen::VectorXd integral = scenario.initial.theta_b;
+  for (const SeriesRow& r : result.series) integral += scenario.control_period * r.theta_dot_b;
+  EXPECT_LT((last.theta_b - integral).norm(), 1e-12);
+  EXPECT_EQ(SeriesCsvText(result.series).rfind(SeriesCsvHeader(6, 3, 3), 0), 0u);
+}
+
+TEST(Series, FHatIsTheExactMomentumWhenTheScenarioKnowsItExactly) {
+  Scenario scenario = LoadScenario("S2");
+  scenario.momentum = MomentumKnowledge::kExact;
+  scenario.initial_momentum << 0.2, -0.1, 0.05, 0.01, 0.02, -0.03;
+  scenario.horizon = 6.2;
+  const Disturbance& pulse = scenario.plant.disturbances.at(0);
+  const ScenarioResult result = RunWithSeries(scenario);
+  ASSERT_EQ(result.outcome, RunOutcome::kCompleted);
+  const Vector6d F0 = scenario.initial_momentum;
+  const Eigen::Vector3d after_pulse_L = result.series.back().F_hat.tail<3>();
+  for (const SeriesRow& r : result.series) {
+    const double t_start = r.t - scenario.control_period;  // F_hat is what the planner used over the period
+    const double fraction = std::clamp((t_start - pulse.start) / pulse.duration, 0.0, 1.0);
+    const Eigen::Vector3d P = F0.head<3>() + fraction * pulse.linear_impulse;
+    ASSERT_LT((r.F_hat.head<3>() - P).norm(), 1e-12 * (1.0 + P.norm())) << "t = " << r.t;
+    if (t_start <= pulse.start) {
+      ASSERT_EQ(r.F_hat.tail<3>(), F0.tail<3>()) << "t = " << r.t;
+    }
+    if (t_start >= pulse.start + pulse.duration + 1e-9) {
+      ASSERT_EQ(r.F_hat.tail<3>(), after_pulse_L) << "t = " << r.t;
+    }
+  }
+  EXPECT_NE(after_pulse_L, F0.tail<3>());
+}
+
+TEST(S2, TheSummaryLinePrintsTheBaseHoldAndWhatEndedIt) {
+  const ScenarioResult s2 = RunScenario(LoadScenario("S2"));
+  const std::string brief = s2.Brief();
+  std::printf("measured: S2 %s\n", brief.c_str());
+  char expected[128];
+  std::snprintf(expected, sizeof expected, "base held %.2f s after the last disturbance (ended: balance_arm_singular)",
+                s2.metrics.base_hold_s);
+  EXPECT_THAT(brief, ::testing::HasSubstr(expected));
+  EXPECT_GT(s2.metrics.base_hold_s, 2.0);
+  Scenario s1 = LoadScenario("S1");
+  s1.horizon = 0.01;
+  EXPECT_THAT(RunScenario(s1).Brief(), ::testing::Not(::testing::HasSubstr("base held")));
+}
+
+TEST(Metrics, EveryTableEntryIsAFieldAColumnOrTheIntervalsTwoColumns) {
+  std::vector<std::string> names;
+  ScenarioMetrics m;
+  ForEachMetric(m, [&](const MetricInfo& info, const auto&) {
+    names.push_back(info.name);
+    EXPECT_GT(std::string(info.label).size(), 0u) << info.name;
+  });
+  std::vector<std::string> columns;
+  for (const MetricDef& d : NumericMetrics()) columns.push_back(d.name);
+  for (const std::string& name : names) {
+    if (name == "singular_interval_s") {
+      EXPECT_THAT(columns, ::testing::Contains("singular_start_s"));
+      EXPECT_THAT(columns, ::testing::Contains("singular_end_s"));
+    } else if (name != "base_hold_end") {
+      EXPECT_THAT(columns, ::testing::Contains(name));
+    }
+  }
+  EXPECT_EQ(columns.size(), names.size());  // the interval's two columns make up for the text metric
+  const ScenarioMetrics unrun = UnrunMetrics();
+  for (const MetricDef& d : NumericMetrics()) {
+    if (std::string(d.name) != "steps") {
+      EXPECT_TRUE(std::isnan(d.get(unrun))) << d.name;
+    }
+  }
+  EXPECT_EQ(unrun.steps, 0);
+  EXPECT_EQ(unrun.base_hold_end, "not_run");
+  EXPECT_FALSE(unrun.singular_interval_s.has_value());
 }
 
 TEST(Scenario, NumericalFailureIsAResultNotACrash) {

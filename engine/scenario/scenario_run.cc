@@ -1,0 +1,226 @@
+#include "scenario/scenario_run.h"
+
+#include <cmath>
+#include <fmt/format.h>
+#include <limits>
+#include <numbers>
+
+#include "math/mrp.h"
+#include "robot/momentum.h"
+
+namespace dasr {
+namespace {
+
+constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+constexpr double kDivergedPosition = 1e3;  // [m]: an error this large is divergence, not tracking
+constexpr double kRateWindowDelay = 0.1, kRateWindowLength = 0.5;  // [s]
+
+// Rotation vector [deg] of the MRP sigma: 4 atan|sigma| sigma/|sigma|.
+Eigen::Vector3d RotationVectorDeg(const Eigen::Vector3d& sigma) {
+  const double n = sigma.norm();
+  if (n == 0.0) return Eigen::Vector3d::Zero();
+  return (MrpAngle(sigma) * kRadToDeg / n) * sigma;
+}
+
+// The desired end-effector path: from the initial pose (planner's model) to the scenario's goal.
+LineSlerpPath DesiredPath(const Scenario& scenario) {
+  Kinematics initial_kin(*scenario.robot);
+  ComputeKinematics(*scenario.robot, scenario.initial, &initial_kin);
+  Eigen::Vector3d p_goal;
+  Eigen::Quaterniond q_goal;
+  ResolveGoal(scenario, &p_goal, &q_goal);
+  return LineSlerpPath(initial_kin.p_NE, Eigen::Quaterniond(initial_kin.R_NE), p_goal, q_goal, scenario.path_duration);
+}
+
+// The end of the scenario's last pulse [s] (0 without pulses).
+double LastPulseEnd(const Scenario& scenario) {
+  double end = 0.0;
+  for (const Disturbance& d : scenario.plant.disturbances) end = std::max(end, d.start + d.duration);
+  return end;
+}
+
+}  // namespace
+
+ScenarioRun::ScenarioRun(const Scenario& scenario, const RunOptions& options)
+    : scenario_(scenario),
+      options_(options),
+      h_(scenario.control_period),
+      path_(DesiredPath(scenario)),
+      shared_kinematics_(scenario.robot == scenario.plant_robot && scenario.plant.base_position_noise == 0.0 &&
+                         scenario.plant.base_attitude_noise == 0.0),
+      plant_(*scenario.plant_robot, scenario.plant, scenario.initial, scenario.initial_momentum),
+      planner_(*scenario.robot, scenario.planner),
+      ws_(*scenario.robot),
+      filter_gain_(1.0 - std::exp(-h_ / scenario.momentum_filter_time_constant)),
+      commanded_(RobotVelocity::Zero(*scenario.robot)),
+      ee_window_(kRateWindowDelay),
+      base_window_(scenario.plant.disturbances.empty() ? std::numeric_limits<double>::infinity()
+                                                       : LastPulseEnd(scenario) + kRateWindowDelay) {
+  desired_base_.p_NX = scenario.initial.p_NC0;
+  desired_base_.q_NX = scenario.initial.q_NB.normalized();
+  input_.desired_base = desired_base_;
+  input_.period = h_;
+  hold_.start = LastPulseEnd(scenario);
+  result_.planner = scenario.planner.name;
+  result_.disturbances = static_cast<int>(scenario.plant.disturbances.size());
+  StartMetrics(&result_.metrics);
+}
+
+void ScenarioRun::Fail(RunOutcome outcome, std::string message) {
+  result_.outcome = outcome;
+  result_.message = std::move(message);
+}
+
+bool ScenarioRun::PlanPeriod(long long k) {
+  const double t = static_cast<double>(k) * h_;
+  plant_.Measure(&measured_);
+  const Kinematics& kin = shared_kinematics_ ? planner_.Observe(measured_.state, plant_.kinematics(), &ws_)
+                                             : planner_.Observe(measured_.state, &ws_);
+  if (scenario_.momentum == MomentumKnowledge::kExact) {
+    input_.F = plant_.momentum();
+  } else {
+    if (k > 0) {  // F_meas from the previous period's measured V0 and commanded rates (REFERENCE.md S2)
+      commanded_.V0 = measured_.V0;
+      F_hat_ += (MomentumFromMap(kin, commanded_) - F_hat_) * filter_gain_;
+    }
+    input_.F = F_hat_;
+  }
+  input_.measured = &measured_.state;
+  input_.p_NE = measured_.p_NE;
+  input_.q_NE = measured_.q_NE;
+  input_.desired_ee = path_.At(t);
+  const PlannerCommand& cmd = planner_.Plan(input_, &ws_);
+  cmd_ = &cmd;
+  commanded_.theta_dot_a = cmd.theta_dot_a;
+  commanded_.theta_dot_b = cmd.theta_dot_b;
+  commanded_.wheel_speeds = cmd.wheel_speeds;
+
+  samples_.t_start = t;
+  samples_.singular = cmd.mission.sigma_min < scenario_.planner.xi;
+  samples_.singular_period_s = samples_.singular ? h_ : 0.0;
+  samples_.sigma_min_Jm = cmd.mission.sigma_min;
+  samples_.sigma_min_JTwb = cmd.balance.sigma_min;
+  AccumulateMetrics<MetricPhase::kPlanned>(samples_, &result_.metrics);
+  if (samples_.singular) {
+    ee_window_ = t + kRateWindowDelay;
+    ee_p_.Reset();
+    ee_q_.Reset();
+  }
+  if (!cmd.theta_dot_a.allFinite() || !cmd.theta_dot_b.allFinite() || !cmd.wheel_speeds.allFinite()) {
+    Fail(RunOutcome::kNumericalFailure, fmt::format("non-finite planner rates at t = {:.3f} s", t));
+    return false;
+  }
+  return true;
+}
+
+bool ScenarioRun::StepAndMeasure(double t1) {
+  plant_.Step(cmd_->theta_dot_a, cmd_->theta_dot_b, cmd_->wheel_speeds, h_);
+  ++steps_taken_;
+  const PoseAndTwist desired = path_.At(t1);
+  const Kinematics& truth = plant_.kinematics();
+  e_ee_ = PoseError(truth.p_NE, Eigen::Quaterniond(truth.R_NE), desired);
+  e_base_ = PoseError(truth.p_NC0, plant_.state().q_NB, desired_base_);
+  MetricSamples& s = samples_;
+  s.ee_position_error_m = e_ee_.head<3>().norm();
+  s.ee_attitude_error_deg = AttitudeErrorAngle(e_ee_) * kRadToDeg;
+  s.base_position_error_m = e_base_.head<3>().norm();
+  s.base_attitude_error_deg = AttitudeErrorAngle(e_base_) * kRadToDeg;
+  s.momentum_residual_Ns = plant_.MomentumResidual(&s.body_momentum_Ns);
+  if (!std::isfinite(s.ee_position_error_m + s.ee_attitude_error_deg + s.base_position_error_m + s.base_attitude_error_deg +
+                     s.momentum_residual_Ns) ||
+      !plant_.velocity().V0.allFinite()) {
+    Fail(RunOutcome::kNumericalFailure, fmt::format("non-finite state at t = {:.3f} s", t1));
+    return false;
+  }
+  if (plant_.H0_singular()) {
+    Fail(RunOutcome::kNumericalFailure, fmt::format("singular H_0 at t = {:.3f} s", t1));
+    return false;
+  }
+  if (s.ee_position_error_m > kDivergedPosition || s.base_position_error_m > kDivergedPosition) {
+    Fail(RunOutcome::kNumericalFailure, fmt::format("divergence at t = {:.3f} s (error {:.3g} m)", t1,
+                                                    std::max(s.ee_position_error_m, s.base_position_error_m)));
+    return false;
+  }
+  return true;
+}
+
+void ScenarioRun::AccumulatePeriod(double t1) {
+  const RobotVelocity& applied = plant_.velocity();
+  double joint_rate = 0.0;
+  if (applied.theta_dot_a.size() > 0) joint_rate = applied.theta_dot_a.cwiseAbs().maxCoeff();
+  if (applied.theta_dot_b.size() > 0) joint_rate = std::max(joint_rate, applied.theta_dot_b.cwiseAbs().maxCoeff());
+  samples_.joint_rate_rad_s = joint_rate;
+  samples_.wheel_speed_rad_s = applied.wheel_speeds.size() > 0 ? applied.wheel_speeds.cwiseAbs().maxCoeff() : 0.0;
+  AccumulateMetrics<MetricPhase::kMeasured>(samples_, &result_.metrics);
+
+  const bool within = samples_.base_position_error_m < scenario_.base_hold_position_tolerance &&
+                      AttitudeErrorAngle(e_base_) < scenario_.base_hold_attitude_tolerance;
+  const char* reason = cmd_->balance.sigma_min < scenario_.planner.xi ? "balance_arm_singular"
+                       : plant_.joint_rate_limited()                  ? "joint_rate_limit"
+                       : plant_.wheel_speed_limited()                 ? "wheel_speed_limit"
+                                                                      : "drift";
+  hold_.Sample(t1, within, reason);
+  if (t1 >= ee_window_ && t1 < ee_window_ + kRateWindowLength) {
+    ee_p_.Add(t1, e_ee_.head<3>().norm());
+    ee_q_.Add(t1, e_ee_.tail<3>().norm());
+  }
+  if (t1 >= base_window_ && t1 < base_window_ + kRateWindowLength) {
+    base_p_.Add(t1, e_base_.head<3>().norm());
+    base_q_.Add(t1, e_base_.tail<3>().norm());
+  }
+}
+
+void ScenarioRun::RecordSeriesRow(double t1) {
+  if (!options_.record_series) return;
+  const RobotVelocity& applied = plant_.velocity();
+  SeriesRow& row = result_.series.emplace_back();
+  row.t = t1;
+  row.ee_position_error = e_ee_.head<3>();
+  row.ee_rotation_error_deg = RotationVectorDeg(e_ee_.tail<3>());
+  row.V0 = applied.V0;
+  row.base_position_error = e_base_.head<3>();
+  row.base_rotation_error_deg = RotationVectorDeg(e_base_.tail<3>());
+  row.sigma_min_Jm_lower_bound = cmd_->mission.sigma_min;
+  row.momentum_residual = samples_.momentum_residual_Ns;
+  row.sigma_min_JTwb = cmd_->balance.sigma_min;
+  row.theta_b = plant_.state().theta_b;
+  row.theta_dot_a = applied.theta_dot_a;
+  row.theta_dot_b = applied.theta_dot_b;
+  row.wheel_speeds = applied.wheel_speeds;
+  row.F_hat = input_.F;
+}
+
+bool ScenarioRun::WithinBudget(long long k, double t1) {
+  if (options_.max_wall_time_s <= 0.0 || (k & 255) != 255) return true;
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count();
+  if (elapsed <= options_.max_wall_time_s) return true;
+  Fail(RunOutcome::kTimedOut, fmt::format("wall-time budget of {:.3g} s spent at t = {:.3f} s", options_.max_wall_time_s, t1));
+  return false;
+}
+
+void ScenarioRun::Finish() {
+  samples_.steps = steps_taken_;
+  samples_.base_hold_s = hold_.hold_s;
+  samples_.base_hold_end = hold_.end;
+  samples_.rate_ee_position_per_s = ee_p_.Rate();
+  samples_.rate_ee_attitude_per_s = ee_q_.Rate();
+  samples_.rate_base_position_per_s = base_p_.Rate();
+  samples_.rate_base_attitude_per_s = base_q_.Rate();
+  AccumulateMetrics<MetricPhase::kFinished>(samples_, &result_.metrics);
+}
+
+ScenarioResult ScenarioRun::Run() {
+  const long long steps = std::llround(scenario_.horizon / h_);
+  if (options_.record_series) result_.series.reserve(static_cast<std::size_t>(steps));
+  for (long long k = 0; k < steps; ++k) {
+    const double t1 = static_cast<double>(k + 1) * h_;
+    if (!PlanPeriod(k) || !StepAndMeasure(t1)) break;
+    AccumulatePeriod(t1);
+    RecordSeriesRow(t1);
+    if (!WithinBudget(k, t1)) break;
+  }
+  Finish();
+  return std::move(result_);
+}
+
+}  // namespace dasr
