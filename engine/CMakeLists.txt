@@ -31,6 +31,7 @@ add_library(dasr_engine STATIC
   common/toml_reader.cc
   math/damped_inverse.cc
   math/mrp.cc
+  math/smallest_singular_value.cc
   math/so3.cc
   path/line_slerp_path.cc
   path/pose.cc
@@ -44,9 +45,11 @@ add_library(dasr_engine STATIC
   robot/robot_file.cc
   robot/state.cc
   robot/summary.cc
+  scenario/metrics.cc
   scenario/run_scenario.cc
   scenario/scenario.cc
   scenario/scenario_file.cc
+  scenario/scenario_run.cc
   scenario/series_csv.cc
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_files_data.cc)
 add_library(dasr::engine ALIAS dasr_engine)

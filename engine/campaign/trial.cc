@@ -1,11 +1,11 @@
 #include "campaign/trial.h"
 
-#include <limits>
 
 #include "campaign/metrics.h"
 #include "campaign/input_space.h"
 #include "campaign/parameters.h"
 #include "campaign/sampling_design.h"
+#include "scenario/metrics.h"
 
 namespace dasr {
 
@@ -18,25 +18,6 @@ const char* ToString(TrialOutcome outcome) {
   }
   return "?";
 }
-
-namespace {
-
-// A trial that never ran has no metrics: NaN everywhere (NULL in the ledger), zero steps.
-ScenarioMetrics UnrunMetrics() {
-  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-  ScenarioMetrics m;
-  for (double* x : {&m.max_position_error_m, &m.max_attitude_error_deg, &m.final_position_error_m,
-                    &m.final_attitude_error_deg, &m.singular_time_s, &m.max_base_position_error_m,
-                    &m.max_base_attitude_error_deg, &m.momentum_residual, &m.max_body_momentum, &m.peak_joint_rate_rad_s,
-                    &m.peak_wheel_speed_rad_s, &m.min_sigma_Jm, &m.min_sigma_JTwb, &m.base_hold_s, &m.rate_ee_position,
-                    &m.rate_ee_attitude, &m.rate_base_position, &m.rate_base_attitude}) {
-    *x = kNaN;
-  }
-  m.base_hold_end = "not_run";
-  return m;
-}
-
-}  // namespace
 
 TrialRecord EvaluateTrial(const Campaign& campaign, const Eigen::VectorXd& u, bool record_series) {
   TrialRecord record;
