@@ -22,7 +22,10 @@ double SmallestSingularValue3(const Eigen::Matrix3d& A) {
   // Near a repeated smallest value neither the closed form nor the polynomial resolves it better than
   // sqrt(eps): there (rare in a planner), the SVD.
   if (!(eigenvalues[1] - eigenvalues[0] > kMinRelativeGap * eigenvalues[1])) {
-    return Eigen::JacobiSVD<Eigen::Matrix3d>(A).singularValues()[2];
+    // Dynamic size bounded at 3x3 (no heap): with Matrix3d GCC 12 warns, wrongly, of an uninitialised
+    // singular value inside Eigen.
+    using Bounded3 = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 3, 3>;
+    return Eigen::JacobiSVD<Bounded3>(Bounded3(A)).singularValues()[2];
   }
   double lambda = std::max(eigenvalues[0], 0.0);
   // Coefficients of the characteristic polynomial of G = A^T A from A: c2 = tr G = |A|_F^2, c1 = the sum

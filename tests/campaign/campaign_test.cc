@@ -151,7 +151,7 @@ TEST(Campaign, EveryTableMetricIsALedgerColumnARequirementAndTheSeriesHasItsNewC
   RunInto(c, dir, 2);
   const Ledger ledger(dir);
   const std::string csv = ledger.ExportCsv();
-  std::string header = "trial,outcome,detail,inputs";
+  std::string header = "trial,outcome,detail,inputs,u";
   for (const MetricDef& m : NumericMetrics()) header += std::string(",") + m.name;
   EXPECT_EQ(csv.substr(0, csv.find('\n')), header + ",base_hold_end");
   for (const MetricDef& m : NumericMetrics()) {

@@ -92,14 +92,14 @@ TEST(Cli, ScenarioJsonKeysAreTheLedgersMetricColumns) {
   std::vector<std::string> columns;
   std::stringstream cells(header);
   for (std::string cell; std::getline(cells, cell, ',');) columns.push_back(cell);
-  ASSERT_GT(columns.size(), 5u);
-  ASSERT_EQ(std::vector<std::string>(columns.begin(), columns.begin() + 4),
-            (std::vector<std::string>{"trial", "outcome", "detail", "inputs"}));
+  ASSERT_GT(columns.size(), 6u);
+  ASSERT_EQ(std::vector<std::string>(columns.begin(), columns.begin() + 5),
+            (std::vector<std::string>{"trial", "outcome", "detail", "inputs", "u"}));
   const Result run = Dasr("scenario S1 --json");
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const nlohmann::json j = nlohmann::json::parse(run.output);
   std::set<std::string> keys;
-  for (std::size_t i = 4; i < columns.size(); ++i) {
+  for (std::size_t i = 5; i < columns.size(); ++i) {
     std::string key = columns[i];
     for (const char* end : {"_start_s", "_end_s"}) {
       const std::string suffix = end;

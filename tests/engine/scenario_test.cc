@@ -153,7 +153,8 @@ double SvdSigmaJTwb(const Scenario& scenario, const Eigen::VectorXd& theta_b) {
   Kinematics kin(*scenario.robot);
   ComputeKinematics(*scenario.robot, state, &kin);
   const Eigen::Matrix3d JTwb = kin.Hb.topRows<3>();
-  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(JTwb);
+  using Bounded3 = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 3, 3>;  // Matrix3d: a false GCC 12 warning
+  const Eigen::JacobiSVD<Bounded3> svd{Bounded3(JTwb)};
   return svd.singularValues()[2];
 }
 
