@@ -214,6 +214,12 @@ TEST(Campaign, EveryDesignGivesIdenticalRowsForAnyThreadCountAndStoresU) {
   EXPECT_NE(RunTrial(WithDesign("sobol"), 3, false).inputs_json, RunTrial(WithDesign("random"), 3, false).inputs_json);
 }
 
+TEST(Campaign, EarlyStopNeedsIndependentTrials) {
+  std::string text = ReadSource(kData + "early_stop.toml") + "\n[sampling]\ndesign = \"sobol\"\n";
+  testing::ExpectInputError([&] { ParseCampaign(text, kData + "early_stop.toml"); }, "early_stop_sobol", kData + "early_stop.toml",
+                            {"sampling.design", "independent trials", "random"});
+}
+
 TEST(Campaign, ATrialReplaysFromItsStoredUAndAnyUIsATrial) {
   const Campaign c = LoadCampaign(kData + "small.toml");
   const std::string dir = FreshDir("replay_u");
