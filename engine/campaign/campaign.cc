@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <fmt/ranges.h>
+#include <limits>
 #include <regex>
 
 #include "campaign/metrics.h"
@@ -30,6 +31,9 @@ std::string HashText(const std::string& text) {
 }
 
 namespace {
+
+// Integers from the file are range-checked as 64-bit values before they are narrowed.
+constexpr long long kIntMax = std::numeric_limits<int>::max();
 
 Requirement ParseRequirement(TomlReader& root, const std::string& key, const std::string& text) {
   static const std::regex pattern(R"(^\s*([A-Za-z_0-9]+)\s*(<=|>=|<|>)\s*([-+0-9.eE]+)\s*$)");
@@ -60,10 +64,9 @@ void ReadHeader(TomlReader& root, Campaign* c) {
   if (root.Has("description")) c->description = root.String("description");
   const long long trials = root.Integer("trials");
   if (trials <= 0) root.Fail("trials", "must be a positive number of trials");
+  if (trials > kMaxTrials) root.Fail("trials", fmt::format("must be at most {} (2^32, the Sobol' design's limit too)", kMaxTrials));
   c->trials = trials;
-  const long long seed = root.Integer("seed");
-  if (seed < 0) root.Fail("seed", "must be >= 0");
-  c->seed = static_cast<std::uint64_t>(seed);
+  c->seed = static_cast<std::uint64_t>(root.Integer("seed", 0, std::numeric_limits<long long>::max()));
   if (root.Has("max_trial_wall_time_s")) c->max_trial_wall_time_s = root.PositiveNumber("max_trial_wall_time_s");
 }
 
@@ -113,20 +116,10 @@ void ReadRetention(TomlReader& root, Retention* r) {
   if (t.Has("worst_metric")) {
     r->worst_metric = t.String("worst_metric");
     if (FindMetric(r->worst_metric) == nullptr) t.Fail("worst_metric", "no such metric");
-    const long long k = t.Integer("worst_count");
-    if (k < 0) t.Fail("worst_count", "must be >= 0");
-    r->worst_count = static_cast<int>(k);
+    r->worst_count = static_cast<int>(t.Integer("worst_count", 0, kIntMax));
   }
-  if (t.Has("series_stride")) {
-    const long long k = t.Integer("series_stride");
-    if (k < 1) t.Fail("series_stride", "must be >= 1");
-    r->stride = static_cast<int>(k);
-  }
-  if (t.Has("random_count")) {
-    const long long k = t.Integer("random_count");
-    if (k < 0) t.Fail("random_count", "must be >= 0");
-    r->random_count = static_cast<int>(k);
-  }
+  if (t.Has("series_stride")) r->stride = static_cast<int>(t.Integer("series_stride", 1, kIntMax));
+  if (t.Has("random_count")) r->random_count = static_cast<int>(t.Integer("random_count", 0, kIntMax));
   t.Finish();
 }
 
@@ -151,9 +144,7 @@ void ReadEarlyStop(TomlReader& root, Campaign* c) {
   }
   if (e.pass_rate_width == 0.0 && e.requirement < 0) t.Fail("pass_rate_interval_width", "give it, or a requirement to prove");
   if (t.Has("check_every")) {
-    const long long k = t.Integer("check_every");
-    if (k < 1) t.Fail("check_every", "must be >= 1");
-    e.check_every = k;
+    e.check_every = t.Integer("check_every", 1, kMaxTrials, "trials' bound");
   }
   t.Finish();
 }

@@ -48,6 +48,10 @@ struct EarlyStop {
   std::int64_t check_every = 50;
 };
 
+/// The most trials a campaign may ask for: 2^32, the Sobol' design's limit, and far beyond what any
+/// machine runs. Checked at load, before anything is sized by the trial count.
+inline constexpr std::int64_t kMaxTrials = std::int64_t{1} << 32;
+
 /// A campaign file, loaded and bound: every dispersion's parameter exists in the base scenario, and
 /// the dispersions form the input space; trial i runs the design's point i of it.
 struct Campaign {

@@ -139,6 +139,13 @@ long long TomlReader::Integer(const std::string& key) {
   return *node.value<long long>();
 }
 
+long long TomlReader::Integer(const std::string& key, long long min, long long max, const std::string& limit) {
+  const long long k = Integer(key);
+  if (k < min) FailAt(table_->get(key), key, "must be >= " + std::to_string(min));
+  if (k > max) FailAt(table_->get(key), key, "must be at most " + std::to_string(max) + (limit.empty() ? "" : " (" + limit + ")"));
+  return k;
+}
+
 bool TomlReader::Boolean(const std::string& key) {
   const toml::node& node = Require(key);
   if (!node.is_boolean()) FailAt(&node, key, "expected true or false");

@@ -39,6 +39,9 @@ class TomlReader {
   double NonNegativeNumber(const std::string& key);
   std::optional<double> OptionalNumber(const std::string& key);
   long long Integer(const std::string& key);
+  /// An integer in [min, max], checked as the file's 64-bit value before any narrowing, so a caller
+  /// may cast it to any type that holds [min, max]; `limit` (optional) says why max is the bound.
+  long long Integer(const std::string& key, long long min, long long max, const std::string& limit = "");
   bool Boolean(const std::string& key);
   /// An array of finite numbers; `size` >= 0 demands that length.
   Eigen::VectorXd Vector(const std::string& key, int size = -1);

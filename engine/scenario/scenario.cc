@@ -26,6 +26,9 @@ bool Scenario::IsValid(std::string* why) const {
   if (!std::isfinite(goal.crossing_offset)) return fail("path crossing offset must be finite");
   if (!(control_period > 0.0) || !std::isfinite(control_period)) return fail("control period must be > 0");
   if (!(horizon >= control_period) || !std::isfinite(horizon)) return fail("horizon must be >= the control period");
+  if (horizon / control_period > static_cast<double>(kMaxSteps)) {
+    return fail("horizon must be at most " + std::to_string(kMaxSteps) + " control periods");
+  }
   if (!(path_duration > 0.0)) return fail("path duration must be > 0");
   if (!(momentum_filter_time_constant > 0.0)) return fail("momentum filter time constant must be > 0");
   std::string sub;

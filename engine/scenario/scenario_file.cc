@@ -1,5 +1,6 @@
 #include "scenario/scenario_file.h"
 
+#include <limits>
 #include <numbers>
 
 #include "common/builtin_files.h"
@@ -83,11 +84,7 @@ void ReadPlant(TomlReader& t, PlantOptions* p) {
   optional("base_attitude_noise_deg", &p->base_attitude_noise, kDegToRad);
   optional("ee_position_noise_m", &p->ee_position_noise);
   optional("ee_attitude_noise_deg", &p->ee_attitude_noise, kDegToRad);
-  if (t.Has("noise_seed")) {
-    const long long seed = t.Integer("noise_seed");
-    if (seed < 0) t.Fail("noise_seed", "must be >= 0");
-    p->noise_seed = static_cast<std::uint64_t>(seed);
-  }
+  if (t.Has("noise_seed")) p->noise_seed = static_cast<std::uint64_t>(t.Integer("noise_seed", 0, std::numeric_limits<long long>::max()));
   t.Finish();
 }
 
@@ -114,6 +111,9 @@ Scenario ParseScenario(std::string_view text, const std::string& source) {
   s.control_period = root.PositiveNumber("control_period_s");
   s.horizon = root.PositiveNumber("horizon_s");
   if (s.horizon < s.control_period) root.Fail("horizon_s", "must be at least control_period_s");
+  if (s.horizon / s.control_period > static_cast<double>(Scenario::kMaxSteps)) {
+    root.Fail("horizon_s", "must be at most " + std::to_string(Scenario::kMaxSteps) + " control periods of control_period_s");
+  }
 
   if (root.Has("initial_state")) {
     TomlReader init = root.Table("initial_state");

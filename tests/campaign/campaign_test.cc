@@ -270,6 +270,23 @@ INSTANTIATE_TEST_SUITE_P(
                     {"requirements", "no metric 'max_position_error'"}},
         MalformedCase{"bad_design", "random_count = 2", "random_count = 2\n[sampling]\ndesign = \"halton\"",
                       {"sampling.design", "expected one of", "halton"}},
+        // Issue 13: integers are range-checked as the file's 64-bit value before they are narrowed. A stride of
+        // 2^32 once became 0 as an int and divided by zero while keeping a series; 2^32 + 1 random trials became 1.
+        MalformedCase{"huge_series_stride", "random_count = 2", "random_count = 2\nseries_stride = 4294967296",
+                      {"retention.series_stride", "must be at most 2147483647", "4294967296"}},
+        MalformedCase{"zero_series_stride", "random_count = 2", "random_count = 2\nseries_stride = 0",
+                      {"retention.series_stride", "must be >= 1", "0"}},
+        MalformedCase{"huge_random_count", "random_count = 2", "random_count = 4294967297",
+                      {"retention.random_count", "must be at most 2147483647", "4294967297"}},
+        MalformedCase{"huge_worst_count", "worst_count = 2", "worst_count = 4294967296",
+                      {"retention.worst_count", "must be at most 2147483647", "4294967296"}},
+        MalformedCase{"huge_check_every", "random_count = 2",
+                      "random_count = 2\n[early_stop]\npass_rate_interval_width = 0.1\ncheck_every = 9223372036854775807",
+                      {"early_stop.check_every", "must be at most 4294967296", "9223372036854775807"}},
+        MalformedCase{"negative_seed", "seed = 7", "seed = -7", {"seed", "must be >= 0", "-7"}},
+        // Issue 13: 4e12 trials once grew the to-do list until memory ran out; 2^32 is also the Sobol' limit.
+        MalformedCase{"too_many_trials", "trials = 40", "trials = 4000000000000",
+                      {"trials", "must be at most 4294967296", "Sobol'", "4000000000000"}},
         MalformedCase{"huge_index", "robot.mission_arm.links[1].mass_kg", "robot.mission_arm.links[4294967297].mass_kg",
                       {"dispersions[3].parameter", "out of range", "4294967297"}},
         MalformedCase{"index_past_the_arm", "robot.mission_arm.links[1].mass_kg", "robot.mission_arm.links[6].mass_kg",

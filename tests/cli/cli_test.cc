@@ -258,4 +258,31 @@ TEST(Cli, BadCampaignFilesExitWithCode2AndLeaveNoDatabase) {
   EXPECT_EQ(Dasr("replay /nonexistent 3").exit_code, 2);
 }
 
+TEST(Cli, HugeIntegersInACampaignExitWithCode2NamingKeyAndValue) {
+  // Issue 13: each once passed its check as a 64-bit integer and went wrong after narrowing: a stride
+  // of 2^32 divided by zero (SIGFPE), links[2^32 + 1] changed links[1], 4e12 trials ran out of memory.
+  const std::filesystem::path dir = TempDir("huge_integers");
+  std::filesystem::create_directories(dir);
+  const struct {
+    std::string from, to, expected;
+  } cases[] = {
+      {"random_count = 2", "random_count = 2\nseries_stride = 4294967296",
+       "retention.series_stride: must be at most 2147483647 (got 4294967296)"},
+      {"random_count = 2", "random_count = 4294967297", "retention.random_count: must be at most 2147483647 (got 4294967297)"},
+      {"robot.mission_arm.links[1].mass_kg", "robot.mission_arm.links[4294967297].mass_kg", "4294967297"},
+      {"trials = 40", "trials = 4000000000000", "trials: must be at most 4294967296"},
+  };
+  for (const auto& c : cases) {
+    std::string text = dasr::testing::TestCampaignText("small");
+    text.replace(text.find(c.from), c.from.size(), c.to);
+    std::ofstream(dir / "huge.toml") << text;
+    const Result r = Dasr("run " + (dir / "huge.toml").string() + " --threads 1 --no-report --out " + (dir / "out").string());
+    EXPECT_EQ(r.exit_code, 2) << c.to << "\n" << r.output;
+    EXPECT_NE(r.output.find((dir / "huge.toml").string() + ":"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(c.expected), std::string::npos) << c.to << "\n" << r.output;
+    EXPECT_FALSE(std::filesystem::exists(dir / "out")) << "a rejected campaign left files behind";
+  }
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace

@@ -76,6 +76,13 @@ INSTANTIATE_TEST_SUITE_P(
                     "mission_arm_joints_rad = [0.1, 0.2]", {"path.goal.mission_arm_joints_rad", "expected 6"}},
         MalformedCase{"zero_period", "control_period_s = 0.001", "control_period_s = 0.0", {"control_period_s", "> 0"}},
         MalformedCase{"horizon_short", "horizon_s = 20.0", "horizon_s = 0.0001", {"horizon_s", "at least control_period_s"}},
+        // More steps than a run could hold (1e15 at 1 kHz): refused at load, before the step count is an integer.
+        MalformedCase{"horizon_too_long", "horizon_s = 20.0", "horizon_s = 1e12",
+                      {"horizon_s", "at most 100000000 control periods", "1e+12"}},
+        // Integers are checked as the file's 64-bit value, before the cast to the unsigned seed.
+        MalformedCase{"negative_noise_seed", "[metrics]", "[plant]\nnoise_seed = -1\n[metrics]", {"plant.noise_seed", ">= 0", "-1"}},
+        MalformedCase{"noise_seed_not_integer", "[metrics]", "[plant]\nnoise_seed = 1.5\n[metrics]",
+                      {"plant.noise_seed", "expected an integer", "1.5"}},
         MalformedCase{"pulse_duration", "duration_s = 0.05", "duration_s = -0.05", {"disturbances[0].duration_s", "> 0", "-0.05"}},
         MalformedCase{"momentum_choice", "momentum = \"estimated\"", "momentum = \"guessed\"",
                     {"planner.momentum", "exact, estimated", "guessed"}},
