@@ -38,7 +38,7 @@ TEST(Cli, RobotLoadsAUserFile) {
 }
 
 TEST(Cli, BadRobotFileExitsWithCode2AndNamesFileKeyAndValue) {
-  const std::filesystem::path path = std::filesystem::temp_directory_path() / "dasr_cli_bad_robot.toml";
+  const std::filesystem::path path = TempDir("cli_bad_robot.toml");
   std::string text = ReadAll(std::string(DASR_SOURCE_DIR) + "/campaigns/robots/paper.toml");
   text.replace(text.find("mass_kg = 400.0"), 15, "mass_kg = -400.0");
   std::ofstream(path) << text;
@@ -77,7 +77,7 @@ TEST(Cli, ScenarioJsonHasEveryKeyOfTheIssue) {
 }
 
 TEST(Cli, ScenarioPlannerOverrideAndSeries) {
-  const std::filesystem::path csv = std::filesystem::temp_directory_path() / "dasr_cli_series.csv";
+  const std::filesystem::path csv = TempDir("cli_series.csv");
   const Result run = Dasr("scenario S1 --json --planner open_loop --series " + csv.string());
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const nlohmann::json j = nlohmann::json::parse(run.output);

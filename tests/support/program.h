@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iterator>
 #include <string>
 
@@ -34,9 +35,16 @@ inline Result RunCommand(const std::string& command) {
 inline Result Dasr(const std::string& args) { return RunCommand(std::string(DASR_BINARY) + " " + args); }
 #endif
 
-/// An empty path under the temporary directory, named for the test.
+/// An empty path under the temporary directory, named for the test and for the test program's own
+/// path, so that suites of different builds (test, asan, tsan, other worktrees) running at the same
+/// time on one machine never share a folder.
 inline std::filesystem::path TempDir(const std::string& name) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("dasr_test_" + name);
+  static const std::string build = [] {
+    std::error_code error;
+    const std::string exe = std::filesystem::read_symlink("/proc/self/exe", error).string();
+    return std::to_string(std::hash<std::string>{}(exe) % 1000000007);
+  }();
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("dasr_test_" + build + "_" + name);
   std::filesystem::remove_all(dir);
   return dir;
 }
