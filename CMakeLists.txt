@@ -11,6 +11,10 @@ endif()
 
 option(DASR_BUILD_TESTS "Build the GoogleTest suite and its oracles (MuJoCo, Orocos KDL)" ON)
 option(DASR_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
+option(DASR_WERROR "Treat compiler warnings in dasr's own code as errors (CI)" OFF)
+set(DASR_SANITIZE "" CACHE STRING "Instrument everything dasr compiles: address (ASan + UBSan) or thread (TSan)")
+set_property(CACHE DASR_SANITIZE PROPERTY STRINGS "" address thread)
+option(DASR_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (clang only)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(DasrHelpers)
@@ -27,7 +31,13 @@ find_package(SQLiteCpp REQUIRED)
 find_package(Ceres REQUIRED)
 find_package(MPI REQUIRED COMPONENTS CXX)
 
+# Warnings for dasr's own code only: third-party headers come in through imported targets, whose
+# include directories are -isystem.
 add_compile_options(-Wall -Wextra -Wpedantic)
+if(DASR_WERROR)
+  add_compile_options(-Werror)
+endif()
+include(DasrSanitizers)
 
 add_subdirectory(engine)
 add_subdirectory(reports)
@@ -43,6 +53,10 @@ if(DASR_BUILD_TESTS)
   find_package(orocos_kdl REQUIRED)
   add_subdirectory(properties)
   add_subdirectory(tests)
+endif()
+
+if(DASR_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()
 
 if(DASR_BUILD_BENCHMARKS)

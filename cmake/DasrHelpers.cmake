@@ -1,11 +1,30 @@
-# dasr_add_test(<name> SOURCES <files...> [DEPS <targets...>])
-# One GoogleTest executable whose tests ctest discovers one by one.
+# dasr_add_test(<name> SOURCES <files...> [DEPS <targets...>] [LABEL <label>] [NO_LEAK_CHECK])
+# One GoogleTest executable whose tests ctest discovers one by one. LABEL tsan: run by the tsan
+# preset. In a sanitizer build (DASR_SANITIZE) each test gets its sanitizer's options, which the dasr
+# processes it starts inherit; NO_LEAK_CHECK turns LeakSanitizer off for it (the MPI tests: Open
+# MPI's allocations at exit live in dlclose'd plugins, which no suppression by module name reaches).
 function(dasr_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  cmake_parse_arguments(ARG "NO_LEAK_CHECK" "LABEL" "SOURCES;DEPS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE DASR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  # One value per property: gtest_discover_tests flattens lists.
+  set(properties "")
+  if(ARG_LABEL)
+    list(APPEND properties LABELS ${ARG_LABEL})
+  endif()
+  if(DASR_SANITIZE STREQUAL "address")
+    set(leaks 1)
+    if(ARG_NO_LEAK_CHECK)
+      set(leaks 0)
+    endif()
+    list(APPEND properties ENVIRONMENT "ASAN_OPTIONS=detect_leaks=${leaks}:check_initialization_order=1:strict_init_order=1"
+         ENVIRONMENT_MODIFICATION "UBSAN_OPTIONS=set:print_stacktrace=1")
+  elseif(DASR_SANITIZE STREQUAL "thread")
+    list(APPEND properties ENVIRONMENT
+         "TSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/sanitize/tsan.supp:halt_on_error=1:second_deadlock_stack=1")
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${properties})
 endfunction()
 
 # dasr_embed_files(<out_cc> <root> <files...>)

@@ -47,7 +47,8 @@ std::vector<RobotLeaf> RobotLeaves() {
                                   std::pair{"balance_arm", &RobotParams::balance_arm}}) {
     const std::string a = name;
     leaves.push_back({a + ".b0_m", "length", "C0 to joint 1, in the mount frame", 3,
-                      [arm](RobotParams& p, std::int64_t, std::string*) -> Found { return &(p.*arm).b0; }});
+                      // An init-capture: clang 14 (the fuzz build) cannot capture a structured binding.
+                      [member = arm](RobotParams& p, std::int64_t, std::string*) -> Found { return &(p.*member).b0; }});
     leaves.push_back({a + ".links[i].mass_kg", "mass", "link mass", 1, LinkField(arm, &LinkParams::mass)});
     leaves.push_back({a + ".links[i].inertia_kgm2", "inertia", "link inertia about its centre of mass, in its frame", 9,
                       LinkField(arm, &LinkParams::inertia)});

@@ -131,13 +131,14 @@ int RowsIn(const std::filesystem::path& dir) {
 TEST(Cli, AKilledCampaignResumesToTheRowsOfAnUninterruptedRun) {
   // The default campaign: 64 S1 trials, about 5 s on 2 threads. Kill it with SIGKILL part-way.
   const std::filesystem::path killed = TempDir("killed"), whole = TempDir("whole");
+  const std::string campaign = dasr::testing::KillableCampaign();
   const pid_t pid = fork();
   ASSERT_GE(pid, 0);
   if (pid == 0) {
     const int devnull = open("/dev/null", O_WRONLY);
     dup2(devnull, 1);
     dup2(devnull, 2);
-    execl(DASR_BINARY, DASR_BINARY, "run", "default", "--threads", "2", "--out", killed.c_str(), nullptr);
+    execl(DASR_BINARY, DASR_BINARY, "run", campaign.c_str(), "--threads", "2", "--out", killed.c_str(), nullptr);
     _exit(127);
   }
   int rows = 0;
@@ -154,18 +155,18 @@ TEST(Cli, AKilledCampaignResumesToTheRowsOfAnUninterruptedRun) {
   EXPECT_GT(at_kill, 0);
   EXPECT_LT(at_kill, 64);
 
-  const Result resumed = Dasr("run default --threads 2 --out " + killed.string());
+  const Result resumed = Dasr("run " + campaign + " --threads 2 --out " + killed.string());
   ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
   EXPECT_NE(resumed.output.find("64 of 64 trials recorded (" + std::to_string(64 - at_kill) + " this run"), std::string::npos)
       << resumed.output;
-  const Result uninterrupted = Dasr("run default --threads 1 --out " + whole.string());
+  const Result uninterrupted = Dasr("run " + campaign + " --threads 1 --out " + whole.string());
   ASSERT_EQ(uninterrupted.exit_code, 0) << uninterrupted.output;
   ASSERT_EQ(Dasr("export " + killed.string()).exit_code, 0);
   ASSERT_EQ(Dasr("export " + whole.string()).exit_code, 0);
   EXPECT_EQ(ReadAll(killed / "trials.csv"), ReadAll(whole / "trials.csv"));
 
   // A finished campaign does nothing when rerun; a replay reproduces its row bit for bit.
-  const Result again = Dasr("run default --out " + killed.string());
+  const Result again = Dasr("run " + campaign + " --out " + killed.string());
   EXPECT_NE(again.output.find("(0 this run"), std::string::npos) << again.output;
   const Result replay = Dasr("replay " + killed.string() + " 17");
   EXPECT_EQ(replay.exit_code, 0) << replay.output;

@@ -101,7 +101,8 @@ pid_t RankPid(int rank, const std::string& out) {
 TEST(Mpi, AJobWhoseRankIsKilledResumesToTheRowsOfAnUninterruptedRun) {
   // The default campaign: 64 S1 trials, about 8 s on 3 ranks sharing 2 cores.
   const fs::path killed = testing::TempDir("mpi_killed"), whole = testing::TempDir("mpi_whole");
-  const std::string command = kMpirun + DASR_BINARY + " run default --threads 1 --no-report --out " + killed.string();
+  const std::string campaign = testing::KillableCampaign();
+  const std::string command = kMpirun + DASR_BINARY + " run " + campaign + " --threads 1 --no-report --out " + killed.string();
   const pid_t job = fork();
   ASSERT_GE(job, 0);
   if (job == 0) {
@@ -134,7 +135,7 @@ TEST(Mpi, AJobWhoseRankIsKilledResumesToTheRowsOfAnUninterruptedRun) {
   const Result resumed = RunCommand(command);
   ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
   EXPECT_NE(resumed.output.find("(" + std::to_string(64 - rows_after_kill) + " this run"), std::string::npos) << resumed.output;
-  ASSERT_EQ(Dasr("run default --threads 1 --no-report --out " + whole.string()).exit_code, 0);
+  ASSERT_EQ(Dasr("run " + campaign + " --threads 1 --no-report --out " + whole.string()).exit_code, 0);
   ExpectSameCampaign(killed, whole);
   std::printf("measured: killed rank 1 with %lld rows committed (%lld when the job ended); resumed %lld trials\n",
               static_cast<long long>(rows_before_kill), static_cast<long long>(rows_after_kill),

@@ -60,6 +60,17 @@ inline std::string TestCampaign(const std::string& name) {
   return std::string(DASR_SOURCE_DIR) + "/tests/data/campaigns/" + name + ".toml";
 }
 
+/// The campaign the kill-and-resume tests run: the shipped default (64 trials of the 20-s S1), or,
+/// in a sanitizer build, where a trial is about 30 times slower, the same 64 trials over the first
+/// second of S1, so that those tests keep their meaning within minutes.
+inline std::string KillableCampaign() {
+#ifdef DASR_SANITIZED
+  return TestCampaign("default_short");
+#else
+  return "default";
+#endif
+}
+
 /// Its text with its scenario named by absolute path, so that it can be written anywhere.
 inline std::string TestCampaignText(const std::string& name) {
   std::string text = ReadAll(TestCampaign(name));
