@@ -18,10 +18,14 @@ inline std::string Text(const std::uint8_t* data, std::size_t size) { return std
 /// forever. Relative names resolve against the built-in source the targets parse as, so they stay
 /// among the built-in files and the fuzzing is hermetic. Such inputs are left out of the corpus.
 inline bool StaysBuiltin(const std::string& text, std::initializer_list<const char*> keys) {
-  toml::parse_result parsed = toml::parse(text);
-  if (!parsed) return true;  // the reader rejects it before opening anything
+  toml::table parsed;  // Debian's toml++ is built with exceptions: parse throws on bad TOML
+  try {
+    parsed = toml::parse(text);
+  } catch (const toml::parse_error&) {
+    return true;  // the reader rejects it before opening anything
+  }
   for (const char* key : keys) {
-    const std::optional<std::string> name = parsed.table()[key].value<std::string>();
+    const std::optional<std::string> name = parsed[key].value<std::string>();
     if (name && !name->empty() && name->front() == '/') return false;
   }
   return true;
