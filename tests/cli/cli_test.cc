@@ -41,7 +41,7 @@ TEST(Cli, RobotLoadsAUserFile) {
 }
 
 TEST(Cli, BadRobotFileExitsWithCode2AndNamesFileKeyAndValue) {
-  const std::filesystem::path path = std::filesystem::temp_directory_path() / "dasr_cli_bad_robot.toml";
+  const std::filesystem::path path = TempDir("cli_bad_robot.toml");
   std::string text = ReadAll(std::string(DASR_SOURCE_DIR) + "/campaigns/robots/paper.toml");
   text.replace(text.find("mass_kg = 400.0"), 15, "mass_kg = -400.0");
   std::ofstream(path) << text;
@@ -118,7 +118,7 @@ TEST(Cli, ScenarioJsonKeysAreTheLedgersMetricColumns) {
 }
 
 TEST(Cli, ScenarioPlannerOverrideAndSeries) {
-  const std::filesystem::path csv = std::filesystem::temp_directory_path() / "dasr_cli_series.csv";
+  const std::filesystem::path csv = TempDir("cli_series.csv");
   const Result run = Dasr("scenario S1 --json --planner open_loop --series " + csv.string());
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const nlohmann::json j = nlohmann::json::parse(run.output);
@@ -172,13 +172,14 @@ int RowsIn(const std::filesystem::path& dir) {
 TEST(Cli, AKilledCampaignResumesToTheRowsOfAnUninterruptedRun) {
   // The default campaign: 64 S1 trials, about 5 s on 2 threads. Kill it with SIGKILL part-way.
   const std::filesystem::path killed = TempDir("killed"), whole = TempDir("whole");
+  const std::string campaign = dasr::testing::KillableCampaign();
   const pid_t pid = fork();
   ASSERT_GE(pid, 0);
   if (pid == 0) {
     const int devnull = open("/dev/null", O_WRONLY);
     dup2(devnull, 1);
     dup2(devnull, 2);
-    execl(DASR_BINARY, DASR_BINARY, "run", "default", "--threads", "2", "--out", killed.c_str(), nullptr);
+    execl(DASR_BINARY, DASR_BINARY, "run", campaign.c_str(), "--threads", "2", "--out", killed.c_str(), nullptr);
     _exit(127);
   }
   int rows = 0;
@@ -195,18 +196,18 @@ TEST(Cli, AKilledCampaignResumesToTheRowsOfAnUninterruptedRun) {
   EXPECT_GT(at_kill, 0);
   EXPECT_LT(at_kill, 64);
 
-  const Result resumed = Dasr("run default --threads 2 --out " + killed.string());
+  const Result resumed = Dasr("run " + campaign + " --threads 2 --out " + killed.string());
   ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
   EXPECT_NE(resumed.output.find("64 of 64 trials recorded (" + std::to_string(64 - at_kill) + " this run"), std::string::npos)
       << resumed.output;
-  const Result uninterrupted = Dasr("run default --threads 1 --out " + whole.string());
+  const Result uninterrupted = Dasr("run " + campaign + " --threads 1 --out " + whole.string());
   ASSERT_EQ(uninterrupted.exit_code, 0) << uninterrupted.output;
   ASSERT_EQ(Dasr("export " + killed.string()).exit_code, 0);
   ASSERT_EQ(Dasr("export " + whole.string()).exit_code, 0);
   EXPECT_EQ(ReadAll(killed / "trials.csv"), ReadAll(whole / "trials.csv"));
 
   // A finished campaign does nothing when rerun; a replay reproduces its row bit for bit.
-  const Result again = Dasr("run default --out " + killed.string());
+  const Result again = Dasr("run " + campaign + " --out " + killed.string());
   EXPECT_NE(again.output.find("(0 this run"), std::string::npos) << again.output;
   const Result replay = Dasr("replay " + killed.string() + " 17");
   EXPECT_EQ(replay.exit_code, 0) << replay.output;
@@ -297,6 +298,33 @@ TEST(Cli, BadCampaignFilesExitWithCode2AndLeaveNoDatabase) {
   EXPECT_FALSE(std::filesystem::exists(dir / "out")) << "a rejected campaign left files behind";
   EXPECT_EQ(Dasr("export /nonexistent").exit_code, 2);
   EXPECT_EQ(Dasr("replay /nonexistent 3").exit_code, 2);
+}
+
+TEST(Cli, HugeIntegersInACampaignExitWithCode2NamingKeyAndValue) {
+  // Issue 13: each once passed its check as a 64-bit integer and went wrong after narrowing: a stride
+  // of 2^32 divided by zero (SIGFPE), links[2^32 + 1] changed links[1], 4e12 trials ran out of memory.
+  const std::filesystem::path dir = TempDir("huge_integers");
+  std::filesystem::create_directories(dir);
+  const struct {
+    std::string from, to, expected;
+  } cases[] = {
+      {"random_count = 2", "random_count = 2\nseries_stride = 4294967296",
+       "retention.series_stride: must be at most 2147483647 (got 4294967296)"},
+      {"random_count = 2", "random_count = 4294967297", "retention.random_count: must be at most 2147483647 (got 4294967297)"},
+      {"robot.mission_arm.links[1].mass_kg", "robot.mission_arm.links[4294967297].mass_kg", "4294967297"},
+      {"trials = 40", "trials = 4000000000000", "trials: must be at most 4294967296"},
+  };
+  for (const auto& c : cases) {
+    std::string text = dasr::testing::TestCampaignText("small");
+    text.replace(text.find(c.from), c.from.size(), c.to);
+    std::ofstream(dir / "huge.toml") << text;
+    const Result r = Dasr("run " + (dir / "huge.toml").string() + " --threads 1 --no-report --out " + (dir / "out").string());
+    EXPECT_EQ(r.exit_code, 2) << c.to << "\n" << r.output;
+    EXPECT_NE(r.output.find((dir / "huge.toml").string() + ":"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(c.expected), std::string::npos) << c.to << "\n" << r.output;
+    EXPECT_FALSE(std::filesystem::exists(dir / "out")) << "a rejected campaign left files behind";
+  }
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
