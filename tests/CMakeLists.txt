@@ -77,5 +77,5 @@ add_test(NAME install.consumer
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run_install_test.cmake)
 set_tests_properties(install.consumer PROPERTIES TIMEOUT 300)
 # dasr's own shared state between std::threads, where ThreadSanitizer sees it (tests/sanitize/tsan.supp).
-dasr_add_test(shared_state_test SOURCES sanitize/shared_state_test.cc DEPS dasr::engine TBB::tbb LABEL tsan)
+dasr_add_test(shared_state_test SOURCES sanitize/shared_state_test.cc DEPS dasr::analysis dasr::engine TBB::tbb LABEL tsan)
 target_include_directories(shared_state_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -11,6 +11,7 @@
 #include <thread>
 #include <vector>
 
+#include "analysis/early_stop.h"
 #include "campaign/campaign.h"
 #include "campaign/coordinator.h"
 #include "campaign/ledger.h"
@@ -29,6 +30,7 @@ TEST(SharedState, StopIndexIsReadByOtherThreadsWhileRecordMovesIt) {
   CampaignRunOptions options;
   options.out_dir = testing::TempDir("shared_stop").string();
   options.progress = false;
+  options.stop_rule = analysis::MakeEarlyStopRule;
   CampaignCoordinator coordinator(c, options);
   ASSERT_EQ(coordinator.StopAt(), c.trials);
 
