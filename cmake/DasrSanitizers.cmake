@@ -30,3 +30,13 @@ if(DASR_SANITIZER_FLAGS)
   add_link_options(${DASR_SANITIZER_FLAGS})
   add_compile_definitions(DASR_SANITIZED=1)
 endif()
+
+# Eigen turns off its "glibc malloc is already 16-byte aligned" path when it sees
+# __SANITIZE_ADDRESS__ and then frees through its own handmade_aligned_free, which reads the byte in
+# front of the block. Debian's Ceres is a static library compiled without the sanitizer, so its copies
+# of Eigen's inline allocators use plain malloc/free; the linker keeps one copy of each inline
+# function, and a block allocated by one flavour and freed by the other is a heap-buffer-overflow
+# (seen in ~Scenario through the dasr program, which links Ceres). One flavour everywhere: glibc's.
+if(DASR_SANITIZE STREQUAL "address" OR DASR_BUILD_FUZZERS)
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
+endif()

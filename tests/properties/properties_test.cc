@@ -7,6 +7,7 @@
 #include <Eigen/LU>
 #include <Eigen/SVD>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <thread>
 
@@ -24,6 +25,13 @@ namespace dasr {
 namespace {
 
 using properties::InRange;
+
+#ifdef DASR_SANITIZED
+// Under the sanitizers a closed-loop case runs about 30 times slower, and what they check (memory
+// errors, undefined behaviour, races) is in the code each case runs, not in the number of cases: 25
+// cases per property, unless RC_PARAMS says otherwise. rapidcheck reads RC_PARAMS at the first property.
+[[maybe_unused]] const int kSanitizedCases = setenv("RC_PARAMS", "max_success=25", /*overwrite=*/0);
+#endif
 
 constexpr double kEps = 0.02;      // relative slack of the decay bound (second-order effects of holding)
 constexpr double kDelta = 1e-10;   // absolute floor: zero on a path at rest, up to round-off
