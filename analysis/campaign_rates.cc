@@ -11,11 +11,11 @@
 namespace dasr::analysis {
 namespace {
 
-// The Ceres fit over the same window as the running estimate, from a retained series.
-RateFit SeriesRate(const SeriesTable& series, int column, double window_start, bool with_floor) {
+// The Ceres fit of a retained series over the trial's decay window [start, end] (its row's).
+RateFit SeriesRate(const SeriesTable& series, int column, double start, double end, bool with_floor) {
   std::vector<double> t, e;
   for (const std::vector<double>& row : series.rows) {
-    if (row[0] >= window_start && row[0] < window_start + 0.5) t.push_back(row[0]), e.push_back(row[column]);
+    if (row[0] >= start && row[0] <= end) t.push_back(row[0]), e.push_back(row[column]);
   }
   RateFitOptions options;
   options.with_floor = with_floor;
@@ -34,28 +34,41 @@ bool Noisy(const Campaign& campaign, const nlohmann::json& inputs) {
   return false;
 }
 
-// When the trial's last disturbance ended: the base scenario's pulses with the trial's dispersed
-// start and duration; -1 without disturbances.
-double LastPulseEnd(const Campaign& campaign, const nlohmann::json& inputs) {
-  double end = -1.0;
-  const auto& pulses = campaign.base.plant.disturbances;
-  for (std::size_t k = 0; k < pulses.size(); ++k) {
-    const std::string key = "disturbances[" + std::to_string(k) + "].";
-    const double start = inputs.contains(key + "start_s") ? inputs[key + "start_s"].get<double>() : pulses[k].start;
-    const double duration = inputs.contains(key + "duration_s") ? inputs[key + "duration_s"].get<double>() : pulses[k].duration;
-    end = std::max(end, start + duration);
+// The dispersed inputs that should not set a rate: a disturbance's start and duration.
+bool SetsNoRate(const std::string& input) {
+  auto ends_with = [&](const char* suffix) {
+    const std::string s = suffix;
+    return input.size() >= s.size() && input.compare(input.size() - s.size(), s.size(), s) == 0;
+  };
+  return input.rfind("disturbances[", 0) == 0 && (ends_with("].start_s") || ends_with("].duration_s"));
+}
+
+// The Spearman correlations of a channel's identified rates with the inputs that should not set them.
+void CheckUnrelatedInputs(const std::vector<nlohmann::json>& inputs, ChannelRates* channel) {
+  if (inputs.size() < 3) return;
+  for (const auto& [name, value] : inputs.front().items()) {
+    if (!SetsNoRate(name) || !value.is_number()) continue;
+    std::vector<double> x;
+    for (const nlohmann::json& in : inputs) x.push_back(in.contains(name) && in[name].is_number() ? in[name].get<double>() : std::nan(""));
+    std::vector<double> k;
+    for (const TrialRate& r : channel->trials) k.push_back(r.k_hat);
+    const double rho = Spearman(x, k);
+    if (std::isfinite(rho)) channel->unrelated.push_back({name, rho});
   }
-  return end;
 }
 
 }  // namespace
 
 const std::vector<ErrorChannel>& ErrorChannels() {
   static const std::vector<ErrorChannel> channels = {
-      {"end-effector position", "ee_position_error_m", "|e_p| [m]", "rate_ee_position_per_s", "planner.k_e_per_s", 0, true},
-      {"end-effector attitude", "ee_attitude_error_deg", "angle [deg]", "rate_ee_attitude_per_s", "planner.k_e_per_s", 3, true},
-      {"base position", "base_position_error_m", "|e_0p| [m]", "rate_base_position_per_s", "planner.k_0_per_s", 0, false},
-      {"base attitude", "base_attitude_error_deg", "angle [deg]", "rate_base_attitude_per_s", "planner.k_0_per_s", 3, false},
+      {"end-effector position", "ee_position_error_m", "|e_p| [m]", "rate_ee_position_per_s", "rate_ee_position_window",
+       "planner.k_e_per_s", 0, true},
+      {"end-effector attitude", "ee_attitude_error_deg", "angle [deg]", "rate_ee_attitude_per_s", "rate_ee_attitude_window",
+       "planner.k_e_per_s", 3, true},
+      {"base position", "base_position_error_m", "|e_0p| [m]", "rate_base_position_per_s", "rate_base_position_window",
+       "planner.k_0_per_s", 0, false},
+      {"base attitude", "base_attitude_error_deg", "angle [deg]", "rate_base_attitude_per_s", "rate_base_attitude_window",
+       "planner.k_0_per_s", 3, false},
   };
   return channels;
 }
@@ -63,24 +76,28 @@ const std::vector<ErrorChannel>& ErrorChannels() {
 std::vector<ChannelRates> IdentifyCampaignRates(const Ledger& ledger, const std::vector<Ledger::Row>& rows,
                                                 const Campaign& campaign, double confidence) {
   const double h = campaign.base.control_period;
-  const int singular_end = MetricIndex("singular_end_s");
   const std::vector<ErrorChannel>& channels = ErrorChannels();
   std::vector<ChannelRates> out(channels.size());
+  std::vector<std::vector<nlohmann::json>> rated_inputs(channels.size());  // the inputs of each channel's rated trials
   for (std::size_t c = 0; c < channels.size(); ++c) out[c].channel = channels[c].name;
   for (const Ledger::Row& r : rows) {  // each trial's inputs and series read once for every channel
     const nlohmann::json inputs = nlohmann::json::parse(r.inputs);
-    const double pulse_end = LastPulseEnd(campaign, inputs);
     const bool noisy = Noisy(campaign, inputs);
     const std::optional<SeriesTable> series =
         ledger.HasSeries(r.trial) ? std::optional<SeriesTable>(ParseSeriesCsv(ledger.Series(r.trial))) : std::nullopt;
     for (std::size_t c = 0; c < channels.size(); ++c) {
       const ErrorChannel& ch = channels[c];
       ChannelRates& channel = out[c];
+      const std::string window = ch.window;
+      const double start = r.metrics[MetricIndex(window + "_start_s")], end = r.metrics[MetricIndex(window + "_end_s")];
+      if (!std::isfinite(start)) {  // no decay window: why, as the trial recorded it
+        ++channel.no_window[r.texts[TextMetricIndex(window)]];
+        continue;
+      }
+      ++channel.windows;
       TrialRate rate{r.trial, r.metrics[MetricIndex(ch.rate_metric)], std::nan(""), std::nan(""), "running estimate"};
-      const double start = ch.end_effector ? (std::isfinite(r.metrics[singular_end]) ? r.metrics[singular_end] : 0.0) + 0.1
-                                           : pulse_end + 0.1;
-      if ((ch.end_effector || pulse_end >= 0) && series) {
-        const RateFit fitted = SeriesRate(*series, series->Column(ch.series_column), start, noisy);
+      if (series) {
+        const RateFit fitted = SeriesRate(*series, series->Column(ch.series_column), start, end, noisy);
         if (fitted.converged && fitted.samples >= 10) {
           rate = {r.trial, fitted.k, fitted.k_se, fitted.rms_log_residual, "ceres"};
           ++channel.from_series;
@@ -88,6 +105,7 @@ std::vector<ChannelRates> IdentifyCampaignRates(const Ledger& ledger, const std:
       }
       if (!std::isfinite(rate.k_hat)) continue;
       channel.trials.push_back(rate);
+      rated_inputs[c].push_back(inputs);
       if (rate.k_hat * h >= 1.0) continue;  // faster than a ZOH of period h can realise
       const Vector6d& nominal = ch.end_effector ? campaign.base.planner.k_e : campaign.base.planner.k_0;
       const double gain = inputs.contains(ch.gain_key) ? inputs[ch.gain_key][ch.gain_axis].get<double>() : nominal[ch.gain_axis];
@@ -95,6 +113,7 @@ std::vector<ChannelRates> IdentifyCampaignRates(const Ledger& ledger, const std:
       channel.k_hat.push_back(GainForRate(rate.k_hat, h));
     }
   }
+  for (std::size_t c = 0; c < channels.size(); ++c) CheckUnrelatedInputs(rated_inputs[c], &out[c]);
   for (ChannelRates& channel : out) {
     channel.fit = FitLine(channel.k, channel.k_hat, confidence);
     if (channel.fit.valid) {

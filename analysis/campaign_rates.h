@@ -1,7 +1,9 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "analysis/linear_fit.h"
@@ -27,6 +29,7 @@ struct ErrorChannel {
   const char* series_column;  ///< the error's norm in a retained series (scenario/series_csv.h)
   const char* axis_label;     ///< for a figure of that column
   const char* rate_metric;    ///< the running estimate recorded in every trial
+  const char* window;         ///< its decay window: columns WINDOW_start_s, WINDOW_end_s and the text WINDOW
   const char* gain_key;       ///< the dispersed parameter that holds the chosen gain
   int gain_axis;              ///< which axis of that 6-vector
   bool end_effector;
@@ -40,6 +43,11 @@ struct ChannelRates {
   std::vector<TrialRate> trials;
   std::vector<double> k, k_hat;  ///< chosen gain and identified ZOH gain [1/s] of the trials in the fit
   int from_series = 0;           ///< how many rates came from Ceres fits of retained series
+  int windows = 0;               ///< trials with a decay window
+  std::map<std::string, int> no_window;  ///< trials without one, by the reason their rows give
+  /// Spearman's rho of the identified rates with each dispersed input that should not set them (a
+  /// disturbance's start or duration); |rho| > 0.8 means the window measures the input, not the decay.
+  std::vector<std::pair<std::string, double>> unrelated;
   /// kLine: the gains vary and `fit` holds the line; kOneGain: one gain k = k[0] in at least 3
   /// trials, `ratio` holds alpha = mean k_hat / k with its interval; kNoWindows: fewer than 3 rates.
   enum class Kind { kNoWindows, kOneGain, kLine } kind = Kind::kNoWindows;
@@ -47,10 +55,10 @@ struct ChannelRates {
   double ratio = 0, ratio_lower = 0, ratio_upper = 0;
 };
 
-/// Identifies each trial's rates (a Ceres fit of its retained time series where it has one, over
-/// the same window as the running estimate recorded during the trial, else that estimate) and fits
-/// them against the chosen gains per channel at `confidence`. `rows` are the ledger's; reads its
-/// retained series, each once.
+/// Identifies each trial's rates over the decay window its row records (scenario/decay_window.h): a
+/// Ceres fit of its retained time series where it has one, else the running estimate over the same
+/// window, recorded during the trial; and fits them against the chosen gains per channel at
+/// `confidence`. `rows` are the ledger's; reads its retained series, each once.
 std::vector<ChannelRates> IdentifyCampaignRates(const Ledger& ledger, const std::vector<Ledger::Row>& rows,
                                                 const Campaign& campaign, double confidence);
 

@@ -1,5 +1,6 @@
 #include "cli/fit_command.h"
 
+#include <cmath>
 #include <fmt/format.h>
 
 #include "analysis/campaign_rates.h"
@@ -17,10 +18,21 @@ std::string FitCampaignText(const std::string& dir, double confidence) {
                                 100 * confidence);
   out += fmt::format("{:<24} {:>6} {:>28} {:>28} {:>10}\n", "channel", "trials", "alpha [interval]", "beta [interval] 1/s",
                      "series fits");
+  std::string channel_notes;
   for (const analysis::ChannelRates& c : channels) {
     ledger.InOneTransaction([&] {
       for (const analysis::TrialRate& r : c.trials) ledger.StoreTrialRate(r.trial, c.channel, r.k_hat, r.se, r.quality, r.source);
     });
+    channel_notes += fmt::format("  {}: decay window in {} of {} trials", c.channel, c.windows, rows.size());
+    std::string why;
+    for (const auto& [reason, count] : c.no_window) why += fmt::format("{}{} {}", why.empty() ? "" : ", ", count, reason);
+    channel_notes += why.empty() ? "\n" : fmt::format("; none in {}\n", why);
+    for (const auto& [input, rho] : c.unrelated) {
+      if (std::abs(rho) > 0.8) {
+        channel_notes += fmt::format("  warning: {}: the rate follows {} (Spearman {:+.3f}), which should not set it: "
+                                     "the window measures the input, not the decay\n", c.channel, input, rho);
+      }
+    }
     const analysis::LineFit& fit = c.fit;
     switch (c.kind) {
       case analysis::ChannelRates::Kind::kNoWindows:
@@ -37,6 +49,7 @@ std::string FitCampaignText(const std::string& dir, double confidence) {
         break;
     }
   }
+  out += "\ndecay windows (each row's rate_*_window_start_s, _end_s; why a trial has none: rate_*_window)\n" + channel_notes;
   return out;
 }
 

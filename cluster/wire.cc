@@ -45,9 +45,10 @@ std::string Encode(const TrialOutput& output) {
   PutString(&out, r.detail);
   PutString(&out, r.inputs);
   PutString(&out, r.u);
-  PutString(&out, r.base_hold_end);
   Put<std::uint64_t>(&out, r.metrics.size());
   for (const double x : r.metrics) Put<double>(&out, x);
+  Put<std::uint64_t>(&out, r.texts.size());
+  for (const std::string& text : r.texts) PutString(&out, text);
   PutString(&out, output.series);
   return out;
 }
@@ -61,10 +62,12 @@ TrialOutput Decode(const std::string& bytes) {
   r.detail = in.GetString();
   r.inputs = in.GetString();
   r.u = in.GetString();
-  r.base_hold_end = in.GetString();
   const std::uint64_t n = in.Get<std::uint64_t>();
   if (n > bytes.size()) throw std::runtime_error("MPI message malformed");
   for (std::uint64_t i = 0; i < n; ++i) r.metrics.push_back(in.Get<double>());
+  const std::uint64_t texts = in.Get<std::uint64_t>();
+  if (texts > bytes.size()) throw std::runtime_error("MPI message malformed");
+  for (std::uint64_t i = 0; i < texts; ++i) r.texts.push_back(in.GetString());
   output.series = in.GetString();
   if (in.at != bytes.size()) throw std::runtime_error("MPI message has trailing bytes");
   return output;

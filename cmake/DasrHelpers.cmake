@@ -1,10 +1,11 @@
-# dasr_add_test(<name> SOURCES <files...> [DEPS <targets...>] [LABEL <label>] [NO_LEAK_CHECK])
+# dasr_add_test(<name> SOURCES <files...> [DEPS <targets...>] [LABEL <label>] [NO_LEAK_CHECK] [SLOW])
 # One GoogleTest executable whose tests ctest discovers one by one. LABEL tsan: run by the tsan
-# preset. In a sanitizer build (DASR_SANITIZE) each test gets its sanitizer's options, which the dasr
+# preset. SLOW: its tests start dasr processes; ctest starts them first (a high COST), so that the
+# longest ones do not run alone at the end of a parallel run. In a sanitizer build (DASR_SANITIZE) each test gets its sanitizer's options, which the dasr
 # processes it starts inherit; NO_LEAK_CHECK turns LeakSanitizer off for it (the MPI tests: Open
 # MPI's allocations at exit live in dlclose'd plugins, which no suppression by module name reaches).
 function(dasr_add_test name)
-  cmake_parse_arguments(ARG "NO_LEAK_CHECK" "LABEL" "SOURCES;DEPS" ${ARGN})
+  cmake_parse_arguments(ARG "NO_LEAK_CHECK;SLOW" "LABEL" "SOURCES;DEPS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE DASR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -12,6 +13,9 @@ function(dasr_add_test name)
   set(properties "")
   if(ARG_LABEL)
     list(APPEND properties LABELS ${ARG_LABEL})
+  endif()
+  if(ARG_SLOW)
+    list(APPEND properties COST 1000)
   endif()
   if(DASR_SANITIZE STREQUAL "address")
     set(leaks 1)

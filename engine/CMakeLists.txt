@@ -49,6 +49,7 @@ add_library(dasr_engine STATIC
   scenario/run_scenario.cc
   scenario/scenario.cc
   scenario/scenario_file.cc
+  scenario/decay_window.cc
   scenario/scenario_run.cc
   scenario/series_csv.cc
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_files_data.cc)

@@ -95,13 +95,27 @@ void Ledger::CheckSchema() const {
     throw InputError(path_ + ": written by an older dasr, before trials were points u of the input space (no column u); "
                      "its rows would not be this version's: rerun its campaign with --fresh");
   }
-  for (const MetricDef& m : NumericMetrics()) {
-    if (columns.count(m.name) == 0) {
-      throw InputError(path_ + ": written by another version of dasr (no column " + m.name +
-                       "); rerun its campaign with --fresh");
+  std::vector<std::string> expected;
+  for (const MetricDef& m : NumericMetrics()) expected.push_back(m.name);
+  for (const TextMetricDef& m : TextMetrics()) expected.push_back(m.name);
+  for (const std::string& name : expected) {
+    if (columns.count(name) == 0) {
+      throw InputError(path_ + ": written by another version of dasr (no column " + name + "); rerun its campaign with --fresh");
     }
   }
 }
+
+namespace {
+
+// ", name1, name2, ..." of every metric column, numeric then text: the order of Row's metrics and texts.
+std::string MetricColumnList() {
+  std::string names;
+  for (const MetricDef& m : NumericMetrics()) names += std::string(", ") + m.name;
+  for (const TextMetricDef& m : TextMetrics()) names += std::string(", ") + m.name;
+  return names;
+}
+
+}  // namespace
 
 Ledger::~Ledger() = default;
 
@@ -109,8 +123,9 @@ void Ledger::CreateSchema() {
   db_->exec("CREATE TABLE IF NOT EXISTS manifest (key TEXT PRIMARY KEY, value TEXT NOT NULL)");
   std::string columns;
   for (const MetricDef& m : NumericMetrics()) columns += fmt::format(", {} REAL", m.name);
+  for (const TextMetricDef& m : TextMetrics()) columns += fmt::format(", {} TEXT", m.name);
   db_->exec("CREATE TABLE IF NOT EXISTS trials (trial INTEGER PRIMARY KEY, outcome TEXT NOT NULL, detail TEXT NOT NULL, "
-            "inputs TEXT NOT NULL, u TEXT NOT NULL" + columns + ", base_hold_end TEXT)");
+            "inputs TEXT NOT NULL, u TEXT NOT NULL" + columns + ")");
   db_->exec("CREATE TABLE IF NOT EXISTS series (trial INTEGER PRIMARY KEY, csv TEXT NOT NULL)");
 }
 
@@ -146,20 +161,18 @@ std::vector<std::int64_t> Ledger::TrialList(const std::string& sql, int limit) c
 std::vector<std::int64_t> Ledger::DoneTrials() const { return TrialList("SELECT trial FROM trials ORDER BY trial"); }
 
 Ledger::Row Ledger::RowOf(const TrialRecord& r) {
-  Row row{r.index, ToString(r.outcome), r.detail, r.inputs_json, UJson(r.u), {}, r.metrics.base_hold_end};
+  Row row{r.index, ToString(r.outcome), r.detail, r.inputs_json, UJson(r.u), {}, {}};
   for (const MetricDef& m : NumericMetrics()) row.metrics.push_back(m.get(r.metrics));
+  for (const TextMetricDef& m : TextMetrics()) row.texts.push_back(m.get(r.metrics));
   return row;
 }
 
 void Ledger::InsertRow(const Row& r) {
   if (insert_row_ == nullptr) {
-    std::string names, marks;
-    for (const MetricDef& m : NumericMetrics()) {
-      names += std::string(", ") + m.name;
-      marks += ", ?";
-    }
+    std::string marks;
+    for (std::size_t i = 0; i < NumericMetrics().size() + TextMetrics().size(); ++i) marks += ", ?";
     insert_row_ = std::make_unique<SQLite::Statement>(*db_, "INSERT OR REPLACE INTO trials (trial, outcome, detail, inputs, u" +
-                                                                names + ", base_hold_end) VALUES (?, ?, ?, ?, ?" + marks + ", ?)");
+                                                                MetricColumnList() + ") VALUES (?, ?, ?, ?, ?" + marks + ")");
   }
   SQLite::Statement& q = *insert_row_;
   q.reset();
@@ -173,7 +186,7 @@ void Ledger::InsertRow(const Row& r) {
     if (std::isfinite(x)) q.bind(k++, x);
     else q.bind(k++);  // NULL: no such value (no singular interval, or a failed trial)
   }
-  q.bind(k++, r.base_hold_end);
+  for (const std::string& text : r.texts) q.bind(k++, text);
   q.exec();
 }
 
@@ -213,7 +226,8 @@ std::int64_t Ledger::SeriesCount() const { return db_->execAndGet("SELECT COUNT(
 std::string Ledger::ExportCsv() const {
   std::string out = "trial,outcome,detail,inputs,u";
   for (const MetricDef& m : NumericMetrics()) out += std::string(",") + m.name;
-  out += ",base_hold_end\n";
+  for (const TextMetricDef& m : TextMetrics()) out += std::string(",") + m.name;
+  out += "\n";
   auto quote = [](const std::string& s) {
     std::string o = "\"";
     for (char c : s) {
@@ -226,7 +240,8 @@ std::string Ledger::ExportCsv() const {
   for (const Row& r : Rows()) {
     out += fmt::format("{},{},{},{},{}", r.trial, r.outcome, quote(r.detail), quote(r.inputs), quote(r.u));
     for (const double x : r.metrics) out += std::isnan(x) ? "," : fmt::format(",{:.17g}", x);  // NaN: stored as NULL
-    out += fmt::format(",{}\n", r.base_hold_end);
+    for (const std::string& text : r.texts) out += "," + text;
+    out += "\n";
   }
   return out;
 }
@@ -284,9 +299,7 @@ void Ledger::StoreFit(const std::string& channel, int n, double alpha, double al
 }
 
 std::vector<Ledger::Row> Ledger::SelectRows(const std::string& where, std::int64_t trial) const {
-  std::string names;
-  for (const MetricDef& m : NumericMetrics()) names += std::string(", ") + m.name;
-  SQLite::Statement q(*db_, "SELECT trial, outcome, detail, inputs, u" + names + ", base_hold_end FROM trials WHERE " + where +
+  SQLite::Statement q(*db_, "SELECT trial, outcome, detail, inputs, u" + MetricColumnList() + " FROM trials WHERE " + where +
                                 " ORDER BY trial");
   if (trial >= 0) q.bind(1, static_cast<int64_t>(trial));
   std::vector<Row> rows;
@@ -298,7 +311,7 @@ std::vector<Ledger::Row> Ledger::SelectRows(const std::string& where, std::int64
       const SQLite::Column c = q.getColumn(5 + i);
       r.metrics.push_back(c.isNull() ? std::numeric_limits<double>::quiet_NaN() : c.getDouble());
     }
-    r.base_hold_end = q.getColumn(5 + n).getString();
+    for (int i = 0; i < static_cast<int>(TextMetrics().size()); ++i) r.texts.push_back(q.getColumn(5 + n + i).getString());
     rows.push_back(std::move(r));
   }
   return rows;

@@ -55,14 +55,14 @@ class Ledger {
   /// Adds a run's wall time to the manifest's `run_seconds` (summed over resumed runs) and sets
   /// `finish_time` to now (UTC).
   void RecordRunTime(double seconds);
-  /// One stored trial row: metrics by NumericMetrics() order (NaN for NULL). What travels between
-  /// processes (MPI ranks) for a finished trial.
+  /// One stored trial row: metrics by NumericMetrics() order (NaN for NULL), texts by TextMetrics()
+  /// order. What travels between processes (MPI ranks) for a finished trial.
   struct Row {
     std::int64_t trial = 0;
     std::string outcome, detail, inputs;
     std::string u;  ///< the trial's point of the input space, a JSON array (replayed bit for bit)
     std::vector<double> metrics;
-    std::string base_hold_end;
+    std::vector<std::string> texts;
   };
   /// The row a finished trial stores.
   static Row RowOf(const TrialRecord& record);

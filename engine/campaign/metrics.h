@@ -19,9 +19,19 @@ struct MetricDef {
   double (*get)(const ScenarioMetrics&);  ///< NaN where the metric does not exist (no singular interval)
 };
 
-/// Every numeric table entry in table order (text metrics are not here: the ledger keeps base_hold_end
-/// in a column of its own).
+/// Every numeric table entry in table order (text metrics are in TextMetrics()).
 const std::vector<MetricDef>& NumericMetrics();
+
+/// One text trial metric (base_hold_end, the rate windows' reasons): a TEXT column of the ledger.
+struct TextMetricDef {
+  const char* name;
+  const char* label;
+  const std::string& (*get)(const ScenarioMetrics&);
+};
+/// Every text table entry in table order (the order of Ledger::Row::texts).
+const std::vector<TextMetricDef>& TextMetrics();
+/// Its position in TextMetrics(), or -1.
+int TextMetricIndex(const std::string& name);
 /// The metric called `name`, or nullptr.
 const MetricDef* FindMetric(const std::string& name);
 /// Its position in NumericMetrics() (the column order of ledger rows), or -1.

@@ -38,6 +38,11 @@ struct MetricSamples {
   std::string base_hold_end;
   double rate_ee_position_per_s = 0.0, rate_ee_attitude_per_s = 0.0;
   double rate_base_position_per_s = 0.0, rate_base_attitude_per_s = 0.0;
+  // Each rate's decay window (scenario/decay_window.h) and what ended it, or why there is none.
+  MetricInterval rate_ee_position_window_s, rate_ee_attitude_window_s;
+  MetricInterval rate_base_position_window_s, rate_base_attitude_window_s;
+  std::string rate_ee_position_window, rate_ee_attitude_window;
+  std::string rate_base_position_window, rate_base_attitude_window;
 };
 
 // The one table of scenario metrics. Each entry: name (the ScenarioMetrics field, the `dasr scenario
@@ -45,7 +50,7 @@ struct MetricSamples {
 // Rules: Max (largest sample, from 0), Min (smallest, from +inf), Last (latest), Sum (of samples),
 // Interval (first and last period start whose sample is true). Table order is the ledger's column
 // order; the JSON object puts the counts (long long) first, after the scenario, planner and outcome.
-// A std::string metric is a text column of its own in the ledger (Ledger::Row::base_hold_end).
+// A std::string metric is a text column of the ledger (Ledger::Row::texts, campaign/metrics.h TextMetrics()).
 // Adding a metric is one line here (and, if it needs a new sample, one MetricSamples field).
 #define DASR_SCENARIO_METRICS(X)                                                                                           \
   X(max_position_error_m, double, kMeasured, Max, ee_position_error_m, "m", "largest end-effector position error")         \
@@ -70,19 +75,37 @@ struct MetricSamples {
   X(base_hold_end, std::string, kFinished, Last, base_hold_end, "", "what ended the base hold")                            \
   X(steps, long long, kFinished, Last, steps, "1", "control periods run")                                                  \
   X(rate_ee_position_per_s, double, kFinished, Last, rate_ee_position_per_s, "1/s",                                        \
-    "end-effector position decay rate after the crossing")                                                                 \
+    "end-effector position decay rate in its window")                                                                      \
   X(rate_ee_attitude_per_s, double, kFinished, Last, rate_ee_attitude_per_s, "1/s",                                        \
-    "end-effector attitude decay rate after the crossing")                                                                 \
+    "end-effector attitude decay rate in its window")                                                                      \
   X(rate_base_position_per_s, double, kFinished, Last, rate_base_position_per_s, "1/s",                                    \
-    "base position decay rate after the last pulse")                                                                       \
+    "base position decay rate in its window")                                                                              \
   X(rate_base_attitude_per_s, double, kFinished, Last, rate_base_attitude_per_s, "1/s",                                    \
-    "base attitude decay rate after the last pulse")
+    "base attitude decay rate in its window")                                                                              \
+  X(rate_ee_position_window_interval_s, MetricInterval, kFinished, Last, rate_ee_position_window_s, "s",                   \
+    "first and last sample of the end-effector position rate's decay window")                                              \
+  X(rate_ee_attitude_window_interval_s, MetricInterval, kFinished, Last, rate_ee_attitude_window_s, "s",                   \
+    "first and last sample of the end-effector attitude rate's decay window")                                              \
+  X(rate_base_position_window_interval_s, MetricInterval, kFinished, Last, rate_base_position_window_s, "s",               \
+    "first and last sample of the base position rate's decay window")                                                      \
+  X(rate_base_attitude_window_interval_s, MetricInterval, kFinished, Last, rate_base_attitude_window_s, "s",               \
+    "first and last sample of the base attitude rate's decay window")                                                      \
+  X(rate_ee_position_window, std::string, kFinished, Last, rate_ee_position_window, "",                                    \
+    "what ended the end-effector position decay window, or why there is none")                                             \
+  X(rate_ee_attitude_window, std::string, kFinished, Last, rate_ee_attitude_window, "",                                    \
+    "what ended the end-effector attitude decay window, or why there is none")                                             \
+  X(rate_base_position_window, std::string, kFinished, Last, rate_base_position_window, "",                                \
+    "what ended the base position decay window, or why there is none")                                                     \
+  X(rate_base_attitude_window, std::string, kFinished, Last, rate_base_attitude_window, "",                                \
+    "what ended the base attitude decay window, or why there is none")
 
 /// Everything `dasr scenario --json` prints and a campaign records: one field per DASR_SCENARIO_METRICS
-/// entry. The rates are running estimates [1/s]: minus the least-squares slope of ln|e| over the 0.5 s
-/// that start 0.1 s after the arm last left the singular region (end effector) or after the last
-/// disturbance ended (base); NaN where there is no such window. base_hold_end is one of horizon,
-/// never_held, balance_arm_singular, joint_rate_limit, wheel_speed_limit, drift (ERRATA P1).
+/// entry. The rates are running estimates [1/s]: minus the least-squares slope of ln|e| over each
+/// channel's decay window (scenario/decay_window.h), found from the signal after the last event that
+/// excites the channel; NaN where there is no window, and rate_*_window says why (no_event, at_floor,
+/// too_short) or what ended it (departure, floor, balance_arm_singular, horizon). base_hold_end is
+/// one of horizon, never_held, balance_arm_singular, joint_rate_limit, wheel_speed_limit, drift
+/// (ERRATA P1).
 struct ScenarioMetrics {
 #define DASR_METRIC_FIELD(name, type, phase, rule, sample, unit, label) type name{};
   DASR_SCENARIO_METRICS(DASR_METRIC_FIELD)

@@ -30,7 +30,9 @@ bool Scenario::IsValid(std::string* why) const {
     return fail("horizon must be at most " + std::to_string(kMaxSteps) + " control periods");
   }
   if (!(path_duration > 0.0)) return fail("path duration must be > 0");
-  if (!(momentum_filter_time_constant > 0.0)) return fail("momentum filter time constant must be > 0");
+  if (!(momentum_filter_time_constant >= 0.0) || !std::isfinite(momentum_filter_time_constant)) {
+    return fail("momentum filter time constant must be >= 0 and finite");
+  }
   std::string sub;
   if (!planner.IsValid(&sub)) return fail("planner: " + sub);
   if (!plant.IsValid(&sub)) return fail("plant: " + sub);

@@ -49,7 +49,7 @@ struct Scenario {
   double path_duration = 10.0;                  ///< T [s]
   PlannerOptions planner;
   MomentumKnowledge momentum = MomentumKnowledge::kExact;
-  double momentum_filter_time_constant = 0.2;   ///< [s], kEstimated
+  double momentum_filter_time_constant = 0.2;   ///< [s], kEstimated; 0: no filter (the previous period's H V)
   PlantOptions plant;
   double control_period = 1e-3;                 ///< h [s]
   double horizon = 20.0;                        ///< [s]

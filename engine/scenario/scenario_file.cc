@@ -68,7 +68,7 @@ void ReadPlanner(TomlReader& t, Scenario* s) {
                                                                           : MomentumKnowledge::kEstimated;
   }
   if (t.Has("momentum_filter_time_constant_s")) {
-    s->momentum_filter_time_constant = t.PositiveNumber("momentum_filter_time_constant_s");
+    s->momentum_filter_time_constant = t.NonNegativeNumber("momentum_filter_time_constant_s");
   }
   t.Finish();
 }

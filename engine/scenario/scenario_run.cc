@@ -13,7 +13,12 @@ namespace {
 
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 constexpr double kDivergedPosition = 1e3;  // [m]: an error this large is divergence, not tracking
-constexpr double kRateWindowDelay = 0.1, kRateWindowLength = 0.5;  // [s]
+// A decay window starts this many time constants of the momentum filter after a pulse (the
+// estimate's own transient, about exp(-t / tau), has then died out against the loop's decay) and of
+// the actuator lag after any event.
+constexpr double kSettleTimeConstants = 8.0;
+// The floor under an error without sensor noise: round-off in m and in MRP units.
+constexpr double kRoundOffFloor = 1e-13;
 
 // Rotation vector [deg] of the MRP sigma: 4 atan|sigma| sigma/|sigma|.
 Eigen::Vector3d RotationVectorDeg(const Eigen::Vector3d& sigma) {
@@ -39,6 +44,19 @@ double LastPulseEnd(const Scenario& scenario) {
   return end;
 }
 
+// Whether the desired path goes anywhere in its `duration` [s].
+bool PathMoves(const LineSlerpPath& path, double duration) {
+  const PoseAndTwist start = path.At(0.0), goal = path.At(duration);
+  return start.p_NX != goal.p_NX || start.q_NX.coeffs() != goal.q_NX.coeffs();
+}
+
+// A channel's decay window with its floor: the sensor noise's standard deviation, or round-off.
+DecayWindow::Options WindowWithFloor(double noise) {
+  DecayWindow::Options options;
+  options.floor = std::max(kRoundOffFloor, noise);
+  return options;
+}
+
 }  // namespace
 
 ScenarioRun::ScenarioRun(const Scenario& scenario, const RunOptions& options)
@@ -51,11 +69,17 @@ ScenarioRun::ScenarioRun(const Scenario& scenario, const RunOptions& options)
       plant_(*scenario.plant_robot, scenario.plant, scenario.initial, scenario.initial_momentum),
       planner_(*scenario.robot, scenario.planner),
       ws_(*scenario.robot),
-      filter_gain_(1.0 - std::exp(-h_ / scenario.momentum_filter_time_constant)),
+      filter_gain_(scenario.momentum_filter_time_constant > 0.0 ? 1.0 - std::exp(-h_ / scenario.momentum_filter_time_constant)
+                                                                : 1.0),  // tau = 0: no filter
       commanded_(RobotVelocity::Zero(*scenario.robot)),
-      ee_window_(kRateWindowDelay),
-      base_window_(scenario.plant.disturbances.empty() ? std::numeric_limits<double>::infinity()
-                                                       : LastPulseEnd(scenario) + kRateWindowDelay) {
+      ee_p_(WindowWithFloor(scenario.plant.ee_position_noise)),
+      ee_q_(WindowWithFloor(scenario.plant.ee_attitude_noise)),
+      base_p_(WindowWithFloor(scenario.plant.base_position_noise)),
+      base_q_(WindowWithFloor(scenario.plant.base_attitude_noise)),
+      path_moves_until_(PathMoves(path_, scenario.path_duration) ? scenario.path_duration : 0.0),
+      pulse_settle_(kSettleTimeConstants * (scenario.momentum == MomentumKnowledge::kExact
+                                                ? 0.0
+                                                : scenario.momentum_filter_time_constant)) {
   desired_base_.p_NX = scenario.initial.p_NC0;
   desired_base_.q_NX = scenario.initial.q_NB.normalized();
   input_.desired_base = desired_base_;
@@ -101,16 +125,30 @@ bool ScenarioRun::PlanPeriod(long long k) {
   samples_.sigma_min_Jm = cmd.mission.sigma_min;
   samples_.sigma_min_JTwb = cmd.balance.sigma_min;
   AccumulateMetrics<MetricPhase::kPlanned>(samples_, &result_.metrics);
-  if (samples_.singular) {
-    ee_window_ = t + kRateWindowDelay;
-    ee_p_.Reset();
-    ee_q_.Reset();
-  }
+  MarkEvents(t, cmd);
   if (!cmd.theta_dot_a.allFinite() || !cmd.theta_dot_b.allFinite() || !cmd.wheel_speeds.allFinite()) {
     Fail(RunOutcome::kNumericalFailure, fmt::format("non-finite planner rates at t = {:.3f} s", t));
     return false;
   }
   return true;
+}
+
+void ScenarioRun::MarkEvents(double t, const PlannerCommand& cmd) {
+  const double lag_settle = kSettleTimeConstants * scenario_.plant.actuator_time_constant;
+  for (const Disturbance& d : scenario_.plant.disturbances) {
+    if (d.start < t + h_ && t < d.start + d.duration) {  // the pulse acts during this period
+      const double end = d.start + d.duration, settle = std::max(pulse_settle_, lag_settle);
+      for (DecayWindow* w : {&ee_p_, &ee_q_, &base_p_, &base_q_}) w->Event(end, settle);
+    }
+  }
+  if (samples_.singular || t < path_moves_until_) {
+    ee_p_.Event(t, lag_settle);
+    ee_q_.Event(t, lag_settle);
+  }
+  if (cmd.balance.sigma_min < scenario_.planner.xi) {  // the base can no longer be held (ERRATA P1)
+    base_p_.End("balance_arm_singular");
+    base_q_.End("balance_arm_singular");
+  }
 }
 
 bool ScenarioRun::StepAndMeasure(double t1) {
@@ -160,14 +198,10 @@ void ScenarioRun::AccumulatePeriod(double t1) {
                        : plant_.wheel_speed_limited()                 ? "wheel_speed_limit"
                                                                       : "drift";
   hold_.Sample(t1, within, reason);
-  if (t1 >= ee_window_ && t1 < ee_window_ + kRateWindowLength) {
-    ee_p_.Add(t1, e_ee_.head<3>().norm());
-    ee_q_.Add(t1, e_ee_.tail<3>().norm());
-  }
-  if (t1 >= base_window_ && t1 < base_window_ + kRateWindowLength) {
-    base_p_.Add(t1, e_base_.head<3>().norm());
-    base_q_.Add(t1, e_base_.tail<3>().norm());
-  }
+  ee_p_.Add(t1, e_ee_.head<3>().norm());
+  ee_q_.Add(t1, e_ee_.tail<3>().norm());
+  base_p_.Add(t1, e_base_.head<3>().norm());
+  base_q_.Add(t1, e_base_.tail<3>().norm());
 }
 
 void ScenarioRun::RecordSeriesRow(double t1) {
@@ -202,10 +236,15 @@ void ScenarioRun::Finish() {
   samples_.steps = steps_taken_;
   samples_.base_hold_s = hold_.hold_s;
   samples_.base_hold_end = hold_.end;
-  samples_.rate_ee_position_per_s = ee_p_.Rate();
-  samples_.rate_ee_attitude_per_s = ee_q_.Rate();
-  samples_.rate_base_position_per_s = base_p_.Rate();
-  samples_.rate_base_attitude_per_s = base_q_.Rate();
+  auto finish = [](const DecayWindow& w, double* rate, MetricInterval* window, std::string* reason) {
+    *rate = w.Rate();
+    *window = std::isfinite(w.start()) ? MetricInterval(std::make_pair(w.start(), w.end())) : std::nullopt;
+    *reason = w.Reason();
+  };
+  finish(ee_p_, &samples_.rate_ee_position_per_s, &samples_.rate_ee_position_window_s, &samples_.rate_ee_position_window);
+  finish(ee_q_, &samples_.rate_ee_attitude_per_s, &samples_.rate_ee_attitude_window_s, &samples_.rate_ee_attitude_window);
+  finish(base_p_, &samples_.rate_base_position_per_s, &samples_.rate_base_position_window_s, &samples_.rate_base_position_window);
+  finish(base_q_, &samples_.rate_base_attitude_per_s, &samples_.rate_base_attitude_window_s, &samples_.rate_base_attitude_window);
   AccumulateMetrics<MetricPhase::kFinished>(samples_, &result_.metrics);
 }
 

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "path/line_slerp_path.h"
+#include "scenario/decay_window.h"
 #include "scenario/run_scenario.h"
 
 namespace dasr {
@@ -33,22 +34,6 @@ struct HoldTracker {
   }
 };
 
-/// Least-squares slope of ln y over a window of samples, kept as running sums.
-struct LogSlope {
-  double n = 0, st = 0, sy = 0, stt = 0, sty = 0;
-  void Reset() { *this = LogSlope{}; }
-  void Add(double t, double y) {
-    if (!(y > 0)) return;
-    const double l = std::log(y);
-    n += 1, st += t, sy += l, stt += t * t, sty += t * l;
-  }
-  /// Minus the slope (a decay rate), or NaN with fewer than 10 samples.
-  double Rate() const {
-    if (n < 10) return std::numeric_limits<double>::quiet_NaN();
-    return -(n * sty - st * sy) / (n * stt - st * st);
-  }
-};
-
 /// One run of a scenario as named steps, called in order by Run(): per period PlanPeriod, StepAndMeasure,
 /// AccumulatePeriod, RecordSeriesRow and WithinBudget; Finish once. RunScenario() is its public face.
 /// Not thread-safe; one per run.
@@ -68,6 +53,9 @@ class ScenarioRun {
   /// Holds the planned rates over the period and samples the errors at its end (t1) against the
   /// desired poses then. False, with the outcome set, on a non-finite state, a singular H_0 or divergence.
   bool StepAndMeasure(double t1);
+  /// The events of the period that starts at t which excite the error channels (a pulse, the mission
+  /// or balance arm in its singular region, the path moving): they restart the decay windows.
+  void MarkEvents(double t, const PlannerCommand& cmd);
   /// The measured metrics, the base hold (ERRATA P1) and the decay-rate windows at t1.
   void AccumulatePeriod(double t1);
   /// Appends the period's SeriesRow, when the series is recorded.
@@ -99,9 +87,10 @@ class ScenarioRun {
   Vector6d e_ee_ = Vector6d::Zero(), e_base_ = Vector6d::Zero();  // at the end of the period [m; MRP]
   MetricSamples samples_;
   HoldTracker hold_;
-  LogSlope ee_p_, ee_q_, base_p_, base_q_;
-  double ee_window_;  // [s]: moves past every period spent in the singular region
-  const double base_window_;
+  // The decay windows of the end-effector and base position and attitude errors (|e_p| [m], |MRP|).
+  DecayWindow ee_p_, ee_q_, base_p_, base_q_;
+  const double path_moves_until_;  // [s]: the path's duration, or 0 if it stays at its start
+  const double pulse_settle_;      // [s]: after a pulse, the momentum estimate's transient
   long long steps_taken_ = 0;
   ScenarioResult result_;
 };

@@ -153,7 +153,11 @@ TEST(Campaign, EveryTableMetricIsALedgerColumnARequirementAndTheSeriesHasItsNewC
   const std::string csv = ledger.ExportCsv();
   std::string header = "trial,outcome,detail,inputs,u";
   for (const MetricDef& m : NumericMetrics()) header += std::string(",") + m.name;
-  EXPECT_EQ(csv.substr(0, csv.find('\n')), header + ",base_hold_end");
+  for (const TextMetricDef& m : TextMetrics()) header += std::string(",") + m.name;
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), header);
+  for (const char* text : {"base_hold_end", "rate_ee_position_window", "rate_base_attitude_window"}) {
+    EXPECT_GE(TextMetricIndex(text), 0) << text;
+  }
   for (const MetricDef& m : NumericMetrics()) {
     std::string text = testing::TestCampaignText("small");
     const std::string requirement = "max_position_error_m < 2e-3";

@@ -272,8 +272,11 @@ TEST(Cli, StatsReportsPassRatesRequirementsAndFailureDrivers) {
 
 TEST(Cli, FitIdentifiesTheRatesAndFitsThemAgainstTheGains) {
   const std::filesystem::path dir = TempDir("fit");
-  ASSERT_EQ(Dasr("run " + std::string(DASR_SOURCE_DIR) + "/tests/data/campaigns/small.toml --out " + dir.string()).exit_code, 0);
-  const Result r = Dasr("fit " + dir.string());
+  std::filesystem::create_directories(dir);
+  // The small campaign on a path that comes to rest after 0.1 s (short_S1's still moves at its end).
+  std::ofstream(dir / "settle.toml") << dasr::testing::TestCampaignText("small", "settle_S1.toml");
+  ASSERT_EQ(Dasr("run " + (dir / "settle.toml").string() + " --out " + (dir / "out").string()).exit_code, 0);
+  const Result r = Dasr("fit " + (dir / "out").string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   // Exact momentum, small plant mismatch: the end-effector position rate is the chosen gain.
   const std::size_t at = r.output.find("end-effector position");
@@ -284,6 +287,10 @@ TEST(Cli, FitIdentifiesTheRatesAndFitsThemAgainstTheGains) {
   EXPECT_EQ(trials, 40);
   EXPECT_NEAR(alpha, 1.0, 0.01) << r.output;
   EXPECT_NE(r.output.find("base position                 0             no decay windows"), std::string::npos) << r.output;
+  // Why: no pulse excites the base; every end-effector window ran to the horizon.
+  EXPECT_NE(r.output.find("base position: decay window in 0 of 40 trials; none in 40 no_event"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("end-effector position: decay window in 40 of 40 trials\n"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("warning:"), std::string::npos) << r.output;
 }
 
 TEST(Cli, BadCampaignFilesExitWithCode2AndLeaveNoDatabase) {

@@ -255,15 +255,22 @@ TEST(Metrics, EveryTableEntryIsAFieldAColumnOrTheIntervalsTwoColumns) {
   });
   std::vector<std::string> columns;
   for (const MetricDef& d : NumericMetrics()) columns.push_back(d.name);
+  std::vector<std::string> texts;
+  for (const TextMetricDef& d : TextMetrics()) texts.push_back(d.name);
+  int intervals = 0;
   for (const std::string& name : names) {
-    if (name == "singular_interval_s") {
-      EXPECT_THAT(columns, ::testing::Contains("singular_start_s"));
-      EXPECT_THAT(columns, ::testing::Contains("singular_end_s"));
-    } else if (name != "base_hold_end") {
+    const std::size_t at = name.rfind("_interval_s");
+    if (at != std::string::npos && at + 11 == name.size()) {  // X_interval_s: the columns X_start_s, X_end_s
+      EXPECT_THAT(columns, ::testing::Contains(name.substr(0, at) + "_start_s"));
+      EXPECT_THAT(columns, ::testing::Contains(name.substr(0, at) + "_end_s"));
+      ++intervals;
+    } else if (std::find(texts.begin(), texts.end(), name) == texts.end()) {
       EXPECT_THAT(columns, ::testing::Contains(name));
     }
   }
-  EXPECT_EQ(columns.size(), names.size());  // the interval's two columns make up for the text metric
+  EXPECT_EQ(intervals, 5);  // the singular interval and the four rate windows
+  EXPECT_EQ(texts.size(), 5u);  // base_hold_end and the four windows' reasons
+  EXPECT_EQ(columns.size() + texts.size(), names.size() + intervals);
   const ScenarioMetrics unrun = UnrunMetrics();
   for (const MetricDef& d : NumericMetrics()) {
     if (std::string(d.name) != "steps") {
@@ -272,6 +279,7 @@ TEST(Metrics, EveryTableEntryIsAFieldAColumnOrTheIntervalsTwoColumns) {
   }
   EXPECT_EQ(unrun.steps, 0);
   EXPECT_EQ(unrun.base_hold_end, "not_run");
+  EXPECT_EQ(unrun.rate_base_position_window, "not_run");
   EXPECT_FALSE(unrun.singular_interval_s.has_value());
 }
 

@@ -25,7 +25,7 @@ constexpr const char* kEvil = "<script>alert(\"x\")</script> & 'quoted' @macro $
 
 // The small test campaign with user text that must be escaped everywhere it appears.
 fs::path WriteEvilCampaign(const fs::path& dir) {
-  std::string text = testing::TestCampaignText("small");
+  std::string text = testing::TestCampaignText("small", "settle_S1.toml");  // a path at rest: rates to draw
   text.insert(text.find("trials = 40"), "description = '''" + std::string(kEvil) + "'''\n");
   const std::string mass = "parameter = \"robot.base.mass_kg\"\n";
   text.replace(text.find(mass), mass.size(), mass + "name = \"<i>stream</i> & 'x'\"\n");

@@ -61,7 +61,7 @@ inline std::string TestCampaign(const std::string& name) {
 }
 
 /// The campaign the kill-and-resume tests run: the shipped default (64 trials of the 20-s S1), or,
-/// in a sanitizer build, where a trial is about 30 times slower, the same 64 trials over the first
+/// in a sanitizer build, where a trial is about 30 times slower, the same 64 trials over the first half
 /// second of S1, so that those tests keep their meaning within minutes.
 inline std::string KillableCampaign() {
 #ifdef DASR_SANITIZED
@@ -71,11 +71,12 @@ inline std::string KillableCampaign() {
 #endif
 }
 
-/// Its text with its scenario named by absolute path, so that it can be written anywhere.
-inline std::string TestCampaignText(const std::string& name) {
+/// Its text with its scenario (short_S1.toml, or another file of tests/data) named by absolute
+/// path, so that it can be written anywhere.
+inline std::string TestCampaignText(const std::string& name, const std::string& scenario = "short_S1.toml") {
   std::string text = ReadAll(TestCampaign(name));
   const std::string relative = "\"../short_S1.toml\"";
-  text.replace(text.find(relative), relative.size(), "\"" + std::string(DASR_SOURCE_DIR) + "/tests/data/short_S1.toml\"");
+  text.replace(text.find(relative), relative.size(), "\"" + std::string(DASR_SOURCE_DIR) + "/tests/data/" + scenario + "\"");
   return text;
 }
 #endif
