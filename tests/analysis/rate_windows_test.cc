@@ -13,6 +13,7 @@
 #include "analysis/rate_fit.h"
 #include "campaign/campaign.h"
 #include "campaign/ledger.h"
+#include "campaign/metrics.h"
 #include "campaign/run_campaign.h"
 #include "scenario/run_scenario.h"
 #include "scenario/scenario_file.h"
@@ -135,6 +136,33 @@ TEST(RateWindows, PaperSingularityEndEffectorRatesAreTheGains) {
                 c.channel.c_str(), Alpha(c), c.windows, c.from_series);
     EXPECT_NEAR(Alpha(c), 1.0, 0.01) << c.channel;
   }
+}
+
+TEST(RateWindows, ARateThatFollowsAPulsesTimingIsFlagged) {
+  // Rows whose base rate grows with the pulse's start, as the old fixed window's did with its
+  // duration: the correlation IdentifyCampaignRates reports is +1 (dasr fit warns above 0.8); a
+  // pulse duration that does not vary has none.
+  Campaign c = LoadCampaign("paper_disturbance");
+  c.trials = 10;
+  const std::string dir = testing::TempDir("rate_windows_flagged").string();
+  Ledger ledger(dir, c, /*fresh=*/true);
+  for (int i = 0; i < c.trials; ++i) {
+    Ledger::Row row{i, "pass", "", "", "[]", std::vector<double>(NumericMetrics().size(), NAN),
+                    std::vector<std::string>(TextMetrics().size(), "departure")};
+    row.inputs = "{\"disturbances[0].start_s\": " + std::to_string(5.0 + 0.1 * i) + ", \"disturbances[0].duration_s\": 0.05}";
+    row.metrics[MetricIndex("rate_base_position_per_s")] = 1.5 + 0.1 * i;
+    row.metrics[MetricIndex("rate_base_position_window_start_s")] = 7.0;
+    row.metrics[MetricIndex("rate_base_position_window_end_s")] = 9.0;
+    ledger.InsertRow(row);
+  }
+  const std::vector<ChannelRates> channels = IdentifyCampaignRates(ledger, ledger.Rows(), c, 0.9);
+  const ChannelRates& base = channels[2];
+  ASSERT_EQ(base.channel, "base position");
+  EXPECT_EQ(base.windows, c.trials);
+  ASSERT_EQ(base.unrelated.size(), 1u);
+  EXPECT_EQ(base.unrelated[0].first, "disturbances[0].start_s");
+  EXPECT_DOUBLE_EQ(base.unrelated[0].second, 1.0);
+  EXPECT_EQ(channels[3].no_window.at("departure"), c.trials);  // no attitude window in these rows
 }
 
 }  // namespace
