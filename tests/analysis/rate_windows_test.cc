@@ -22,10 +22,15 @@
 namespace dasr::analysis {
 namespace {
 
-#ifdef DASR_SANITIZED
-constexpr int kCampaignTrials = 6;  // a trial is about 30 times slower under the sanitizers
-#else
 constexpr int kCampaignTrials = 40;
+
+// The first kCampaignTrials trials of a shipped 20-s campaign take about 80 s each under the
+// sanitizers, where a trial is about 30 times slower; what they check there (the window code) the
+// S2 tests above run too, so the sanitizer builds leave these statistics to the ordinary suite.
+#ifdef DASR_SANITIZED
+#define DASR_SKIP_WHOLE_CAMPAIGNS() GTEST_SKIP() << "20-s campaigns: the ordinary suite's (tests/analysis/rate_windows_test.cc)"
+#else
+#define DASR_SKIP_WHOLE_CAMPAIGNS() static_cast<void>(0)
 #endif
 
 // S2 with the base gain k_0 and the momentum filter's time constant tau [s].
@@ -108,6 +113,7 @@ std::vector<ChannelRates> CampaignRates(const std::string& name) {
 double Alpha(const ChannelRates& c) { return c.kind == ChannelRates::Kind::kLine ? c.fit.alpha : c.ratio; }
 
 TEST(RateWindows, PaperDisturbanceBaseRatesAreTheGainsAndFollowNoPulseTiming) {
+  DASR_SKIP_WHOLE_CAMPAIGNS();
   const std::vector<ChannelRates> channels = CampaignRates("paper_disturbance");
   for (const ChannelRates& c : channels) {
     if (c.channel.rfind("base", 0) != 0) continue;
@@ -120,14 +126,13 @@ TEST(RateWindows, PaperDisturbanceBaseRatesAreTheGainsAndFollowNoPulseTiming) {
     EXPECT_FALSE(c.unrelated.empty()) << c.channel;  // the campaign disperses the pulse's start and duration
     for (const auto& [input, rho] : c.unrelated) {
       std::printf("measured:   Spearman with %s %+.3f\n", input.c_str(), rho);
-#ifndef DASR_SANITIZED  // a rank correlation of 6 trials says nothing
       EXPECT_LT(std::abs(rho), 0.5) << c.channel << " against " << input;
-#endif
     }
   }
 }
 
 TEST(RateWindows, PaperSingularityEndEffectorRatesAreTheGains) {
+  DASR_SKIP_WHOLE_CAMPAIGNS();
   const std::vector<ChannelRates> channels = CampaignRates("paper_singularity");
   for (const ChannelRates& c : channels) {
     if (c.channel.rfind("end-effector", 0) != 0) continue;
