@@ -22,15 +22,12 @@
 namespace dasr::analysis {
 namespace {
 
-constexpr int kCampaignTrials = 40;
-
-// The first kCampaignTrials trials of a shipped 20-s campaign take about 80 s each under the
-// sanitizers, where a trial is about 30 times slower; what they check there (the window code) the
-// S2 tests above run too, so the sanitizer builds leave these statistics to the ordinary suite.
 #ifdef DASR_SANITIZED
-#define DASR_SKIP_WHOLE_CAMPAIGNS() GTEST_SKIP() << "20-s campaigns: the ordinary suite's (tests/analysis/rate_windows_test.cc)"
+// A 20-s trial is about 30 times slower under the sanitizers: three trials, the fewest alpha with
+// one gain is computed from; the rank-correlation check needs the ordinary suite's forty.
+constexpr int kCampaignTrials = 3;
 #else
-#define DASR_SKIP_WHOLE_CAMPAIGNS() static_cast<void>(0)
+constexpr int kCampaignTrials = 40;
 #endif
 
 // S2 with the base gain k_0 and the momentum filter's time constant tau [s].
@@ -113,7 +110,6 @@ std::vector<ChannelRates> CampaignRates(const std::string& name) {
 double Alpha(const ChannelRates& c) { return c.kind == ChannelRates::Kind::kLine ? c.fit.alpha : c.ratio; }
 
 TEST(RateWindows, PaperDisturbanceBaseRatesAreTheGainsAndFollowNoPulseTiming) {
-  DASR_SKIP_WHOLE_CAMPAIGNS();
   const std::vector<ChannelRates> channels = CampaignRates("paper_disturbance");
   for (const ChannelRates& c : channels) {
     if (c.channel.rfind("base", 0) != 0) continue;
@@ -126,13 +122,14 @@ TEST(RateWindows, PaperDisturbanceBaseRatesAreTheGainsAndFollowNoPulseTiming) {
     EXPECT_FALSE(c.unrelated.empty()) << c.channel;  // the campaign disperses the pulse's start and duration
     for (const auto& [input, rho] : c.unrelated) {
       std::printf("measured:   Spearman with %s %+.3f\n", input.c_str(), rho);
+#ifndef DASR_SANITIZED
       EXPECT_LT(std::abs(rho), 0.5) << c.channel << " against " << input;
+#endif
     }
   }
 }
 
 TEST(RateWindows, PaperSingularityEndEffectorRatesAreTheGains) {
-  DASR_SKIP_WHOLE_CAMPAIGNS();
   const std::vector<ChannelRates> channels = CampaignRates("paper_singularity");
   for (const ChannelRates& c : channels) {
     if (c.channel.rfind("end-effector", 0) != 0) continue;
