@@ -9,7 +9,9 @@
 namespace dasr {
 
 std::string FitCampaignText(const std::string& dir, double confidence) {
-  Ledger ledger(dir);
+  // The rates and fits are stored beside the rows when the folder may be written; printed either way.
+  const bool store = Ledger::Writable(dir);
+  Ledger ledger(dir, store ? Ledger::Access::kUpdate : Ledger::Access::kRead);
   const Campaign campaign = StoredCampaign(ledger);
   const std::vector<Ledger::Row> rows = ledger.Rows();
   const std::vector<analysis::ChannelRates> channels = analysis::IdentifyCampaignRates(ledger, rows, campaign, confidence);
@@ -20,7 +22,7 @@ std::string FitCampaignText(const std::string& dir, double confidence) {
                      "series fits");
   std::string channel_notes;
   for (const analysis::ChannelRates& c : channels) {
-    ledger.InOneTransaction([&] {
+    if (store) ledger.InOneTransaction([&] {
       for (const analysis::TrialRate& r : c.trials) ledger.StoreTrialRate(r.trial, c.channel, r.k_hat, r.se, r.quality, r.source);
     });
     channel_notes += fmt::format("  {}: decay window in {} of {} trials", c.channel, c.windows, rows.size());
@@ -45,10 +47,11 @@ std::string FitCampaignText(const std::string& dir, double confidence) {
       case analysis::ChannelRates::Kind::kLine:
         out += fmt::format("{:<24} {:>6}   {:.4f} [{:.4f}, {:.4f}]   {:+.4f} [{:+.4f}, {:+.4f}] {:>10}\n", c.channel, fit.n,
                            fit.alpha, fit.alpha_lower, fit.alpha_upper, fit.beta, fit.beta_lower, fit.beta_upper, c.from_series);
-        ledger.StoreFit(c.channel, fit.n, fit.alpha, fit.alpha_lower, fit.alpha_upper, fit.beta, fit.beta_lower, fit.beta_upper);
+        if (store) ledger.StoreFit(c.channel, fit.n, fit.alpha, fit.alpha_lower, fit.alpha_upper, fit.beta, fit.beta_lower, fit.beta_upper);
         break;
     }
   }
+  if (!store) out += fmt::format("\n(not stored: {} is read-only)\n", dir);
   out += "\ndecay windows (each row's rate_*_window_start_s, _end_s; why a trial has none: rate_*_window)\n" + channel_notes;
   return out;
 }

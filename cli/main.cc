@@ -1,6 +1,9 @@
 // dasr — the command line. Each subcommand is a thin layer over the engine; input errors
 // (InputError, bad command-line arguments) print one message and exit with code 2.
 #include <CLI/CLI.hpp>
+#include <charconv>
+#include <string_view>
+#include <utility>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -14,6 +17,7 @@
 #include "campaign/campaign.h"
 #include "campaign/ledger.h"
 #include "campaign/input_space.h"
+#include "campaign/merge_shards.h"
 #include "campaign/metrics.h"
 #include "campaign/parameters.h"
 #include "campaign/run_campaign.h"
@@ -36,6 +40,7 @@
 namespace {
 
 constexpr int kExitInputError = 2;
+constexpr int kMaxThreads = 4096;
 
 // Set when an MPI launcher started this process (mpirun -n N dasr run ...).
 std::unique_ptr<dasr::cluster::MpiSession> mpi;
@@ -58,6 +63,7 @@ int RunOneScenario(const std::string& path_or_name, const std::string& planner, 
   if (!planner.empty()) scenario.planner = dasr::PlannerOptions::ForName(planner, scenario.planner);
   dasr::RunOptions options;
   options.record_series = !series_path.empty();
+  if (options.record_series) dasr::DemandSeriesFits(scenario, "--series");
   const dasr::ScenarioResult result = dasr::RunScenario(scenario, options);
   if (!series_path.empty()) dasr::WriteSeriesCsv(series_path, result.series);
   if (json) {
@@ -78,6 +84,25 @@ struct RunArgs {
   bool list_parameters = false;
   std::string shard;
 };
+
+// A whole number in [0, max] written in full (no sign, no spaces, nothing after it), or nullopt.
+std::optional<int> WholeNumber(std::string_view text, int max) {
+  int value = -1;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (text.empty() || error != std::errc() || end != text.data() + text.size() || value < 0 || value > max) return std::nullopt;
+  return value;
+}
+
+// "i/n" with 0 <= i < n, or nullopt.
+std::optional<std::pair<int, int>> ParseShard(const std::string& text) {
+  constexpr int kMaxShards = 1 << 20;
+  const std::size_t slash = text.find('/');
+  if (slash == std::string::npos) return std::nullopt;
+  const std::optional<int> i = WholeNumber(std::string_view(text).substr(0, slash), kMaxShards);
+  const std::optional<int> n = WholeNumber(std::string_view(text).substr(slash + 1), kMaxShards);
+  if (!i || !n || *i >= *n) return std::nullopt;
+  return std::pair{*i, *n};
+}
 
 // This program's own path, so that the report's replay commands can be pasted anywhere.
 std::string ProgramPath() {
@@ -102,6 +127,8 @@ int RunCampaignCommand(const RunArgs& args) {
     if (IsRoot()) std::fputs(dasr::FormatParameterTable().c_str(), stdout);
     return 0;
   }
+  const std::optional<std::pair<int, int>> shard = args.shard.empty() ? std::pair{0, 1} : ParseShard(args.shard);
+  if (!shard) throw dasr::InputError("--shard " + args.shard + ": expected i/n, two whole numbers with 0 <= i < n (as in 0/4)");
   if (args.dry_run) {
     if (IsRoot()) std::fputs(dasr::FormatDryRun(dasr::LoadCampaign(args.campaign)).c_str(), stdout);
     return 0;
@@ -115,15 +142,8 @@ int RunCampaignCommand(const RunArgs& args) {
   options.threads = args.threads;
   options.fresh = args.fresh;
   options.stop_rule = dasr::analysis::MakeEarlyStopRule;
-  if (!args.shard.empty()) {
-    int i = -1, n = -1;
-    char slash = 0;
-    if (std::sscanf(args.shard.c_str(), "%d%c%d", &i, &slash, &n) != 3 || slash != '/' || n < 1 || i < 0 || i >= n) {
-      throw dasr::InputError("--shard " + args.shard + ": expected i/n with 0 <= i < n");
-    }
-    options.shard_index = i;
-    options.shard_count = n;
-  }
+  options.shard_index = shard->first;
+  options.shard_count = shard->second;
   if (IsRoot()) {
     std::printf("campaign %s: %lld trials of scenario %s, seed %llu -> %s%s\n", campaign.name.c_str(),
                 static_cast<long long>(campaign.trials), campaign.base.name.c_str(),
@@ -160,6 +180,7 @@ int ReplayCommand(const std::string& dir, long long trial, const std::string& ou
     throw dasr::InputError("TRIAL " + std::to_string(trial) + ": the campaign has trials 0 to " + std::to_string(campaign.trials - 1));
   }
   // A recorded trial reruns from its stored point u of the input space, whichever sampler chose it.
+  dasr::DemandSeriesFits(campaign.base, "dasr replay");
   const std::optional<dasr::Ledger::Row> stored = ledger.StoredRow(trial);
   dasr::TrialRecord record;
   if (stored) {
@@ -193,15 +214,12 @@ int ReplayCommand(const std::string& dir, long long trial, const std::string& ou
 }
 
 int MergeCommand(const std::string& out, const std::vector<std::string>& shards) {
-  const dasr::Ledger first(shards.front());
-  const dasr::Campaign campaign = dasr::ParseCampaign(first.Manifest("campaign_text"), first.Manifest("campaign_source"));
-  dasr::Ledger merged(out, campaign, /*fresh=*/false);
-  for (const std::string& shard : shards) {
-    const std::int64_t added = merged.MergeFrom(shard);
-    std::printf("merged %s: %lld trials added\n", shard.c_str(), static_cast<long long>(added));
+  const dasr::MergeSummary merged = dasr::MergeShards(out, shards);
+  for (std::size_t i = 0; i < shards.size(); ++i) {
+    std::printf("merged %s: %lld trials added\n", shards[i].c_str(), static_cast<long long>(merged.added[i]));
   }
-  std::printf("%s: %zu of %lld trials\n", merged.path().c_str(), merged.DoneTrials().size(),
-              static_cast<long long>(campaign.trials));
+  std::printf("%s: %lld of %lld trials\n", merged.path.c_str(), static_cast<long long>(merged.recorded),
+              static_cast<long long>(merged.trials));
   return 0;
 }
 
@@ -210,6 +228,22 @@ int WritePaper(const std::string& outdir) {
   std::printf("%s\n", report.table_markdown.c_str());
   for (const std::string& file : report.files) std::printf("wrote %s\n", file.c_str());
   return 0;
+}
+
+// The message for a first argument that names no command (or for no command at all), or "".
+std::string UnknownCommand(const CLI::App& app, int argc, char** argv) {
+  std::string names;
+  for (const CLI::App* command : app.get_subcommands([](const CLI::App*) { return true; })) {
+    names += (names.empty() ? "" : ", ") + command->get_name();
+  }
+  const std::string hint = "; the commands are " + names + " (dasr --help describes them, dasr COMMAND --help each)";
+  if (argc < 2) return "no command given" + hint;
+  const std::string first = argv[1];
+  if (first.starts_with("-")) return "";  // --help, --version, or an error CLI11 explains
+  for (const CLI::App* command : app.get_subcommands([](const CLI::App*) { return true; })) {
+    if (command->get_name() == first) return "";
+  }
+  return "unknown command '" + first + "'" + hint;
 }
 
 }  // namespace
@@ -223,7 +257,14 @@ int main(int argc, char** argv) {
   CLI::App* run = app.add_subcommand("run", "Run a campaign (default: the built-in 'default' campaign) into a database");
   run->add_option("CAMPAIGN", run_args.campaign, "campaign file (TOML) or shipped name")->capture_default_str();
   run->add_option("--out", run_args.out, "output folder (default: runs/<campaign name>)");
-  run->add_option("--threads", run_args.threads, "worker threads (default: every core)")->check(CLI::PositiveNumber);
+  run->add_option("--threads", run_args.threads, "worker threads (default: every core)")
+      ->check(CLI::Validator(
+          [](const std::string& text) {
+            return WholeNumber(text, kMaxThreads).value_or(0) >= 1
+                       ? std::string()
+                       : "expected a whole number of threads from 1 to " + std::to_string(kMaxThreads) + " (got " + text + ")";
+          },
+          "N"));
   run->add_flag("--fresh", run_args.fresh, "delete an existing database of this folder first");
   run->add_flag("!--no-report", run_args.report, "do not write the report (DIR/report) at the end");
   run->add_option("--shard", run_args.shard, "run only the trials i, i+n, i+2n, ... (i/n), for array jobs");
@@ -276,6 +317,10 @@ int main(int argc, char** argv) {
   paper->add_option("OUTDIR", paper_dir, "output folder (created if missing)")->required();
 
   if (dasr::cluster::LaunchedByMpi()) mpi = std::make_unique<dasr::cluster::MpiSession>(&argc, &argv);
+  if (const std::string unknown = UnknownCommand(app, argc, argv); !unknown.empty()) {
+    if (IsRoot()) std::fprintf(stderr, "dasr: error: %s\n", unknown.c_str());
+    return kExitInputError;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -18,8 +18,10 @@ add_library(dasr_engine STATIC
   campaign/campaign.cc
   campaign/coordinator.cc
   campaign/dispersion.cc
+  campaign/folder_lock.cc
   campaign/input_space.cc
   campaign/ledger.cc
+  campaign/merge_shards.cc
   campaign/metrics.cc
   campaign/parameters.cc
   campaign/run_campaign.cc

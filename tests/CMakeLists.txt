@@ -37,6 +37,10 @@ dasr_add_test(cli_test SOURCES cli/cli_test.cc DEPS nlohmann_json::nlohmann_json
 target_compile_definitions(cli_test PRIVATE DASR_BINARY="$<TARGET_FILE:dasr>")
 add_dependencies(cli_test dasr)
 target_include_directories(cli_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+dasr_add_test(misuse_test SOURCES cli/misuse_test.cc DEPS SQLiteCpp SLOW)
+target_compile_definitions(misuse_test PRIVATE DASR_BINARY="$<TARGET_FILE:dasr>")
+add_dependencies(misuse_test dasr)
+target_include_directories(misuse_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
 dasr_add_test(report_data_test SOURCES reports/report_data_test.cc DEPS dasr::reports)
 target_include_directories(report_data_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -181,6 +181,9 @@ Campaign ParseCampaign(const std::string& text, const std::string& source) {
   BindInputs(root, &c);
   ReadRequirements(root, &c);
   ReadRetention(root, &c.retention);
+  if (c.retention.failures || c.retention.worst_count > 0 || c.retention.random_count > 0) {
+    DemandSeriesFits(c.base, source + ": [retention] keeps time series (failures = false keeps none)");
+  }
   ReadEarlyStop(root, &c);
   MakeDesign(root, &c);
   root.Finish();

@@ -68,7 +68,7 @@ const CampaignRunOptions& Checked(const Campaign& c, const CampaignRunOptions& o
 }  // namespace
 
 CampaignCoordinator::CampaignCoordinator(const Campaign& campaign, const CampaignRunOptions& options)
-    : campaign_(campaign), options_(Checked(campaign, options)), start_(Clock::now()), ledger_(options.out_dir, campaign, options.fresh) {
+    : campaign_(campaign), options_(Checked(campaign, options)), start_(Clock::now()), noted_(start_), ledger_(options.out_dir, campaign, options.fresh) {
   // Early stop works on the whole campaign in one ledger (not on shards).
   early_stop_ = campaign.early_stop.enabled && options.shard_count == 1;
   const std::string stopped_at_text = ledger_.Manifest("stopped_at");
@@ -108,6 +108,15 @@ void CampaignCoordinator::Record(const Ledger::Row& row) {
     if (n >= 0) stop_at_ = n;
   }
   progress_->Update(static_cast<std::int64_t>(done_.size()) + recorded_now_, failures_);
+  NoteRunTime(/*final=*/false);
+}
+
+void CampaignCoordinator::NoteRunTime(bool final) {
+  const Clock::time_point now = Clock::now();
+  const double seconds = std::chrono::duration<double>(now - noted_).count();
+  if (!final && seconds < 1.0) return;
+  ledger_.RecordRunTime(seconds);
+  noted_ = now;
 }
 
 TrialQueue CampaignCoordinator::EndRows() {
@@ -136,7 +145,10 @@ TrialQueue CampaignCoordinator::EndRows() {
   return TrialQueue::List(std::move(to_record));
 }
 
-void CampaignCoordinator::RecordSeries(std::int64_t trial, const std::string& csv) { ledger_.InsertSeries(trial, csv); }
+void CampaignCoordinator::RecordSeries(std::int64_t trial, const std::string& csv) {
+  ledger_.InsertSeries(trial, csv);
+  NoteRunTime(/*final=*/false);
+}
 
 CampaignSummary CampaignCoordinator::Finish() {
   progress_->Update(in_shard_, failures_, /*final=*/true);
@@ -147,8 +159,8 @@ CampaignSummary CampaignCoordinator::Finish() {
   summary_.timed_out = counts[ToString(TrialOutcome::kTimedOut)];
   summary_.recorded = summary_.passed + summary_.violated + summary_.failed + summary_.timed_out;
   summary_.series_kept = ledger_.SeriesCount();
-  summary_.seconds = std::chrono::duration<double>(Clock::now() - start_).count();
-  ledger_.RecordRunTime(summary_.seconds);
+  NoteRunTime(/*final=*/true);
+  summary_.seconds = std::chrono::duration<double>(noted_ - start_).count();
   return summary_;
 }
 

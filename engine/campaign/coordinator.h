@@ -40,9 +40,13 @@ class CampaignCoordinator {
   CampaignSummary Finish();
 
  private:
+  /// Adds the time since the last note to the manifest's run_seconds once a second has passed (or
+  /// always, when `final`), so that a killed run's time is counted too.
+  void NoteRunTime(bool final);
+
   const Campaign& campaign_;
   CampaignRunOptions options_;
-  std::chrono::steady_clock::time_point start_;
+  std::chrono::steady_clock::time_point start_, noted_;
   Ledger ledger_;
   std::vector<std::int64_t> done_;  ///< trials of this shard recorded before this run, sorted
   std::int64_t in_shard_ = 0, recorded_now_ = 0, failures_ = 0;

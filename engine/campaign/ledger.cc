@@ -1,7 +1,9 @@
 #include "campaign/ledger.h"
 
 #include <SQLiteCpp/SQLiteCpp.h>
+#include <cctype>
 #include <chrono>
+#include <cstring>
 #include <cmath>
 #include <ctime>
 #include <filesystem>
@@ -10,6 +12,7 @@
 #include <set>
 #include <unistd.h>
 
+#include "campaign/folder_lock.h"
 #include "campaign/input_space.h"
 #include "campaign/metrics.h"
 #include "common/input_error.h"
@@ -26,6 +29,19 @@ std::string Host() {
   return name;
 }
 
+// `path` as the path of an SQLite URI: every byte but unreserved ones and '/' percent-encoded.
+std::string UriPath(const std::string& path) {
+  std::string out;
+  for (const char c : path) {
+    if (std::isalnum(static_cast<unsigned char>(c)) || std::strchr("/-._~", c) != nullptr) {
+      out += c;
+    } else {
+      out += fmt::format("%{:02X}", static_cast<unsigned char>(c));
+    }
+  }
+  return out;
+}
+
 std::string NowUtc() {
   const std::time_t t = std::time(nullptr);
   char text[64];
@@ -35,10 +51,9 @@ std::string NowUtc() {
 
 }  // namespace
 
-Ledger::Ledger(const std::string& dir, const Campaign& campaign, bool fresh) {
+Ledger::Ledger(const std::string& dir, const Campaign& campaign, bool fresh)
+    : lock_(std::make_unique<FolderLock>(dir, "run")) {
   std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw InputError(dir + ": cannot create directory (" + ec.message() + ")");
   path_ = (std::filesystem::path(dir) / kFileName).string();
   if (fresh) {
     for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(path_ + suffix, ec);
@@ -75,16 +90,35 @@ Ledger::Ledger(const std::string& dir, const Campaign& campaign, bool fresh) {
   }
 }
 
-Ledger::Ledger(const std::string& dir) {
+Ledger::Ledger(const std::string& dir, Access access) {
   path_ = (std::filesystem::path(dir) / kFileName).string();
   if (!std::filesystem::exists(path_)) throw InputError(dir + ": no campaign database (" + kFileName + ") here");
-  try {
-    db_ = std::make_unique<SQLite::Database>(path_, SQLite::OPEN_READWRITE);
+  const auto open = [&](const std::string& name, int flags) {
+    db_ = std::make_unique<SQLite::Database>(name, flags);
     db_->setBusyTimeout(10000);
-    CheckSchema();
+    CheckSchema();  // the first read: where a read-only WAL database fails
+  };
+  try {
+    open(path_, access == Access::kUpdate ? SQLite::OPEN_READWRITE : SQLite::OPEN_READONLY);
   } catch (const SQLite::Exception& e) {
-    throw InputError(path_ + ": cannot open the campaign database (" + e.what() + ")");
+    // Reading a WAL database needs its -shm file, which SQLite cannot create in a folder this process
+    // cannot write. With no -wal file there either, no writer is active and the database file holds
+    // every committed row: it is read as immutable.
+    std::error_code ec;
+    if (access == Access::kUpdate || Writable(dir) || std::filesystem::exists(path_ + "-wal", ec)) {
+      throw InputError(path_ + ": cannot open the campaign database (" + e.what() + ")");
+    }
+    try {
+      open("file:" + UriPath(std::filesystem::absolute(path_).string()) + "?immutable=1", SQLite::OPEN_READONLY | SQLite::OPEN_URI);
+    } catch (const SQLite::Exception& again) {
+      throw InputError(path_ + ": cannot open the campaign database (" + again.what() + ")");
+    }
   }
+}
+
+bool Ledger::Writable(const std::string& dir) {
+  const std::string path = (std::filesystem::path(dir) / kFileName).string();
+  return access(dir.c_str(), W_OK) == 0 && (access(path.c_str(), W_OK) == 0 || access(path.c_str(), F_OK) != 0);
 }
 
 void Ledger::CheckSchema() const {

@@ -18,6 +18,8 @@ class Statement;
 
 namespace dasr {
 
+class FolderLock;
+
 /// One campaign's durable record: DIR/campaign.sqlite in WAL mode, with a manifest (campaign text
 /// and hash, seed, program version, start time, host) and one row per trial, keyed by its index,
 /// committed as it arrives. Rows hold only deterministic values, so separate processes (shards,
@@ -27,12 +29,18 @@ class Ledger {
  public:
   static constexpr const char* kFileName = "campaign.sqlite";
 
-  /// Opens DIR's ledger for `campaign`, creating DIR and the database if missing. An existing
-  /// ledger of a different campaign (another hash) is refused with InputError unless `fresh`, which
-  /// deletes it first.
+  /// Opens DIR's ledger for `campaign` as its one writer (DIR's FolderLock: InputError "another dasr
+  /// run (pid N) is writing DIR" while another process writes it), creating DIR and the database if
+  /// missing. An existing ledger of a different campaign (another hash) is refused with InputError
+  /// unless `fresh`, which deletes it first.
   Ledger(const std::string& dir, const Campaign& campaign, bool fresh);
-  /// Opens an existing ledger read-only (export, replay); InputError if there is none.
-  explicit Ledger(const std::string& dir);
+  /// How an existing ledger is opened: to read (stats, export, report, replay; works in a folder the
+  /// user cannot write), or to add derived tables (dasr fit's rates and fits).
+  enum class Access { kRead, kUpdate };
+  /// Opens an existing ledger; InputError if there is none.
+  explicit Ledger(const std::string& dir, Access access = Access::kRead);
+  /// Whether this process may write DIR's ledger (the folder and the database file are writable).
+  static bool Writable(const std::string& dir);
   ~Ledger();
 
   const std::string& path() const { return path_; }
@@ -52,8 +60,8 @@ class Ledger {
   /// The trial table as CSV (header row; metrics with 17 significant digits), ordered by trial.
   std::string ExportCsv() const;
   void SetManifest(const std::string& key, const std::string& value);
-  /// Adds a run's wall time to the manifest's `run_seconds` (summed over resumed runs) and sets
-  /// `finish_time` to now (UTC).
+  /// Adds wall time of a run to the manifest's `run_seconds` (summed over runs, killed ones too: the
+  /// runner adds its time every second) and sets `finish_time` to now (UTC).
   void RecordRunTime(double seconds);
   /// One stored trial row: metrics by NumericMetrics() order (NaN for NULL), texts by TextMetrics()
   /// order. What travels between processes (MPI ranks) for a finished trial.
@@ -97,6 +105,7 @@ class Ledger {
   /// The rows `where` selects (an SQL condition on `trial`, or "1"), ordered by trial.
   std::vector<Row> SelectRows(const std::string& where, std::int64_t trial = -1) const;
   std::string path_;
+  std::unique_ptr<FolderLock> lock_;  ///< the writer's (before db_: released after it closes)
   std::unique_ptr<SQLite::Database> db_;
   std::unique_ptr<SQLite::Statement> insert_row_;  ///< prepared once (after db_: destroyed first)
 };

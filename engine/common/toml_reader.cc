@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fmt/ranges.h>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <toml++/toml.h>
@@ -70,8 +71,17 @@ TomlReader TomlReader::Parse(std::string_view text, const std::string& source) {
 }
 
 std::string TomlReader::ReadFile(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a folder, not a file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open file");
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  if (size > kMaxFileBytes) {
+    throw InputError(path + ": " + std::to_string(size) + " bytes; an input file is at most " + std::to_string(kMaxFileBytes) +
+                     " bytes");
+  }
+  in.seekg(0);
   std::ostringstream text;
   text << in.rdbuf();
   if (in.bad()) throw InputError(path + ": cannot read file");
@@ -93,6 +103,10 @@ void TomlReader::FailAt(const toml::node* node, const std::string& key, const st
 
 void TomlReader::Fail(const std::string& key, const std::string& problem) const {
   FailAt(table_->get(key), key, problem);
+}
+
+void TomlReader::AtMost(const std::string& key, double magnitude, double max, const std::string& unit) const {
+  if (!(magnitude <= max)) Fail(key, "must be at most " + Show(max) + " " + unit);
 }
 
 const toml::node& TomlReader::Require(const std::string& key) {

@@ -24,7 +24,9 @@ class TomlReader {
  public:
   /// Parses `text`; `source` names it in messages (usually the file path).
   static TomlReader Parse(std::string_view text, const std::string& source);
-  /// Reads a whole file; a missing or unreadable file is an InputError.
+  /// The largest input file read (robots, scenarios and campaigns are a few kB).
+  static constexpr long long kMaxFileBytes = 16 << 20;
+  /// Reads a whole file; a missing, unreadable or oversized file, or a folder, is an InputError.
   static std::string ReadFile(const std::string& path);
 
   TomlReader(const TomlReader&) = delete;
@@ -63,6 +65,9 @@ class TomlReader {
   void Finish() const;
 
   [[noreturn]] void Fail(const std::string& key, const std::string& problem) const;
+  /// Fails (naming key and value) unless `magnitude`, a value read from `key`, is at most `max`;
+  /// `unit` follows max in the message ("kg", "m in every component").
+  void AtMost(const std::string& key, double magnitude, double max, const std::string& unit) const;
   /// "table.key" as it appears in messages.
   std::string PathOf(const std::string& key) const;
   const std::string& source() const { return *source_; }

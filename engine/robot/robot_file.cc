@@ -14,13 +14,37 @@ namespace {
 
 constexpr double kDegToRad = std::numbers::pi / 180.0;
 
+// Bounds that catch a slip of units or digits (1e308 kg, millimetres written as metres) long before a
+// product of them overflows; the International Space Station is 4.2e5 kg and 110 m across.
+constexpr double kMaxMass = 1e9;                                    // [kg]
+constexpr double kMaxLength = 1e3;                                  // [m]
+constexpr double kMaxInertia = kMaxMass * kMaxLength * kMaxLength;  // [kg m^2]
+
+double Mass(TomlReader& t, const std::string& key) {
+  const double m = t.PositiveNumber(key);
+  t.AtMost(key, m, kMaxMass, "kg");
+  return m;
+}
+
+Eigen::Matrix3d Inertia(TomlReader& t, const std::string& key) {
+  const Eigen::Matrix3d I = t.Inertia(key);
+  t.AtMost(key, I.cwiseAbs().maxCoeff(), kMaxInertia, "kg m^2 in every entry");
+  return I;
+}
+
+Eigen::Vector3d Length3(TomlReader& t, const std::string& key) {
+  const Eigen::Vector3d p = t.Vector3(key);
+  t.AtMost(key, p.cwiseAbs().maxCoeff(), kMaxLength, "m in every component");
+  return p;
+}
+
 LinkParams ReadLink(TomlReader& t) {
   LinkParams link;
-  link.mass = t.PositiveNumber("mass_kg");
-  link.inertia = t.Inertia("inertia_kgm2");
+  link.mass = Mass(t, "mass_kg");
+  link.inertia = Inertia(t, "inertia_kgm2");
   link.axis = t.Direction("axis");
-  link.a = t.Vector3("a_m");
-  link.b = t.Vector3("b_m");
+  link.a = Length3(t, "a_m");
+  link.b = Length3(t, "b_m");
   t.Finish();
   return link;
 }
@@ -28,7 +52,7 @@ LinkParams ReadLink(TomlReader& t) {
 ArmParams ReadArm(TomlReader& t) {
   ArmParams arm;
   arm.mount_angle = t.Number("mount_angle_deg") * kDegToRad;
-  arm.b0 = t.Vector3("b0_m");
+  arm.b0 = Length3(t, "b0_m");
   std::vector<TomlReader> links = t.TableArray("links");
   if (links.empty()) t.Fail("links", "an arm needs at least one link");
   if (links.size() > kMaxArmJoints) {
@@ -43,6 +67,7 @@ WheelParams ReadWheel(TomlReader& t) {
   WheelParams wheel;
   wheel.axis = t.Direction("axis");
   wheel.spin_inertia = t.PositiveNumber("spin_inertia_kgm2");
+  t.AtMost("spin_inertia_kgm2", wheel.spin_inertia, kMaxInertia, "kg m^2");
   t.Finish();
   return wheel;
 }
@@ -51,7 +76,7 @@ WheelParams ReadWheel(TomlReader& t) {
 
 InitialStateParams ReadInitialState(TomlReader& t, const RobotParams& robot) {
   InitialStateParams s;
-  s.p_NC0 = t.Vector3("base_position_m");
+  s.p_NC0 = Length3(t, "base_position_m");
   s.q_NB = Eigen::Quaterniond(RotationFromEuler(t.Vector3("base_attitude_euler_deg") * kDegToRad));
   s.theta_a = t.Vector("mission_arm_joints_rad", static_cast<int>(robot.mission_arm.links.size()));
   s.theta_b = t.Vector("balance_arm_joints_rad", static_cast<int>(robot.balance_arm.links.size()));
@@ -65,8 +90,8 @@ Robot ParseRobot(std::string_view text, const std::string& source) {
   p.name = root.String("name");
   {
     TomlReader base = root.Table("base");
-    p.base_mass = base.PositiveNumber("mass_kg");
-    p.base_inertia = base.Inertia("inertia_kgm2");
+    p.base_mass = Mass(base, "mass_kg");
+    p.base_inertia = Inertia(base, "inertia_kgm2");
     base.Finish();
   }
   {

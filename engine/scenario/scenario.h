@@ -56,6 +56,9 @@ struct Scenario {
   /// The most control steps (horizon / control_period) a scenario may ask for: 10^8, 28 hours at
   /// 1 kHz. Checked before the step count becomes an integer (and sizes a recorded series).
   static constexpr long long kMaxSteps = 100'000'000;
+  /// The most control periods a recorded time series may cover: 10^6 (a SeriesRow is about 0.5 kB,
+  /// so 0.5 GB; 1000 s at 1 kHz).
+  static constexpr long long kMaxSeriesSteps = 1'000'000;
   double base_hold_position_tolerance = 1e-3;   ///< [m], for the hold metric (ERRATA P1)
   double base_hold_attitude_tolerance = 0.1 * 3.14159265358979323846 / 180.0;  ///< [rad]
 

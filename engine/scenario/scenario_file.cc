@@ -1,5 +1,7 @@
 #include "scenario/scenario_file.h"
 
+#include <cmath>
+#include <fmt/format.h>
 #include <limits>
 #include <numbers>
 
@@ -166,6 +168,14 @@ Scenario ParseScenario(std::string_view text, const std::string& source) {
 Scenario LoadScenario(const std::string& path_or_name) {
   const std::string source = SourceFor("campaigns/scenarios", path_or_name);
   return ParseScenario(ReadSource(source), source);
+}
+
+void DemandSeriesFits(const Scenario& scenario, const std::string& recorder) {
+  const double steps = std::round(scenario.horizon / scenario.control_period);
+  if (steps <= static_cast<double>(Scenario::kMaxSeriesSteps)) return;
+  throw InputError(fmt::format("{}: {} has {:.0f} control periods (horizon_s {:g} / control_period_s {:g}); a time series holds at "
+                               "most {}: shorten horizon_s or lengthen control_period_s",
+                               recorder, scenario.source, steps, scenario.horizon, scenario.control_period, Scenario::kMaxSeriesSteps));
 }
 
 }  // namespace dasr

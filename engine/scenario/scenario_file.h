@@ -15,4 +15,8 @@ Scenario ParseScenario(std::string_view text, const std::string& source);
 /// Loads a scenario by file path, or by the name of a shipped one ("S1", "S2").
 Scenario LoadScenario(const std::string& path_or_name);
 
+/// InputError unless a time series of `scenario` fits in memory (Scenario::kMaxSeriesSteps control
+/// periods); `recorder` starts the message, naming what would record it ("--series", "dasr replay").
+void DemandSeriesFits(const Scenario& scenario, const std::string& recorder);
+
 }  // namespace dasr

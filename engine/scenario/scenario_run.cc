@@ -1,5 +1,6 @@
 #include "scenario/scenario_run.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 #include <limits>
@@ -250,7 +251,7 @@ void ScenarioRun::Finish() {
 
 ScenarioResult ScenarioRun::Run() {
   const long long steps = std::llround(scenario_.horizon / h_);
-  if (options_.record_series) result_.series.reserve(static_cast<std::size_t>(steps));
+  if (options_.record_series) result_.series.reserve(static_cast<std::size_t>(std::min(steps, Scenario::kMaxSeriesSteps)));
   for (long long k = 0; k < steps; ++k) {
     const double t1 = static_cast<double>(k + 1) * h_;
     if (!PlanPeriod(k) || !StepAndMeasure(t1)) break;
