@@ -51,7 +51,7 @@ class ClopperPearsonStopRule final : public StopRule {
     if (e.requirement < 0) return false;
     const std::string& text = c_.requirements[e.requirement].text;
     const double lower = LowerBound(met_count_, n, e.confidence);
-    const double upper = ClopperPearson(met_count_, n, 2 * e.confidence - 1).upper;  // one-sided at confidence
+    const double upper = UpperBound(met_count_, n, e.confidence);
     if (lower >= e.at_least) {
       *reason = fmt::format("proved after {} trials: '{}' met in at least {:.4f} of cases at {:.0f}% confidence", n, text, lower,
                             100 * e.confidence);

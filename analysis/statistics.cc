@@ -44,6 +44,24 @@ double LowerBound(std::int64_t k, std::int64_t n, double confidence) {
   return boost::math::quantile(boost::math::beta_distribution<>(k, n - k + 1), 1 - confidence);
 }
 
+double UpperBound(std::int64_t k, std::int64_t n, double confidence) {
+  if (n <= 0 || k >= n) return 1.0;
+  return boost::math::quantile(boost::math::beta_distribution<>(k + 1, n - k), confidence);
+}
+
+std::int64_t MoreSuccessesNeeded(std::int64_t k, std::int64_t n, double p, double confidence) {
+  auto enough = [&](std::int64_t m) { return LowerBound(k + m, n + m, confidence) >= p; };
+  if (enough(0)) return 0;
+  // The bound grows with m towards 1 > p: double m until it suffices, then bisect (enough(hi), not enough(lo)).
+  std::int64_t lo = 0, hi = 1;
+  while (!enough(hi)) lo = hi, hi *= 2;
+  while (hi - lo > 1) {
+    const std::int64_t mid = lo + (hi - lo) / 2;
+    (enough(mid) ? hi : lo) = mid;
+  }
+  return hi;
+}
+
 std::int64_t TrialsNeeded(double p, double confidence) {
   return static_cast<std::int64_t>(std::ceil(std::log(1 - confidence) / std::log(p)));
 }

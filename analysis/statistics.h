@@ -23,6 +23,14 @@ Proportion ClopperPearson(std::int64_t k, std::int64_t n, double confidence);
 /// With no failures it is (1 - c)^(1/n).
 double LowerBound(std::int64_t k, std::int64_t n, double confidence);
 
+/// The one-sided upper Clopper-Pearson bound: "met in at most p of cases with confidence c"
+/// (1 for k = n or n <= 0).
+double UpperBound(std::int64_t k, std::int64_t n, double confidence);
+
+/// The fewest further successes m after k of n for the one-sided lower bound of k + m of n + m to
+/// reach p (0 < p < 1) at `confidence`: 0 if LowerBound(k, n) >= p already; TrialsNeeded(p, c) for 0 of 0.
+std::int64_t MoreSuccessesNeeded(std::int64_t k, std::int64_t n, double p, double confidence);
+
 /// Failure-free trials needed to claim "met in at least p with confidence c": ceil(ln(1-c) / ln p).
 std::int64_t TrialsNeeded(double p, double confidence);
 

@@ -23,6 +23,7 @@
 #include "cluster/mpi_campaign.h"
 #include "cli/scenario_json.h"
 #include "cli/stats_command.h"
+#include "cli/verdict.h"
 #include "common/input_error.h"
 #include "common/version.h"
 #include "reports/campaign_report.h"
@@ -77,6 +78,7 @@ struct RunArgs {
   bool dry_run = false;
   bool list_parameters = false;
   std::string shard;
+  std::string junit;  ///< --junit FILE: the verdict and the failing trials as JUnit XML
 };
 
 // This program's own path, so that the report's replay commands can be pasted anywhere.
@@ -116,6 +118,7 @@ int RunCampaignCommand(const RunArgs& args) {
   options.fresh = args.fresh;
   options.stop_rule = dasr::analysis::MakeEarlyStopRule;
   if (!args.shard.empty()) {
+    if (!args.junit.empty()) throw dasr::InputError("--junit judges a whole campaign, not a shard (--shard " + args.shard + ")");
     int i = -1, n = -1;
     char slash = 0;
     if (std::sscanf(args.shard.c_str(), "%d%c%d", &i, &slash, &n) != 3 || slash != '/' || n < 1 || i < 0 || i >= n) {
@@ -134,15 +137,23 @@ int RunCampaignCommand(const RunArgs& args) {
   options.progress = IsRoot();
   const dasr::CampaignSummary summary =
       distributed ? dasr::cluster::RunCampaignMpi(campaign, options, *mpi) : dasr::RunCampaign(campaign, options);
-  if (!IsRoot()) return 0;
+  // Rank 0 judges the [verdict] (a shard judges nothing); under MPI every rank exits with its code.
+  dasr::VerdictSummary verdict;
+  const auto judge = [&] {
+    verdict = dasr::JudgeCampaignRun(campaign, options.out_dir, args.junit, ProgramPath());
+    return verdict.exit_code;
+  };
+  const int code = options.shard_count > 1 ? 0 : distributed ? dasr::cluster::DecideOnRoot(judge, *mpi) : judge();
+  if (!IsRoot()) return code;
   std::printf("%s\n", summary.Brief().c_str());
   if (options.shard_count > 1) {
     std::printf("(a shard: join the shards with dasr merge, then write the report with dasr report)\n");
   } else if (args.report) {
     std::fflush(stdout);
-    return WriteReport(options.out_dir, "", 0.9);
+    WriteReport(options.out_dir, "", 0.9);
   }
-  return 0;
+  for (const std::string& line : verdict.lines) std::printf("%s\n", line.c_str());
+  return code;
 }
 
 int ExportCommand(const std::string& dir, const std::string& output) {
@@ -230,6 +241,14 @@ int main(int argc, char** argv) {
   run->add_flag("--dry-run", run_args.dry_run,
                 "print the input space (d, each input's block of u and its law) and trial 0's as-applied values; run nothing");
   run->add_flag("--list-parameters", run_args.list_parameters, "print every parameter a campaign may disperse, and exit");
+  run->add_option("--junit", run_args.junit, "write the [verdict] and every failing trial as a JUnit XML file");
+  RunArgs check_args;
+  check_args.campaign = "ci_quick";
+  CLI::App* check = app.add_subcommand("check", "Run the shipped CI campaign ci_quick and its [verdict]: exit 0 if proved, 1 if not");
+  check->add_option("--out", check_args.out, "output folder (default: a new folder under the temporary directory)");
+  check->add_option("--threads", check_args.threads, "worker threads (default: every core)")->check(CLI::PositiveNumber);
+  check->add_option("--junit", check_args.junit, "write the verdict and every failing trial as a JUnit XML file");
+  check->add_flag("!--no-report", check_args.report, "do not write the report (DIR/report) at the end");
   std::string ledger_dir, export_output, replay_output;
   long long replay_trial = -1;
   CLI::App* export_cmd = app.add_subcommand("export", "Write a campaign's trial table as CSV");
@@ -285,6 +304,8 @@ int main(int argc, char** argv) {
 
   try {
     if (run->parsed()) return RunCampaignCommand(run_args);
+    if (check->parsed() && check_args.out.empty() && IsRoot()) check_args.out = dasr::NewCheckFolder();
+    if (check->parsed()) return RunCampaignCommand(check_args);
     if (!IsRoot()) return 0;  // every other command is one process's work: rank 0 does it
     if (export_cmd->parsed()) return ExportCommand(ledger_dir, export_output);
     if (merge->parsed()) return MergeCommand(merge_out, merge_shards);

@@ -301,6 +301,15 @@ Campaign LoadCampaignEverywhere(const std::string& path_or_name, const MpiSessio
   return campaign;
 }
 
+int DecideOnRoot(const std::function<int()>& decide, const MpiSession& mpi) {
+  int value = 0;
+  std::string error;
+  if (mpi.rank() == 0) error = Attempt([&] { value = decide(); });
+  RethrowEverywhere(Broadcast(error));
+  MPI_Bcast(&value, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  return value;
+}
+
 CampaignSummary RunCampaignMpi(const Campaign& campaign, const CampaignRunOptions& options, const MpiSession& mpi) {
   const int threads = options.threads > 0 ? options.threads : std::max(1, ThreadCount(0) / mpi.local_size());
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));

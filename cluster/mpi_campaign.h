@@ -1,5 +1,7 @@
 #pragma once
 
+#include <functional>
+
 #include "campaign/run_campaign.h"
 
 namespace dasr::cluster {
@@ -30,6 +32,10 @@ class MpiSession {
 /// built-in files) and sends the texts of every file it read, so the campaign, scenario and robot
 /// files need exist only on rank 0's machine. Throws the same InputError on every rank.
 Campaign LoadCampaignEverywhere(const std::string& path_or_name, const MpiSession& mpi);
+
+/// Runs `decide` on rank 0 only and returns its value on every rank (so that every rank exits with
+/// rank 0's code); what it throws on rank 0 is thrown on every rank, an InputError as one.
+int DecideOnRoot(const std::function<int()>& decide, const MpiSession& mpi);
 
 /// `mpirun -n N dasr run CAMPAIGN`: collective over every rank. Rank 0 owns the ledger (the only
 /// process that touches the file system, so ranks on machines without a shared one work) and

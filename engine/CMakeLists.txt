@@ -11,7 +11,8 @@ set(DASR_BUILTIN_FILES
   campaigns/scenarios/crossing.toml
   campaigns/singular_crossings.toml
   campaigns/actuator_lag.toml
-  campaigns/sensor_noise.toml)
+  campaigns/sensor_noise.toml
+  campaigns/ci_quick.toml)
 dasr_embed_files(${CMAKE_CURRENT_BINARY_DIR}/builtin_files_data.cc ${PROJECT_SOURCE_DIR} ${DASR_BUILTIN_FILES})
 
 add_library(dasr_engine STATIC

@@ -123,15 +123,19 @@ void ReadRetention(TomlReader& root, Retention* r) {
   t.Finish();
 }
 
+// A fraction strictly between 0 and 1 (a confidence, a proportion to prove).
+double ReadFraction(TomlReader& t, const std::string& key) {
+  const double x = t.PositiveNumber(key);
+  if (x >= 1.0) t.Fail(key, "must be below 1");
+  return x;
+}
+
 void ReadEarlyStop(TomlReader& root, Campaign* c) {
   if (!root.Has("early_stop")) return;
   TomlReader t = root.Table("early_stop");
   EarlyStop& e = c->early_stop;
   e.enabled = true;
-  if (t.Has("confidence")) {
-    e.confidence = t.PositiveNumber("confidence");
-    if (e.confidence >= 1.0) t.Fail("confidence", "must be below 1");
-  }
+  if (t.Has("confidence")) e.confidence = ReadFraction(t, "confidence");
   if (t.Has("pass_rate_interval_width")) e.pass_rate_width = t.PositiveNumber("pass_rate_interval_width");
   if (t.Has("requirement")) {
     const std::string text = t.String("requirement");
@@ -139,14 +143,31 @@ void ReadEarlyStop(TomlReader& root, Campaign* c) {
       if (c->requirements[i].text == text) e.requirement = static_cast<int>(i);
     }
     if (e.requirement < 0) t.Fail("requirement", "must be one of the campaign's requirements, written the same way");
-    e.at_least = t.PositiveNumber("at_least");
-    if (e.at_least >= 1.0) t.Fail("at_least", "must be below 1");
+    e.at_least = ReadFraction(t, "at_least");
   }
   if (e.pass_rate_width == 0.0 && e.requirement < 0) t.Fail("pass_rate_interval_width", "give it, or a requirement to prove");
   if (t.Has("check_every")) {
     e.check_every = t.Integer("check_every", 1, kMaxTrials, "trials' bound");
   }
   t.Finish();
+}
+
+// [verdict] or [[verdict]]: each a requirement (any metric's, or "all" / omitted for the whole
+// trial), at_least and confidence; one criterion per requirement.
+void ReadVerdict(TomlReader& root, Campaign* c) {
+  if (!root.Has("verdict")) return;
+  for (TomlReader& t : root.TableOrTableArray("verdict")) {
+    Criterion k;
+    k.text = t.Has("requirement") ? t.String("requirement") : "all";
+    if (k.text != "all") k.requirement = ParseRequirement(t, "requirement", k.text);
+    for (const Criterion& other : c->verdict) {
+      if (other.text == k.text) t.Fail("requirement", "another verdict judges '" + k.text + "': give each requirement one criterion");
+    }
+    k.at_least = ReadFraction(t, "at_least");
+    if (t.Has("confidence")) k.confidence = ReadFraction(t, "confidence");
+    t.Finish();
+    c->verdict.push_back(std::move(k));
+  }
 }
 
 // [sampling] design over the input space (default: plain Monte Carlo).
@@ -157,6 +178,9 @@ void MakeDesign(TomlReader& root, Campaign* c) {
     if (t.Has("design")) kind = DesignFromName(t.Choice("design", {"random", "sobol", "lhs"}));
     if (kind != DesignKind::kRandom && c->early_stop.enabled) {
       t.Fail("design", "[early_stop] decides on a prefix of independent trials: use design = \"random\" with it");
+    }
+    if (kind != DesignKind::kRandom && !c->verdict.empty()) {
+      t.Fail("design", "[verdict] is proved by Clopper-Pearson bounds over independent trials: use design = \"random\" with it");
     }
     t.Finish();
   }
@@ -182,6 +206,7 @@ Campaign ParseCampaign(const std::string& text, const std::string& source) {
   ReadRequirements(root, &c);
   ReadRetention(root, &c.retention);
   ReadEarlyStop(root, &c);
+  ReadVerdict(root, &c);
   MakeDesign(root, &c);
   root.Finish();
   return c;

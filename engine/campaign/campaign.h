@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -48,6 +49,18 @@ struct EarlyStop {
   std::int64_t check_every = 50;
 };
 
+/// An acceptance criterion of `[verdict]` (or one of `[[verdict]]`): `requirement` met in at least
+/// `at_least` of trials, or, with no requirement ("all"), the whole trial passing (outcome pass:
+/// every requirement met). Proved when the one-sided Clopper-Pearson lower bound over the
+/// campaign's trials at `confidence` reaches `at_least`, refuted when the upper bound is below it
+/// (analysis/verdict.h). A trial that did not finish (numerical failure, timed out) meets none.
+struct Criterion {
+  std::string text;                        ///< the requirement as written, or "all"
+  std::optional<Requirement> requirement;  ///< empty: the whole trial passes
+  double at_least = 0.0;                   ///< a fraction, 0 < at_least < 1
+  double confidence = 0.9;                 ///< 0 < confidence < 1
+};
+
 /// The most trials a campaign may ask for: 2^32, the Sobol' design's limit, and far beyond what any
 /// machine runs. Checked at load, before anything is sized by the trial count.
 inline constexpr std::int64_t kMaxTrials = std::int64_t{1} << 32;
@@ -70,6 +83,7 @@ struct Campaign {
   std::vector<Requirement> requirements;
   Retention retention;
   EarlyStop early_stop;
+  std::vector<Criterion> verdict;  ///< [verdict] / [[verdict]]: what `dasr run` exits 0 for; empty: none
 };
 
 /// Parses and binds a campaign file (format: README "Campaign files"); the base scenario path is

@@ -262,6 +262,13 @@ std::vector<TomlReader> TomlReader::TableArray(const std::string& key) {
   return out;
 }
 
+std::vector<TomlReader> TomlReader::TableOrTableArray(const std::string& key) {
+  if (Require(key).as_table() == nullptr) return TableArray(key);
+  std::vector<TomlReader> one;
+  one.push_back(Table(key));
+  return one;
+}
+
 void TomlReader::Finish() const {
   for (auto&& [k, v] : *table_) {
     const std::string key(k.str());

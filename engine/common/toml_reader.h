@@ -59,6 +59,8 @@ class TomlReader {
   Eigen::Matrix3d Inertia(const std::string& key);
   TomlReader Table(const std::string& key);
   std::vector<TomlReader> TableArray(const std::string& key);
+  /// `[key]` as one table or `[[key]]` as an array of them, in file order.
+  std::vector<TomlReader> TableOrTableArray(const std::string& key);
   /// Throws if the table holds a key that no getter read.
   void Finish() const;
 

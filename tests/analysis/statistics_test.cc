@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <random>
+#include <utility>
 #include <vector>
 
 namespace dasr::analysis {
@@ -31,6 +32,37 @@ TEST(ClopperPearson, ZeroFailuresGiveTheClosedFormLowerBound) {
   }
   EXPECT_EQ(TrialsNeeded(0.99, 0.9), 230);  // ln 0.1 / ln 0.99 = 229.1
   EXPECT_EQ(TrialsNeeded(0.9, 0.95), 29);
+}
+
+// The one-sided upper bound against the two-sided interval at 2c - 1 (one tail each) and against
+// the lower bound of the failures (the interval of k of n mirrored is that of n - k of n).
+TEST(ClopperPearson, OneSidedUpperBoundMirrorsTheLowerBound) {
+  constexpr double kTol = 1e-12;
+  for (const double c : {0.8, 0.9, 0.99}) {
+    for (const auto& [k, n] : {std::pair<std::int64_t, std::int64_t>{0, 10}, {3, 10}, {9, 10}, {998, 1000}, {50, 64}}) {
+      EXPECT_NEAR(UpperBound(k, n, c), ClopperPearson(k, n, 2 * c - 1).upper, kTol) << k << "/" << n << " at " << c;
+      EXPECT_NEAR(UpperBound(k, n, c), 1 - LowerBound(n - k, n, c), kTol) << k << "/" << n << " at " << c;
+    }
+    EXPECT_EQ(UpperBound(10, 10, c), 1.0);
+    EXPECT_EQ(UpperBound(0, 0, c), 1.0);
+  }
+}
+
+// The search against the closed form from no trials, and minimality everywhere.
+TEST(ClopperPearson, MoreSuccessesNeededIsTheFewestThatProve) {
+  for (const double c : {0.8, 0.9, 0.95}) {
+    for (const double p : {0.5, 0.9, 0.95, 0.99, 0.999}) {
+      EXPECT_EQ(MoreSuccessesNeeded(0, 0, p, c), TrialsNeeded(p, c)) << p << " at " << c;
+      for (const auto& [k, n] : {std::pair<std::int64_t, std::int64_t>{9, 10}, {64, 64}, {998, 1000}, {1, 5}}) {
+        const std::int64_t m = MoreSuccessesNeeded(k, n, p, c);
+        EXPECT_GE(LowerBound(k + m, n + m, c), p) << k << "/" << n << " + " << m;
+        if (m > 0) {
+          EXPECT_LT(LowerBound(k + m - 1, n + m - 1, c), p) << k << "/" << n << " + " << m - 1;
+        }
+      }
+    }
+  }
+  EXPECT_EQ(MoreSuccessesNeeded(230, 230, 0.99, 0.9), 0);
 }
 
 TEST(OrderStatistics, MedianIntervalOfOneHundred) {

@@ -82,6 +82,27 @@ TEST(Mpi, BadInputExitsWith2OnEveryRankWithoutHanging) {
   EXPECT_NE(other.output.find("holds another campaign"), std::string::npos) << other.output;
 }
 
+// Rank 0 judges the [verdict]; every rank exits with its code (each rank's shell says which).
+TEST(Mpi, ARefutedVerdictExitsWith1OnEveryRank) {
+  const fs::path dir = testing::TempDir("mpi_verdict");
+  fs::create_directories(dir);
+  std::string text = TestCampaignText("failing");  // about half its trials fail
+  text.replace(text.find("seed = 11"), 9, "seed = 11\n\n[verdict]\nat_least = 0.9");
+  std::ofstream(dir / "failing.toml") << text;
+  const std::string each_rank = "sh -c '" + std::string(DASR_BINARY) +
+                                " \"$@\"; code=$?; echo \"rank $OMPI_COMM_WORLD_RANK exited $code\"; exit $code' sh ";
+  // mpirun would end the other ranks as soon as one exits non-zero (before their shells speak):
+  // not here. (Its own exit code is then 0; by default it is the first non-zero code.)
+  const std::string mpirun = kMpirun + "--mca orte_abort_on_non_zero_status 0 ";
+  const Result run = RunCommand(mpirun + each_rank + "run " + (dir / "failing.toml").string() + " --threads 1 --no-report --out " +
+                                (dir / "out").string());
+  EXPECT_NE(run.output.find("REFUTED"), std::string::npos) << run.output;
+  EXPECT_EQ(run.output.find("verdict:"), run.output.rfind("verdict:")) << "printed by rank 0 only:\n" << run.output;
+  for (int rank = 0; rank < 3; ++rank) {
+    EXPECT_NE(run.output.find("rank " + std::to_string(rank) + " exited 1"), std::string::npos) << run.output;
+  }
+}
+
 // The pid of rank `rank` of the job writing to `out`, or -1.
 pid_t RankPid(int rank, const std::string& out) {
   for (const auto& entry : fs::directory_iterator("/proc")) {
