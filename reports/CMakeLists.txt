@@ -3,10 +3,13 @@
 add_library(dasr_reports STATIC
   campaign_report.cc
   escape.cc
+  failure_analysis.cc
+  failure_pages.cc
   gnuplot.cc
   paper_report.cc
   report_data.cc
   report_figures.cc
+  report_numbers.cc
   report_pages.cc)
 add_library(dasr::reports ALIAS dasr_reports)
 target_include_directories(dasr_reports PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/dasr>)

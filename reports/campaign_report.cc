@@ -13,9 +13,11 @@
 #include "campaign/run_campaign.h"
 #include "common/input_error.h"
 #include "reports/escape.h"
+#include "reports/failure_analysis.h"
 #include "reports/gnuplot.h"
 #include "reports/report_content.h"
 #include "reports/report_figures.h"
+#include "reports/report_numbers.h"
 #include "scenario/series_csv.h"
 
 namespace fs = std::filesystem;
@@ -40,10 +42,12 @@ const analysis::MetricSummary* FindSummary(const analysis::CampaignStatistics& s
   return nullptr;
 }
 
+Threshold ThresholdOf(const Requirement& r) { return {r.value, fmt::format("{} {:g}", r.op, r.value)}; }
+
 std::vector<Threshold> ThresholdsOf(const Campaign& campaign, const std::string& metric) {
   std::vector<Threshold> out;
   for (const Requirement& r : campaign.requirements) {
-    if (r.metric == metric) out.push_back({r.value, fmt::format("{} {:g}", r.op, r.value)});
+    if (r.metric == metric) out.push_back(ThresholdOf(r));
   }
   return out;
 }
@@ -72,8 +76,9 @@ std::vector<std::string> Findings(const ReportContent& c) {
     const double worst = *std::max_element(m->values.begin(), m->values.end());
     if (worst > 0 && worst < r.value) {
       const std::string unit = MetricUnit(r.metric);
-      out.push_back(fmt::format("Margin: the largest {} is {:.3g}{}, {:.1f} decades under the requirement \"{}\".", r.metric,
-                                worst, unit.empty() ? "" : " " + unit, std::log10(r.value / worst), r.text));
+      out.push_back(fmt::format("Margin: the largest {} is {}{}, {:.1f} decades under the requirement \"{}\".", r.metric,
+                                FormatAgainst(worst, r.metric, c.campaign.requirements), unit.empty() ? "" : " " + unit,
+                                std::log10(r.value / worst), r.text));
     }
   }
   if (!c.drivers.empty()) {
@@ -109,15 +114,29 @@ void ChooseDrivers(ReportContent* c) {
   }
 }
 
+// The trials of the worst-trials table: every one that did not pass, up to options.failures_listed
+// (counted in c->failures, c->failures_listed), then passing ones from `worst` (every trial with a
+// key metric, largest first) up to options.worst_trials rows in all.
+std::vector<std::int64_t> WorstOrder(const Ledger& ledger, const std::vector<std::int64_t>& worst, ReportContent* c) {
+  std::vector<std::int64_t> order = ledger.NonPassing();
+  const std::set<std::int64_t> failing(order.begin(), order.end());
+  c->failures = static_cast<std::int64_t>(order.size());
+  if (static_cast<int>(order.size()) > c->options.failures_listed) {
+    order.resize(std::max(0, c->options.failures_listed));  // the rest: dasr export
+    c->failures_listed = static_cast<std::int64_t>(order.size());
+    return order;
+  }
+  c->failures_listed = c->failures;
+  for (std::size_t i = 0; i < worst.size() && static_cast<int>(order.size()) < c->options.worst_trials; ++i) {
+    if (!failing.count(worst[i])) order.push_back(worst[i]);
+  }
+  return order;
+}
+
 // `worst`: every trial with a key metric, largest first.
 void GatherWorst(const Ledger& ledger, const std::vector<Ledger::Row>& rows, const std::vector<std::int64_t>& worst,
                  ReportContent* c) {
-  std::vector<std::int64_t> order = ledger.NonPassing();
-  for (std::size_t i = 0; i < worst.size() && static_cast<int>(i) < c->options.worst_trials; ++i) {
-    const std::int64_t t = worst[i];
-    if (std::find(order.begin(), order.end(), t) == order.end()) order.push_back(t);
-  }
-  if (static_cast<int>(order.size()) > c->options.worst_trials) order.resize(c->options.worst_trials);
+  const std::vector<std::int64_t> order = WorstOrder(ledger, worst, c);
   std::vector<std::string> shown = {c->key_metric};
   for (const Requirement& r : c->campaign.requirements) {
     if (std::find(shown.begin(), shown.end(), r.metric) == shown.end()) shown.push_back(r.metric);
@@ -138,21 +157,7 @@ void GatherWorst(const Ledger& ledger, const std::vector<Ledger::Row>& rows, con
     w.replay = ShellQuote(c->options.program) + " replay " + ShellQuote(dir) + " " + std::to_string(t);
     c->worst.push_back(std::move(w));
   }
-}
-
-// Traces of one series column for the given trials.
-std::vector<Trace> Traces(const std::map<std::int64_t, SeriesTable>& series, const std::vector<std::int64_t>& trials,
-                          const std::string& column) {
-  std::vector<Trace> out;
-  for (std::int64_t t : trials) {
-    const SeriesTable& table = series.at(t);
-    const int col = table.Column(column);
-    Trace& tr = out.emplace_back();
-    for (const std::vector<double>& row : table.rows) {
-      if (static_cast<int>(row.size()) > col && std::isfinite(row[col])) tr.t.push_back(row[0]), tr.y.push_back(row[col]);
-    }
-  }
-  return out;
+  c->export_command = ShellQuote(c->options.program) + " export " + ShellQuote(dir);
 }
 
 std::string ReadText(const std::string& path) {
@@ -221,19 +226,6 @@ fs::path MakePartialFolder(const fs::path& out) {
   if (ec) throw InputError(partial.string() + ": cannot create the report folder (" + ec.message() + ")");
   return partial;
 }
-
-// The report's figures as they are added: their entries in the content, one gnuplot script for all.
-struct FigureScript {
-  fs::path folder;  ///< OUT.partial/figures
-  std::string script;
-  /// Where figure `name` is drawn; absolute, so that gnuplot cannot read an output name as "|command".
-  std::string Svg(const std::string& name) const { return fs::absolute(folder / name).string(); }
-  /// Appends `figure` to the content's list and its gnuplot text to the script.
-  void Add(ReportContent* c, ReportFigure figure, const std::string& figure_script) {
-    c->figures.push_back(std::move(figure));
-    script += figure_script;
-  }
-};
 
 // The metrics whose distributions are drawn: the requirements' metrics and the largest errors
 // first (also listed in `*primary`, repeats kept), every other summarised metric after.
@@ -347,25 +339,38 @@ void AddRateFigure(ReportContent* c, FigureScript* figures) {
     if (ch.kind != analysis::ChannelRates::Kind::kNoWindows) fitted.push_back(&ch);
   }
   if (fitted.empty()) return;
+  std::string lines, one_gain;  // the channels drawn each way
+  for (const analysis::ChannelRates* ch : fitted) {
+    std::string& list = ch->kind == analysis::ChannelRates::Kind::kLine ? lines : one_gain;
+    list += (list.empty() ? "" : ", ") + ch->channel;
+  }
+  std::string caption = fmt::format("Each trial's identified decay rate is expressed as the gain a zero-order hold of {:g} s needs "
+                                    "for it, k_hat.", c->campaign.base.control_period);
+  if (!lines.empty()) {
+    caption += fmt::format(" {}: one point per trial, k_hat against the gain it was given; solid: least-squares line with "
+                           "its {:.0f}% band; dashed: k_hat = k, a loop that decays exactly as designed.",
+                           lines, 100 * c->options.confidence);
+  }
+  if (!one_gain.empty()) {
+    caption += " " + one_gain + ": every trial had the same gain k, so no line k_hat = alpha k + beta can be fitted; the "
+               "histogram of k_hat - k shows how the trials' rates spread about k (dashed: k_hat = k; solid: their mean; "
+               "alpha = mean k_hat / k).";
+  }
   figures->Add(c,
-               {"rates.svg", "Identified rate against chosen gain",
-                fmt::format("Each point is one trial: its identified decay rate, expressed as the gain a zero-order hold of {:g} "
-                            "s needs for it, against the gain it was given. Solid: least-squares line with its {:.0f}% band; "
-                            "dashed: k_hat = k, a loop that decays exactly as designed.",
-                            c->campaign.base.control_period, 100 * c->options.confidence),
-                "rates"},
+               {"rates.svg", lines.empty() ? "Identified rate at the one chosen gain" : "Identified rate against chosen gain",
+                caption, "rates"},
                RateFigure(figures->Svg("rates.svg"), fitted, c->options.confidence));
 }
 
-// Scatter panels of the strongest drivers (distinct inputs, at most 3), against the key metric
-// when the target is failure.
+// Scatter panels of the strongest drivers (distinct inputs, at most 3); when the target is failure,
+// against the metric of the requirement violated most (with its value drawn), else the key metric.
 std::vector<ScatterPanel> DriverPanels(const ReportContent& c, const std::vector<Ledger::Row>& rows) {
   std::vector<ScatterPanel> scatter;
   std::set<std::string> used;
   for (const analysis::InputLink& l : c.drivers) {
     if (scatter.size() == 3 || used.count(l.input)) continue;
     used.insert(l.input);
-    const std::string metric = l.target == "failure" ? c.key_metric : l.target;
+    const std::string metric = l.target != "failure" ? l.target : c.violated.empty() ? c.key_metric : c.violated.front().requirement.metric;
     const int column = MetricIndex(metric);
     ScatterPanel panel{l.input, metric, {}, {}, {}, std::nullopt, l.rho};
     const std::vector<double>& x = c.stats.inputs.at(l.input);
@@ -374,7 +379,11 @@ std::vector<ScatterPanel> DriverPanels(const ReportContent& c, const std::vector
       panel.x.push_back(x[i]), panel.y.push_back(rows[i].metrics[column]), panel.failed.push_back(rows[i].outcome != "pass");
     }
     const std::vector<Threshold> t = ThresholdsOf(c.campaign, metric);
-    if (!t.empty()) panel.threshold = t.front();
+    if (l.target == "failure" && !c.violated.empty()) {
+      panel.threshold = ThresholdOf(c.violated.front().requirement);
+    } else if (!t.empty()) {
+      panel.threshold = t.front();
+    }
     if (panel.x.size() >= 2) scatter.push_back(std::move(panel));
   }
   return scatter;
@@ -387,6 +396,9 @@ void AddDriverFigure(const std::vector<Ledger::Row>& rows, ReportContent* c, Fig
   figures->Add(c,
                {"drivers.svg", "Strongest drivers",
                 "The dispersed inputs most rank-correlated with " + c->drivers_target +
+                    (c->drivers_target == "failure" && !c->violated.empty()
+                         ? ", against the metric of the requirement violated most, \"" + c->violated.front().requirement.text + "\""
+                         : "") +
                     ", one trial per point (red: trials that did not pass).",
                 "drivers"},
                ScatterFigure(figures->Svg("drivers.svg"), scatter));
@@ -430,6 +442,27 @@ void MoveIntoPlace(const fs::path& partial, const fs::path& out) {
 
 }  // namespace
 
+std::string FigureScript::Svg(const std::string& name) const { return fs::absolute(fs::path(folder) / name).string(); }
+
+void FigureScript::Add(ReportContent* c, ReportFigure figure, const std::string& figure_script) {
+  c->figures.push_back(std::move(figure));
+  script += figure_script;
+}
+
+std::vector<Trace> Traces(const std::map<std::int64_t, SeriesTable>& series, const std::vector<std::int64_t>& trials,
+                          const std::string& column) {
+  std::vector<Trace> out;
+  for (std::int64_t t : trials) {
+    const SeriesTable& table = series.at(t);
+    const int col = table.Column(column);
+    Trace& tr = out.emplace_back();
+    for (const std::vector<double>& row : table.rows) {
+      if (static_cast<int>(row.size()) > col && std::isfinite(row[col])) tr.t.push_back(row[0]), tr.y.push_back(row[col]);
+    }
+  }
+  return out;
+}
+
 ReportSummary WriteCampaignReport(const std::string& dir, const ReportOptions& options) {
   const Ledger ledger(dir);
   const std::vector<Ledger::Row> rows = ledger.Rows();
@@ -438,10 +471,11 @@ ReportSummary WriteCampaignReport(const std::string& dir, const ReportOptions& o
 
   const fs::path out = ReportFolder(dir, options.out_dir);
   const fs::path partial = MakePartialFolder(out);
-  FigureScript figures{partial / "figures", ""};
+  FigureScript figures{(partial / "figures").string(), ""};
   AddDistributionFigures(&c, &figures);
   AddEnvelopeFigure(ledger, worst, &c, &figures);
   AddRateFigure(&c, &figures);
+  AddFailureAnalysis(ledger, rows, &c, &figures);
   AddDriverFigure(rows, &c, &figures);
   WritePages(c, DrawFigures(figures, c), partial);
   MoveIntoPlace(partial, out);

@@ -12,6 +12,8 @@
 #include "analysis/campaign_rates.h"
 #include "analysis/campaign_statistics.h"
 #include "reports/campaign_report.h"
+#include "reports/report_data.h"
+#include "scenario/series_csv.h"
 
 namespace dasr {
 
@@ -30,6 +32,21 @@ struct WorstTrial {
   std::string replay;                                   ///< the shell command that reproduces it
 };
 
+/// Trials that did not pass with one outcome, detail and base_hold_end.
+struct FailureGroup {
+  std::string outcome, detail, base_hold_end;
+  std::vector<std::int64_t> trials;  ///< in trial order
+};
+
+/// One requirement that some trials violate, and what the report draws of them.
+struct RequirementFailures {
+  Requirement requirement;
+  std::vector<std::int64_t> trials;  ///< the violating trials, in trial order
+  double worst = 0.0;                ///< the violating value farthest past the requirement's value
+  std::string signal;                ///< the series column its metric summarises, or "" if none does
+  std::vector<std::int64_t> drawn;   ///< the violating trials whose retained trace of `signal` is drawn
+};
+
 struct ReportContent {
   ReportOptions options;
   std::string dir;  ///< the campaign folder as given
@@ -41,9 +58,28 @@ struct ReportContent {
   std::vector<std::string> findings;  ///< plain sentences, most important first
   std::vector<analysis::InputLink> drivers;     ///< the rank correlations shown, strongest first
   std::string drivers_target;         ///< "failure", or the metric they are correlated with
-  std::vector<WorstTrial> worst;
+  std::vector<WorstTrial> worst;  ///< every trial that did not pass (up to options.failures_listed), then the worst passing
+  std::int64_t failures = 0;      ///< trials that did not pass
+  std::int64_t failures_listed = 0;  ///< how many of them `worst` lists
+  std::string export_command;        ///< the shell command that writes every trial, with its outcome, as CSV
+  std::vector<FailureGroup> failure_groups;    ///< most trials first
+  std::vector<RequirementFailures> violated;   ///< the requirements violated at least once, most violations first
   std::vector<ReportFigure> figures;
 };
+
+/// The report's figures as they are added: their entries in the content, one gnuplot script for all.
+struct FigureScript {
+  std::string folder;  ///< OUT.partial/figures
+  std::string script;
+  /// Where figure `name` is drawn; absolute, so that gnuplot cannot read an output name as "|command".
+  std::string Svg(const std::string& name) const;
+  /// Appends `figure` to the content's list and its gnuplot text to the script.
+  void Add(ReportContent* c, ReportFigure figure, const std::string& figure_script);
+};
+
+/// Traces of one series column for the given trials (each in `series`), non-finite samples left out.
+std::vector<Trace> Traces(const std::map<std::int64_t, SeriesTable>& series, const std::vector<std::int64_t>& trials,
+                          const std::string& column);
 
 /// The HTML page; `svg` maps a figure's file name to its SVG text (embedded as data: URIs).
 std::string ReportHtml(const ReportContent& content, const std::map<std::string, std::string>& svg);

@@ -6,6 +6,7 @@
 
 #include "campaign/metrics.h"
 #include "reports/gnuplot.h"
+#include "reports/report_numbers.h"
 
 namespace dasr {
 namespace {
@@ -54,15 +55,23 @@ std::pair<double, double> Range(std::vector<double> values, bool log) {
   return {lo - pad, hi + pad};
 }
 
-std::string AxisLabel(const std::string& name) {
-  const std::string unit = MetricUnit(name);
-  return unit.empty() ? name : name + " [" + unit + "]";
+// A histogram's bars as the columns of gnuplot's boxxyerror: centre, count, left, right, 0, count.
+std::vector<std::vector<double>> HistogramBars(const Histogram& h, bool log) {
+  std::vector<std::vector<double>> bars(6);
+  for (std::size_t i = 0; i < h.counts.size(); ++i) {
+    const double centre = log ? std::sqrt(h.edges[i] * h.edges[i + 1]) : 0.5 * (h.edges[i] + h.edges[i + 1]);
+    bars[0].push_back(centre), bars[1].push_back(static_cast<double>(h.counts[i])), bars[2].push_back(h.edges[i]);
+    bars[3].push_back(h.edges[i + 1]), bars[4].push_back(0.0), bars[5].push_back(static_cast<double>(h.counts[i]));
+  }
+  return bars;
 }
 
 }  // namespace
 
 std::string MetricUnit(const std::string& metric) {
   if (const MetricDef* m = FindMetric(metric)) return m->unit;  // a trial metric: its unit from the table
+  if (metric == "sigma_min_Jm_lower_bound") return "1";  // series columns whose names carry no unit
+  if (metric == "sigma_min_JTwb") return "kg m";
   auto ends = [&](const std::string& suffix) {
     return metric.size() > suffix.size() && metric.compare(metric.size() - suffix.size(), suffix.size(), suffix) == 0;
   };
@@ -81,20 +90,14 @@ std::string DistributionFigure(const std::string& svg, const std::string& metric
   for (const Threshold& t : thresholds) span.push_back(t.value);
   const bool log = WantsLogAxis(span);
   const auto [lo, hi] = Range(span, log);
-  const Histogram h = MakeHistogram(values, log);
-  std::vector<std::vector<double>> bars(6);
-  for (std::size_t i = 0; i < h.counts.size(); ++i) {
-    const double centre = log ? std::sqrt(h.edges[i] * h.edges[i + 1]) : 0.5 * (h.edges[i] + h.edges[i + 1]);
-    bars[0].push_back(centre), bars[1].push_back(static_cast<double>(h.counts[i])), bars[2].push_back(h.edges[i]);
-    bars[3].push_back(h.edges[i + 1]), bars[4].push_back(0.0), bars[5].push_back(static_cast<double>(h.counts[i]));
-  }
+  const std::vector<std::vector<double>> bars = HistogramBars(MakeHistogram(values, log), log);
   std::vector<std::vector<double>> cdf(4);
   for (const EcdfVertex& v : EmpiricalCdf(values, confidence)) {
     cdf[0].push_back(v.x), cdf[1].push_back(v.f), cdf[2].push_back(v.lower), cdf[3].push_back(v.upper);
   }
   std::string s = Header(svg, 1000, 400) + Block("bars", bars) + Block("cdf", cdf);
   s += "set multiplot layout 1,2\n" + Axis('x', log) + fmt::format("set xrange [{:.9g}:{:.9g}]\n", lo, hi);
-  s += "set xlabel " + Label(AxisLabel(metric)) + "\n";
+  s += "set xlabel " + Label(WithUnit(metric)) + "\n";
   std::string requirement_keys;  // the dashed lines' legend entries
   for (std::size_t i = 0; i < thresholds.size(); ++i) {
     s += fmt::format("set arrow {} from {:.9g}, graph 0 to {:.9g}, graph 1 nohead lw 2 dt 2 lc rgb '{}' front\n", i + 1,
@@ -149,6 +152,95 @@ std::string EnvelopeFigure(const std::string& svg, const std::vector<EnvelopePan
   return s + fmt::format("set multiplot layout {},2\n", rows) + plots + "unset multiplot\n";
 }
 
+std::string TraceFigure(const std::string& svg, const std::vector<TracePanel>& panels) {
+  const int columns = std::min<int>(2, static_cast<int>(panels.size()));
+  const int rows = (static_cast<int>(panels.size()) + 1) / 2;
+  std::string s = Header(svg, 550 * columns, 480 * rows);
+  std::string plots;
+  for (std::size_t p = 0; p < panels.size(); ++p) {
+    const TracePanel& panel = panels[p];
+    std::vector<double> ys;
+    for (const auto& [label, trace] : panel.traces) ys.insert(ys.end(), trace.y.begin(), trace.y.end());
+    if (panel.threshold) ys.push_back(panel.threshold->value);
+    const bool log = WantsLogAxis(ys);
+    const auto [lo, hi] = Range(ys, log);
+    std::vector<std::string> parts;
+    for (std::size_t k = 0; k < panel.traces.size(); ++k) {
+      s += Block(fmt::format("failed{}_{}", p, k), {panel.traces[k].second.t, panel.traces[k].second.y});
+      parts.push_back(fmt::format("$failed{}_{} using 1:2 with lines lw 1.2 lc rgb '{}' title {}", p, k, kOverlayColours[k % 5],
+                                  Label(panel.traces[k].first)));
+    }
+    if (panel.threshold) {
+      parts.push_back(fmt::format("{:.17g} with lines lw 2 dt 2 lc rgb '{}' title {}", panel.threshold->value, kRed,
+                                  Label(panel.threshold->text)));
+    }
+    plots += fmt::format("set title {}\nset ylabel {}\nset xlabel 't [s]'\n", Label(panel.title), Label(panel.ylabel));
+    plots += Axis('y', log) + fmt::format("set yrange [{:.9g}:{:.9g}]\nset key outside below horizontal maxcols 4\nset bmargin 9\n", lo, hi);
+    plots += "plot ";
+    for (std::size_t k = 0; k < parts.size(); ++k) plots += (k ? ", " : "") + parts[k];
+    plots += "\n";
+  }
+  return s + fmt::format("set multiplot layout {},{}\n", rows, columns) + plots + "unset multiplot\n";
+}
+
+namespace {
+
+// A channel whose gains vary: its trials' (k, k_hat), the fitted line with its band, and k_hat = k.
+std::string LinePanel(std::size_t c, const analysis::ChannelRates& ch, double confidence, std::string* data) {
+  const analysis::LineFit& f = ch.fit;
+  *data += Block(fmt::format("points{}", c), {ch.k, ch.k_hat});
+  const auto [k_lo, k_hi] = std::minmax_element(ch.k.begin(), ch.k.end());
+  std::vector<double> all = ch.k;
+  all.insert(all.end(), ch.k_hat.begin(), ch.k_hat.end());
+  const auto [lo, hi] = Range(all, false);
+  std::vector<std::vector<double>> line(4);
+  for (int i = 0; i <= 50; ++i) {
+    const double x = *k_lo + (*k_hi - *k_lo) * i / 50.0, y = f.alpha * x + f.beta, w = f.BandHalfWidth(x);
+    line[0].push_back(x), line[1].push_back(y), line[2].push_back(y - w), line[3].push_back(y + w);
+  }
+  *data += Block(fmt::format("line{}", c), line);
+  const std::string title = fmt::format("{}: alpha {:.4f} [{:.4f}, {:.4f}], beta {:+.3f} 1/s", ch.channel, f.alpha, f.alpha_lower,
+                                        f.alpha_upper, f.beta);
+  std::string plot = fmt::format("set title {}\nset xlabel 'chosen gain k [1/s]'\nset ylabel 'identified rate as a ZOH gain, k_hat [1/s]' noenhanced\n",
+                                 Label(title));
+  plot += fmt::format("set format x '%g'\nset format y '%g'\nset xrange [{0:.9g}:{1:.9g}]\nset yrange [{0:.9g}:{1:.9g}]\n"
+                      "set key top left\nset bmargin -1\nset style fill solid 1.0 noborder\n",
+                      lo, hi);
+  return plot + fmt::format("plot $line{0} using 1:3:4 with filledcurves fc rgb '{1}' title {2}, $line{0} using 1:2 with lines lw 2 lc rgb '{3}' "
+                            "title 'fit k_hat = alpha k + beta' noenhanced, x with lines dt 2 lc rgb '#555555' title 'k_hat = k' noenhanced, "
+                            "$points{0} using 1:2 with points pt 7 ps 0.6 lc rgb '#1a202c' title {4}\n",
+                            c, kLightBlue, Label(fmt::format("{:.0f}% band of the line", 100 * confidence)), kBlue,
+                            Label(fmt::format("{} trials", ch.k.size())));
+}
+
+// A channel with one gain k: the histogram of its trials' k_hat - k, with k_hat = k and the mean marked.
+std::string OneGainPanel(std::size_t c, const analysis::ChannelRates& ch, std::string* data) {
+  const double k = ch.k.front();
+  std::vector<double> excess;  // k_hat - k [1/s]
+  double mean = 0.0;
+  for (const double x : ch.k_hat) excess.push_back(x - k), mean += (x - k) / static_cast<double>(ch.k_hat.size());
+  const Histogram h = MakeHistogram(excess, false);
+  const double top = 1.1 * static_cast<double>(*std::max_element(h.counts.begin(), h.counts.end()));
+  std::vector<double> span = excess;
+  span.push_back(0.0);
+  const auto [lo, hi] = Range(span, false);
+  *data += Block(fmt::format("bars{}", c), HistogramBars(h, false));
+  *data += Block(fmt::format("k{}", c), {{0.0, 0.0}, {0.0, top}}) + Block(fmt::format("mean{}", c), {{mean, mean}, {0.0, top}});
+  const std::string title = fmt::format("{}: one gain k = {:g} 1/s, mean k_hat / k = {:.4f}", ch.channel, k, ch.ratio);
+  std::string plot = fmt::format("set title {}\nset xlabel {}\nset ylabel 'trials'\n", Label(title),
+                                 Label(fmt::format("k_hat - k [1/s]: identified rate as a ZOH gain, less the gain k = {:g} 1/s", k)));
+  plot += fmt::format("set format x '%g'\nset format y '%g'\nset xrange [{:.17g}:{:.17g}]\nset yrange [0:{:.9g}]\n"
+                      "set key outside below vertical\nset bmargin 9\nset style fill solid 0.85 border lc rgb '{}'\n",
+                      lo, hi, top, kBlue);
+  return plot + fmt::format("plot $bars{0} using 1:2:3:4:5:6 with boxxyerror lc rgb '{1}' title {2}, $k{0} using 1:2 with lines lw 2 dt 2 "
+                            "lc rgb '#555555' title {3}, $mean{0} using 1:2 with lines lw 2 lc rgb '{4}' title {5}\n",
+                            c, kLightBlue, Label(fmt::format("{} trials, k_hat - k per bin", ch.k_hat.size())),
+                            Label(fmt::format("k_hat = k = {:g} 1/s", k)), kBlue,
+                            Label(fmt::format("mean k_hat - k = {:+.3g} 1/s", mean)));
+}
+
+}  // namespace
+
 std::string RateFigure(const std::string& svg, const std::vector<const analysis::ChannelRates*>& channels, double confidence) {
   const int columns = std::min<int>(2, static_cast<int>(channels.size()));
   const int rows = (static_cast<int>(channels.size()) + 1) / 2;
@@ -156,38 +248,7 @@ std::string RateFigure(const std::string& svg, const std::vector<const analysis:
   std::string plots;
   for (std::size_t c = 0; c < channels.size(); ++c) {
     const analysis::ChannelRates& ch = *channels[c];
-    const analysis::LineFit& f = ch.fit;
-    s += Block(fmt::format("points{}", c), {ch.k, ch.k_hat});
-    const auto [k_lo, k_hi] = std::minmax_element(ch.k.begin(), ch.k.end());
-    std::vector<double> all = ch.k;
-    all.insert(all.end(), ch.k_hat.begin(), ch.k_hat.end());
-    const auto [lo, hi] = Range(all, false);
-    std::string title;
-    if (f.valid) {
-      std::vector<std::vector<double>> line(4);
-      for (int i = 0; i <= 50; ++i) {
-        const double x = *k_lo + (*k_hi - *k_lo) * i / 50.0, y = f.alpha * x + f.beta, w = f.BandHalfWidth(x);
-        line[0].push_back(x), line[1].push_back(y), line[2].push_back(y - w), line[3].push_back(y + w);
-      }
-      s += Block(fmt::format("line{}", c), line);
-      title = fmt::format("{}: alpha {:.4f} [{:.4f}, {:.4f}], beta {:+.3f} 1/s", ch.channel, f.alpha, f.alpha_lower,
-                          f.alpha_upper, f.beta);
-    } else {
-      title = fmt::format("{}: one gain, mean k_hat / k = {:.4f}", ch.channel, ch.ratio);
-    }
-    plots += fmt::format("set title {}\nset xlabel 'chosen gain k [1/s]'\nset ylabel 'identified rate as a ZOH gain, k_hat [1/s]' noenhanced\n",
-                         Label(title));
-    plots += fmt::format("set xrange [{0:.9g}:{1:.9g}]\nset yrange [{0:.9g}:{1:.9g}]\nset key top left\nset style fill solid 1.0 noborder\n",
-                         lo, hi);
-    plots += "plot ";
-    if (f.valid) {
-      plots += fmt::format("$line{0} using 1:3:4 with filledcurves fc rgb '{1}' title {2}, $line{0} using 1:2 with lines lw 2 lc rgb '{3}' "
-                           "title 'fit k_hat = alpha k + beta' noenhanced, ",
-                           c, kLightBlue, Label(fmt::format("{:.0f}% band of the line", 100 * confidence)), kBlue);
-    }
-    plots += fmt::format("x with lines dt 2 lc rgb '#555555' title 'k_hat = k' noenhanced, $points{} using 1:2 with points pt 7 ps 0.6 "
-                         "lc rgb '#1a202c' title {}\n",
-                         c, Label(fmt::format("{} trials", ch.k.size())));
+    plots += ch.fit.valid ? LinePanel(c, ch, confidence, &s) : OneGainPanel(c, ch, &s);
   }
   return s + fmt::format("set multiplot layout {},{}\n", rows, columns) + plots + "unset multiplot\n";
 }
@@ -210,7 +271,7 @@ std::string ScatterFigure(const std::string& svg, const std::vector<ScatterPanel
     const auto [lo, hi] = Range(ys, log);
     s += Block(fmt::format("pass{}", p), pass) + Block(fmt::format("fail{}", p), fail);
     plots += fmt::format("set title {}\nset xlabel {}\nset ylabel {}\n", Label(fmt::format("Spearman rho = {:+.3f}", panel.rho)),
-                         Label(panel.x_label), Label(AxisLabel(panel.y_label)));
+                         Label(panel.x_label), Label(WithUnit(panel.y_label)));
     plots += Axis('y', log) + fmt::format("set yrange [{:.9g}:{:.9g}]\nset key outside below vertical\nset bmargin 9\n", lo, hi);
     std::vector<std::string> parts;
     if (!pass[0].empty()) parts.push_back(fmt::format("$pass{} using 1:2 with points pt 7 ps 0.5 lc rgb '{}' title 'pass'", p, kBlue));

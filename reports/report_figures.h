@@ -14,7 +14,8 @@ namespace dasr {
 // noenhanced, so names with _ ^ { } @ print as written.
 
 /// A trial metric's unit from the metric table (campaign/metrics.h); for any other name (a series
-/// column) the unit its name ends in ("m", "deg", "s", "1/s", "N s", "rad/s"), or "".
+/// column) the unit its name ends in ("m", "deg", "s", "1/s", "N s", "rad/s"), the unit of the two
+/// singular-value columns ("1", "kg m"), or "".
 std::string MetricUnit(const std::string& metric);
 
 /// A threshold drawn on a figure (a requirement's value), with its text ("< 1e-06").
@@ -35,8 +36,18 @@ struct EnvelopePanel {
 };
 std::string EnvelopeFigure(const std::string& svg, const std::vector<EnvelopePanel>& panels);
 
+/// One panel of single trials' traces, with a requirement's value as a horizontal line.
+struct TracePanel {
+  std::string title, ylabel;
+  std::vector<std::pair<std::string, Trace>> traces;  ///< label, trace
+  std::optional<Threshold> threshold;
+};
+/// The panels two a row; a log y axis where the traces and the threshold are positive over two decades or more.
+std::string TraceFigure(const std::string& svg, const std::vector<TracePanel>& panels);
+
 /// Identified rate against chosen gain per channel, with the fitted line, its band at
-/// `confidence` and the line k_hat = k.
+/// `confidence` and the line k_hat = k; a channel with one gain only (kOneGain) gets the histogram
+/// of its k_hat instead, with k and the mean k_hat marked.
 std::string RateFigure(const std::string& svg, const std::vector<const analysis::ChannelRates*>& channels, double confidence);
 
 /// One scatter panel: an input against a metric, failing trials marked.

@@ -7,13 +7,14 @@
 
 #include "campaign/metrics.h"
 #include "reports/escape.h"
+#include "reports/failure_analysis.h"
 #include "reports/report_content.h"
 #include "reports/report_figures.h"
+#include "reports/report_numbers.h"
 
 namespace dasr {
 namespace {
 
-std::string Num(double x) { return std::isfinite(x) ? fmt::format("{:.4g}", x) : std::string("-"); }
 std::string Percent(double p) { return fmt::format("{:.2f}%", 100 * p); }
 
 const char* kStyle = R"(
@@ -108,6 +109,26 @@ std::array<std::string, 3> RateCells(const analysis::ChannelRates& ch) {
   return {std::to_string(ch.k.size()), "no decay windows (nothing to recover from)", "-"};
 }
 
+// What the rate section can show of channels with one gain only, or "" if there are none.
+std::string OneGainText(const ReportContent& c) {
+  std::string channels;
+  for (const analysis::ChannelRates& ch : c.rates) {
+    if (ch.kind == analysis::ChannelRates::Kind::kOneGain) {
+      channels += fmt::format("{}{} with k = {:g} 1/s", channels.empty() ? "" : ", ", ch.channel, ch.k.front());
+    }
+  }
+  if (channels.empty()) return "";
+  return "One gain only (" + channels + " in every trial): one gain cannot give the line k_hat = alpha k + beta or its beta, "
+         "so the figure shows how the identified k_hat spread about k, and alpha is estimated as mean k_hat / k.";
+}
+
+// A command as a Markdown code span; inside a table its pipes still need escaping.
+std::string MarkdownCode(const std::string& command) {
+  std::string s;
+  for (const char ch : command) s += ch == '|' ? std::string("\\|") : ch == '\n' ? std::string(" ") : std::string(1, ch);
+  return "`` " + s + " ``";
+}
+
 std::string Verdicts(const ReportContent& c) {
   const analysis::CampaignStatistics& s = c.stats;
   const std::string conf = fmt::format("{:.0f}%", 100 * s.confidence);
@@ -130,13 +151,13 @@ std::string MetricTable(const ReportContent& c) {
   std::string s = "<table>\n" + Row({"metric", "what it is", "unit", "mean [" + conf + "]", "median [" + conf + "]", "95th percentile [" + conf + "]", "min", "max"}, true);
   for (const analysis::MetricSummary& m : c.stats.metrics) {
     const auto [lo, hi] = std::minmax_element(m.values.begin(), m.values.end());
-    auto iv = [](double e, double a, double b) { return Num(e) + " <span class=\"small\">[" + Num(a) + ", " + Num(b) + "]</span>"; };
+    auto iv = [](double e, double a, double b) { return FormatNumber(e) + " <span class=\"small\">[" + FormatNumber(a) + ", " + FormatNumber(b) + "]</span>"; };
     const MetricDef* def = FindMetric(m.name);
     s += "<tr><td><code>" + m.name + "</code></td><td>" + HtmlEscape(def != nullptr ? def->label : "") + "</td><td>" +
          HtmlEscape(MetricUnit(m.name)) + "</td><td class=\"num\">" +
          iv(m.mean.mean, m.mean.lower, m.mean.upper) + "</td><td class=\"num\">" + iv(m.median.estimate, m.median.lower, m.median.upper) +
-         "</td><td class=\"num\">" + iv(m.p95.estimate, m.p95.lower, m.p95.upper) + "</td><td class=\"num\">" + Num(*lo) +
-         "</td><td class=\"num\">" + Num(*hi) + "</td></tr>\n";
+         "</td><td class=\"num\">" + iv(m.p95.estimate, m.p95.lower, m.p95.upper) + "</td><td class=\"num\">" + FormatAgainst(*lo, m.name, c.campaign.requirements) +
+         "</td><td class=\"num\">" + FormatAgainst(*hi, m.name, c.campaign.requirements) + "</td></tr>\n";
   }
   return s + "</table>\n<p class=\"small\">Mean: Student-t interval; median and 95th percentile: distribution-free order-statistic bounds "
              "(&plusmn;inf where the sample is too small).</p>\n";
@@ -163,12 +184,12 @@ std::string DriverTable(const ReportContent& c) {
 std::string WorstTable(const ReportContent& c) {
   if (c.worst.empty()) return "<p>No trials recorded.</p>\n";
   std::vector<std::string> head = {"trial", "outcome"};
-  for (const auto& [name, v] : c.worst.front().metrics) head.push_back("<code>" + name + "</code>");
+  for (const auto& [name, v] : c.worst.front().metrics) head.push_back("<code>" + HtmlEscape(WithUnit(name)) + "</code>");
   std::string s = "<table class=\"worst\">\n" + Row(head, true);
   for (const WorstTrial& w : c.worst) {
     std::vector<std::string> cells = {"<b>" + std::to_string(w.trial) + "</b>",
                                       HtmlEscape(w.outcome) + (w.detail.empty() ? "" : "<br><span class=\"small\">" + HtmlEscape(w.detail) + "</span>")};
-    for (const auto& [name, v] : w.metrics) cells.push_back(Num(v));
+    for (const auto& [name, v] : w.metrics) cells.push_back(FormatAgainst(v, name, c.campaign.requirements));
     s += Row(cells);
     s += fmt::format("<tr class=\"more\"><td></td><td colspan=\"{}\"><span class=\"small\">{}</span><br><code class=\"command\">{}</code></td></tr>\n",
                      cells.size() - 1, HtmlEscape(w.inputs), HtmlEscape(w.replay));
@@ -199,10 +220,12 @@ std::string ReportHtml(const ReportContent& c, const std::map<std::string, std::
   h += "<h2 id=\"envelopes\">Errors over time</h2>\n";
   const std::string env = Figures(c, svg, "envelopes");
   h += env.empty() ? "<p>No time series were retained (see [retention] in the campaign file).</p>\n" : env;
-  h += "<h2 id=\"rates\">Convergence rate against gain</h2>\n" + Figures(c, svg, "rates") + RateTable(c);
+  h += "<h2 id=\"rates\">Convergence rate against gain</h2>\n" + (OneGainText(c).empty() ? "" : "<p>" + HtmlEscape(OneGainText(c)) + "</p>\n") + Figures(c, svg, "rates") + RateTable(c);
   h += "<h2 id=\"drivers\">What drives " + HtmlEscape(c.drivers_target) + "</h2>\n" + DriverTable(c) + Figures(c, svg, "drivers");
-  h += "<h2 id=\"worst\">Worst trials</h2>\n<p>Trials that did not pass, then the largest <code>" + HtmlEscape(c.key_metric) +
-       "</code>. Each command reruns the trial bit for bit and writes its full time series.</p>\n" + WorstTable(c);
+  h += FailureSectionHtml(c, Figures(c, svg, "failures"));
+  h += "<h2 id=\"worst\">Worst trials</h2>\n<p>" +
+       WorstTrialsIntro(c, [](const std::string& x) { return "<code>" + HtmlEscape(x) + "</code>"; }, HtmlEscape) + "</p>\n" +
+       WorstTable(c);
   h += "<footer>Written by " + HtmlEscape(c.manifest.at("program_version")) + " <code>dasr report</code> from " +
        HtmlEscape(c.dir) + ". Figures: gnuplot; intervals at " + fmt::format("{:.0f}%", 100 * s.confidence) + " confidence.</footer>\n";
   return h + "</main>\n</body>\n</html>\n";
@@ -228,22 +251,27 @@ std::string ReportMarkdown(const ReportContent& c) {
   for (const Input& in : c.campaign.inputs.inputs()) m += "| " + e(in.law.parameter) + " | " + in.Block() + " | " + e(in.law.Describe()) + " |\n";
   m += "\n## Metrics\n\n| metric | unit | mean [" + conf + "] | median [" + conf + "] | 95th percentile [" + conf + "] |\n|---|---|---|---|---|\n";
   for (const analysis::MetricSummary& x : s.metrics) {
-    m += fmt::format("| {} | {} | {} [{}, {}] | {} [{}, {}] | {} [{}, {}] |\n", e(x.name), e(MetricUnit(x.name)), Num(x.mean.mean), Num(x.mean.lower), Num(x.mean.upper),
-                     Num(x.median.estimate), Num(x.median.lower), Num(x.median.upper), Num(x.p95.estimate), Num(x.p95.lower), Num(x.p95.upper));
+    m += fmt::format("| {} | {} | {} [{}, {}] | {} [{}, {}] | {} [{}, {}] |\n", e(x.name), e(MetricUnit(x.name)), FormatNumber(x.mean.mean), FormatNumber(x.mean.lower), FormatNumber(x.mean.upper),
+                     FormatNumber(x.median.estimate), FormatNumber(x.median.lower), FormatNumber(x.median.upper), FormatNumber(x.p95.estimate), FormatNumber(x.p95.lower), FormatNumber(x.p95.upper));
   }
-  m += "\n## Convergence rate against gain (k_hat = alpha k + beta)\n\n| channel | trials | alpha | beta [1/s] |\n|---|---|---|---|\n";
+  m += "\n## Convergence rate against gain (k_hat = alpha k + beta)\n\n" + (OneGainText(c).empty() ? "" : e(OneGainText(c)) + "\n\n") + "| channel | trials | alpha | beta [1/s] |\n|---|---|---|---|\n";
   for (const analysis::ChannelRates& ch : c.rates) {
     const auto [trials, alpha, beta] = RateCells(ch);
     m += fmt::format("| {} | {} | {} | {} |\n", ch.channel, trials, alpha, beta);
   }
   m += "\n## What drives " + e(c.drivers_target) + "\n\n| input | with | Spearman rho |\n|---|---|---|\n";
   for (const analysis::InputLink& l : c.drivers) m += fmt::format("| {} | {} | {:+.3f} |\n", e(l.input), e(l.target), l.rho);
-  m += "\n## Worst trials\n\n| trial | outcome | " + e(c.key_metric) + " | reproduce with |\n|---|---|---|---|\n";
+  m += FailureSectionMarkdown(c);
+  m += "\n## Worst trials\n\n" + WorstTrialsIntro(c, MarkdownCode, MarkdownEscape) + "\n\n| trial | outcome | ";
+  const std::vector<std::pair<std::string, double>> shown = c.worst.empty() ? decltype(shown){} : c.worst.front().metrics;
+  for (const auto& [name, v] : shown) m += e(WithUnit(name)) + " | ";
+  m += "reproduce with |\n|---|---|";
+  for (std::size_t k = 0; k <= shown.size(); ++k) m += "---|";
+  m += "\n";
   for (const WorstTrial& w : c.worst) {
-    std::string command;  // in a code span a table still needs its pipes escaped
-    for (const char ch : w.replay) command += ch == '|' ? std::string("\\|") : ch == '\n' ? std::string(" ") : std::string(1, ch);
-    m += fmt::format("| {} | {} | {} | `` {} `` |\n", w.trial, e(w.outcome + (w.detail.empty() ? "" : ": " + w.detail)),
-                     Num(w.metrics.front().second), command);
+    m += fmt::format("| {} | {} | ", w.trial, e(w.outcome + (w.detail.empty() ? "" : ": " + w.detail)));
+    for (const auto& [name, v] : w.metrics) m += FormatAgainst(v, name, c.campaign.requirements) + " | ";
+    m += MarkdownCode(w.replay) + " |\n";
   }
   m += "\n## Figures\n\n";
   for (const ReportFigure& f : c.figures) m += "![" + e(f.title) + "](figures/" + f.file + ")\n\n" + e(f.caption) + "\n\n";

@@ -44,6 +44,11 @@ dasr_add_test(report_test SOURCES reports/report_test.cc DEPS dasr::reports SLOW
 target_include_directories(report_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(report_test PRIVATE DASR_BINARY="$<TARGET_FILE:dasr>")
 add_dependencies(report_test dasr)
+dasr_add_test(report_numbers_test SOURCES reports/report_numbers_test.cc DEPS dasr::reports)
+dasr_add_test(report_failures_test SOURCES reports/report_failures_test.cc DEPS dasr::reports SLOW)
+target_include_directories(report_failures_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(report_failures_test PRIVATE DASR_BINARY="$<TARGET_FILE:dasr>")
+add_dependencies(report_failures_test dasr)
 
 dasr_add_test(mpi_test SOURCES cluster/mpi_test.cc DEPS dasr::engine LABEL tsan NO_LEAK_CHECK SLOW)
 target_include_directories(mpi_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -14,7 +14,8 @@ namespace dasr {
 /// database, exports, retention and reports all use.
 struct MetricDef {
   const char* name;
-  const char* unit;   ///< for people: "m", "deg", "s", "N s", "rad/s", "1/s", "kg m", "1"
+  const char* unit;   ///< for people: "m", "deg", "s", "N s", "rad/s", "1/s", "kg m", "1"; "N s, N m s" for a
+                      ///< norm over linear [N s] and angular [N m s] momentum together
   const char* label;  ///< a short description
   double (*get)(const ScenarioMetrics&);  ///< NaN where the metric does not exist (no singular interval)
 };

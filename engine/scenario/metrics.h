@@ -63,7 +63,7 @@ struct MetricSamples {
   X(singular_time_s, double, kPlanned, Sum, singular_period_s, "s", "time with sigma_min(J_m) < xi")                       \
   X(max_base_position_error_m, double, kMeasured, Max, base_position_error_m, "m", "largest base position error")          \
   X(max_base_attitude_error_deg, double, kMeasured, Max, base_attitude_error_deg, "deg", "largest base attitude error")    \
-  X(momentum_residual, double, kMeasured, Max, momentum_residual_Ns, "N s",                                                \
+  X(momentum_residual, double, kMeasured, Max, momentum_residual_Ns, "N s, N m s",                                         \
     "largest |momentum summed body by body - (initial + impulses)|")                                                       \
   X(max_body_momentum_Ns, double, kMeasured, Max, body_momentum_Ns, "N s", "largest |m_i v_i| of any body")                \
   X(peak_joint_rate_rad_s, double, kMeasured, Max, joint_rate_rad_s, "rad/s", "largest applied joint rate, both arms")     \
