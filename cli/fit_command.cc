@@ -2,33 +2,67 @@
 
 #include <cmath>
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "analysis/campaign_rates.h"
 #include "analysis/campaign_statistics.h"
 
 namespace dasr {
+namespace {
 
-std::string FitCampaignText(const std::string& dir, double confidence) {
+constexpr double kFollowsInput = 0.8;  // |Spearman| of a rate with an input that should not set it
+
+// A campaign's identified rates, stored in its ledger (tables trial_rates and fits): what both forms print.
+struct Fits {
+  std::string campaign;
+  std::size_t trials = 0;       // rows the rates were identified from
+  double control_period_s = 0;  // of the ZOH the gains are realised by
+  std::vector<analysis::ChannelRates> channels;
+};
+
+Fits IdentifyAndStore(const std::string& dir, double confidence) {
   Ledger ledger(dir);
   const Campaign campaign = StoredCampaign(ledger);
   const std::vector<Ledger::Row> rows = ledger.Rows();
-  const std::vector<analysis::ChannelRates> channels = analysis::IdentifyCampaignRates(ledger, rows, campaign, confidence);
-  std::string out = fmt::format("campaign {}: rates identified from {} trials; gains as realised by a ZOH of {:g} s; "
-                                "confidence {:.0f}%\n\n", campaign.name, rows.size(), campaign.base.control_period,
-                                100 * confidence);
-  out += fmt::format("{:<24} {:>6} {:>28} {:>28} {:>10}\n", "channel", "trials", "alpha [interval]", "beta [interval] 1/s",
-                     "series fits");
-  std::string channel_notes;
-  for (const analysis::ChannelRates& c : channels) {
+  Fits fits{campaign.name, rows.size(), campaign.base.control_period,
+            analysis::IdentifyCampaignRates(ledger, rows, campaign, confidence)};
+  for (const analysis::ChannelRates& c : fits.channels) {
     ledger.InOneTransaction([&] {
       for (const analysis::TrialRate& r : c.trials) ledger.StoreTrialRate(r.trial, c.channel, r.k_hat, r.se, r.quality, r.source);
     });
-    channel_notes += fmt::format("  {}: decay window in {} of {} trials", c.channel, c.windows, rows.size());
+    const analysis::LineFit& fit = c.fit;
+    if (c.kind == analysis::ChannelRates::Kind::kLine) {
+      ledger.StoreFit(c.channel, fit.n, fit.alpha, fit.alpha_lower, fit.alpha_upper, fit.beta, fit.beta_lower, fit.beta_upper);
+    }
+  }
+  return fits;
+}
+
+const char* KindName(analysis::ChannelRates::Kind kind) {
+  switch (kind) {
+    case analysis::ChannelRates::Kind::kNoWindows: return "no_windows";
+    case analysis::ChannelRates::Kind::kOneGain: return "one_gain";
+    case analysis::ChannelRates::Kind::kLine: return "line";
+  }
+  return "?";
+}
+
+}  // namespace
+
+std::string FitCampaignText(const std::string& dir, double confidence) {
+  const Fits fits = IdentifyAndStore(dir, confidence);
+  std::string out = fmt::format("campaign {}: rates identified from {} trials; gains as realised by a ZOH of {:g} s; "
+                                "confidence {:.0f}%\n\n", fits.campaign, fits.trials, fits.control_period_s, 100 * confidence);
+  out += fmt::format("{:<24} {:>6} {:>28} {:>28} {:>10}\n", "channel", "trials", "alpha [interval]", "beta [interval] 1/s",
+                     "series fits");
+  std::string channel_notes;
+  for (const analysis::ChannelRates& c : fits.channels) {
+    channel_notes += fmt::format("  {}: decay window in {} of {} trials", c.channel, c.windows, fits.trials);
     std::string why;
     for (const auto& [reason, count] : c.no_window) why += fmt::format("{}{} {}", why.empty() ? "" : ", ", count, reason);
     channel_notes += why.empty() ? "\n" : fmt::format("; none in {}\n", why);
     for (const auto& [input, rho] : c.unrelated) {
-      if (std::abs(rho) > 0.8) {
+      if (std::abs(rho) > kFollowsInput) {
         channel_notes += fmt::format("  warning: {}: the rate follows {} (Spearman {:+.3f}), which should not set it: "
                                      "the window measures the input, not the decay\n", c.channel, input, rho);
       }
@@ -45,12 +79,43 @@ std::string FitCampaignText(const std::string& dir, double confidence) {
       case analysis::ChannelRates::Kind::kLine:
         out += fmt::format("{:<24} {:>6}   {:.4f} [{:.4f}, {:.4f}]   {:+.4f} [{:+.4f}, {:+.4f}] {:>10}\n", c.channel, fit.n,
                            fit.alpha, fit.alpha_lower, fit.alpha_upper, fit.beta, fit.beta_lower, fit.beta_upper, c.from_series);
-        ledger.StoreFit(c.channel, fit.n, fit.alpha, fit.alpha_lower, fit.alpha_upper, fit.beta, fit.beta_lower, fit.beta_upper);
         break;
     }
   }
   out += "\ndecay windows (each row's rate_*_window_start_s, _end_s; why a trial has none: rate_*_window)\n" + channel_notes;
   return out;
+}
+
+std::string FitCampaignJson(const std::string& dir, double confidence) {
+  using Json = nlohmann::ordered_json;
+  const Fits fits = IdentifyAndStore(dir, confidence);
+  Json j;
+  j["campaign"] = fits.campaign;
+  j["trials"] = fits.trials;
+  j["control_period_s"] = fits.control_period_s;
+  j["confidence"] = confidence;
+  j["channels"] = Json::array();
+  for (const analysis::ChannelRates& c : fits.channels) {
+    Json channel = {{"channel", c.channel}, {"kind", KindName(c.kind)}, {"trials", c.k.size()}, {"series_fits", c.from_series},
+                    {"windows", c.windows}, {"no_window", c.no_window}};
+    Json alpha = nullptr, beta = nullptr;
+    if (c.kind == analysis::ChannelRates::Kind::kOneGain) {
+      alpha = {{"estimate", c.ratio}, {"lower", c.ratio_lower}, {"upper", c.ratio_upper}};
+      channel["gain_per_s"] = c.k[0];
+    } else if (c.kind == analysis::ChannelRates::Kind::kLine) {
+      alpha = {{"estimate", c.fit.alpha}, {"lower", c.fit.alpha_lower}, {"upper", c.fit.alpha_upper}};
+      beta = {{"estimate", c.fit.beta}, {"lower", c.fit.beta_lower}, {"upper", c.fit.beta_upper}};
+      channel["residual_sd_per_s"] = c.fit.residual_sd;
+    }
+    channel["alpha"] = alpha;
+    channel["beta_per_s"] = beta;
+    channel["unrelated_inputs"] = Json::array();
+    for (const auto& [input, rho] : c.unrelated) {
+      channel["unrelated_inputs"].push_back({{"input", input}, {"rho", rho}, {"follows", std::abs(rho) > kFollowsInput}});
+    }
+    j["channels"].push_back(std::move(channel));
+  }
+  return j.dump(2) + "\n";
 }
 
 }  // namespace dasr

@@ -10,4 +10,8 @@ namespace dasr {
 /// k_hat = alpha k + beta with intervals. Stores the fits in the database; returns the table.
 std::string FitCampaignText(const std::string& dir, double confidence);
 
+/// `dasr fit DIR --json`: the same fits, stored the same way, as one JSON object (keys: README
+/// "dasr fit --json"); numbers round-trip, a non-finite one is null.
+std::string FitCampaignJson(const std::string& dir, double confidence);
+
 }  // namespace dasr

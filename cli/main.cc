@@ -19,7 +19,10 @@
 #include "campaign/run_campaign.h"
 #include "campaign/trial.h"
 #include "cli/dry_run.h"
+#include "cli/export_command.h"
 #include "cli/fit_command.h"
+#include "cli/list_command.h"
+#include "cli/params_command.h"
 #include "cluster/mpi_campaign.h"
 #include "cli/scenario_json.h"
 #include "cli/stats_command.h"
@@ -99,7 +102,7 @@ int WriteReport(const std::string& dir, const std::string& out, double confidenc
 
 int RunCampaignCommand(const RunArgs& args) {
   if (args.list_parameters) {
-    if (IsRoot()) std::fputs(dasr::FormatParameterTable().c_str(), stdout);
+    if (IsRoot()) std::fputs(dasr::FormatParameters(dasr::LoadScenario("S1")).c_str(), stdout);
     return 0;
   }
   if (args.dry_run) {
@@ -142,14 +145,6 @@ int RunCampaignCommand(const RunArgs& args) {
     std::fflush(stdout);
     return WriteReport(options.out_dir, "", 0.9);
   }
-  return 0;
-}
-
-int ExportCommand(const std::string& dir, const std::string& output) {
-  const dasr::Ledger ledger(dir);
-  const std::string path = output.empty() ? dir + "/trials.csv" : output;
-  dasr::WriteFileAtomically(path, ledger.ExportCsv());
-  std::printf("wrote %s\n", path.c_str());
   return 0;
 }
 
@@ -229,12 +224,14 @@ int main(int argc, char** argv) {
   run->add_option("--shard", run_args.shard, "run only the trials i, i+n, i+2n, ... (i/n), for array jobs");
   run->add_flag("--dry-run", run_args.dry_run,
                 "print the input space (d, each input's block of u and its law) and trial 0's as-applied values; run nothing");
-  run->add_flag("--list-parameters", run_args.list_parameters, "print every parameter a campaign may disperse, and exit");
+  run->add_flag("--list-parameters", run_args.list_parameters, "the same as dasr params: every parameter a campaign may disperse, and exit");
   std::string ledger_dir, export_output, replay_output;
   long long replay_trial = -1;
   CLI::App* export_cmd = app.add_subcommand("export", "Write a campaign's trial table as CSV");
   export_cmd->add_option("DIR", ledger_dir, "the campaign's output folder")->required();
-  export_cmd->add_option("--output", export_output, "CSV file (default: DIR/trials.csv)");
+  export_cmd->add_option("--output", export_output, "CSV file (default: DIR/trials.csv); - : standard output");
+  bool export_wide = false;
+  export_cmd->add_flag("--wide", export_wide, "one column per input component, units in the header");
   std::string merge_out;
   std::vector<std::string> merge_shards;
   CLI::App* merge = app.add_subcommand("merge", "Join shards of one campaign (dasr run --shard i/n) into one database");
@@ -245,6 +242,8 @@ int main(int argc, char** argv) {
   CLI::App* stats = app.add_subcommand("stats", "Pass rates, requirement verdicts, metric statistics and failure drivers");
   stats->add_option("DIR", stats_dir, "the campaign's output folder")->required();
   stats->add_option("--confidence", confidence, "confidence level of every interval")->check(CLI::Range(0.5, 0.9999))->capture_default_str();
+  bool stats_json = false, fit_json = false;
+  stats->add_flag("--json", stats_json, "print one JSON object");
   std::string report_dir, report_out;
   CLI::App* report = app.add_subcommand("report", "Write a campaign's report: self-contained HTML, Markdown and SVG figures");
   report->add_option("DIR", report_dir, "the campaign's output folder")->required();
@@ -254,6 +253,7 @@ int main(int argc, char** argv) {
   CLI::App* fit = app.add_subcommand("fit", "Identify decay rates and fit them against the chosen gains (k_hat = alpha k + beta)");
   fit->add_option("DIR", fit_dir, "the campaign's output folder")->required();
   fit->add_option("--confidence", confidence, "confidence level of the intervals")->check(CLI::Range(0.5, 0.9999))->capture_default_str();
+  fit->add_flag("--json", fit_json, "print one JSON object");
   CLI::App* replay = app.add_subcommand("replay", "Rerun one trial bit-for-bit and write its full time series");
   replay->add_option("DIR", ledger_dir, "the campaign's output folder")->required();
   replay->add_option("TRIAL", replay_trial, "trial index")->required();
@@ -271,6 +271,11 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember(dasr::PlannerOptions::Names()));
   scenario->add_option("--series", series_path, "also write the time series (one row per control period) as CSV");
 
+  CLI::App* list = app.add_subcommand("list", "List the shipped campaigns, scenarios and robots, and the planners");
+  std::string params_scenario = "S1";
+  CLI::App* params = app.add_subcommand("params", "Every parameter a campaign may disperse, with its unit and nominal value");
+  params->add_option("SCENARIO", params_scenario, "scenario file (TOML) or shipped name")->capture_default_str();
+
   std::string paper_dir;
   CLI::App* paper = app.add_subcommand("paper", "Run S1 and S2 with both planners; write CSVs, SVG figures and comparison.md");
   paper->add_option("OUTDIR", paper_dir, "output folder (created if missing)")->required();
@@ -286,11 +291,17 @@ int main(int argc, char** argv) {
   try {
     if (run->parsed()) return RunCampaignCommand(run_args);
     if (!IsRoot()) return 0;  // every other command is one process's work: rank 0 does it
-    if (export_cmd->parsed()) return ExportCommand(ledger_dir, export_output);
+    if (export_cmd->parsed()) return dasr::ExportCommand(ledger_dir, export_output, export_wide);
     if (merge->parsed()) return MergeCommand(merge_out, merge_shards);
     if (report->parsed()) return WriteReport(report_dir, report_out, confidence);
-    if (fit->parsed()) return std::printf("%s", dasr::FitCampaignText(fit_dir, confidence).c_str()) < 0;
-    if (stats->parsed()) return std::printf("%s", dasr::CampaignStatsText(stats_dir, confidence).c_str()) < 0;
+    if (fit->parsed()) {
+      return std::printf("%s", (fit_json ? dasr::FitCampaignJson : dasr::FitCampaignText)(fit_dir, confidence).c_str()) < 0;
+    }
+    if (stats->parsed()) {
+      return std::printf("%s", (stats_json ? dasr::CampaignStatsJson : dasr::CampaignStatsText)(stats_dir, confidence).c_str()) < 0;
+    }
+    if (list->parsed()) return std::printf("%s", dasr::FormatShippedList().c_str()) < 0;
+    if (params->parsed()) return std::printf("%s", dasr::FormatParameters(dasr::LoadScenario(params_scenario)).c_str()) < 0;
     if (replay->parsed()) return ReplayCommand(ledger_dir, replay_trial, replay_output);
     if (robot->parsed()) return PrintRobot(robot_path);
     if (scenario->parsed()) return RunOneScenario(scenario_arg, planner_name, json, series_path);

@@ -1,15 +1,71 @@
 #include "cli/stats_command.h"
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "analysis/campaign_statistics.h"
+#include "campaign/metrics.h"
 
 namespace dasr {
+namespace {
+
+// The campaign a ledger holds and the statistics of its rows: what both forms print.
+struct Stats {
+  Campaign campaign;
+  analysis::CampaignStatistics s;
+};
+
+Stats Compute(const std::string& dir, double confidence) {
+  const Ledger ledger(dir);
+  Campaign campaign = StoredCampaign(ledger);
+  analysis::CampaignStatistics s = analysis::ComputeCampaignStatistics(campaign, ledger.Rows(), confidence);
+  return {std::move(campaign), std::move(s)};
+}
+
+using Json = nlohmann::ordered_json;
+
+Json ProportionJson(const analysis::Proportion& p) { return {{"estimate", p.estimate}, {"lower", p.lower}, {"upper", p.upper}}; }
+
+Json QuantileJson(const analysis::QuantileInterval& q) { return {{"estimate", q.estimate}, {"lower", q.lower}, {"upper", q.upper}}; }
+
+}  // namespace
+
+std::string CampaignStatsJson(const std::string& dir, double confidence) {
+  const auto [campaign, s] = Compute(dir, confidence);
+  Json j;
+  j["campaign"] = campaign.name;
+  j["trials"] = campaign.trials;
+  j["recorded"] = s.n;
+  j["confidence"] = confidence;
+  j["passed"] = s.passed;
+  j["pass_rate"] = s.n == 0 ? Json(nullptr) : ProportionJson(s.pass);
+  j["requirements"] = Json::array();
+  for (const analysis::RequirementVerdict& v : s.requirements) {
+    j["requirements"].push_back({{"requirement", v.text}, {"met", v.met}, {"n", v.n}, {"at_least", v.lower_bound},
+                                 {"rate", ProportionJson(v.rate)}});
+  }
+  j["failure_free_trials_for_99_percent"] = analysis::TrialsNeeded(0.99, confidence);
+  j["metrics"] = Json::array();
+  for (const analysis::MetricSummary& m : s.metrics) {
+    const MetricDef* def = FindMetric(m.name);
+    j["metrics"].push_back({{"name", m.name},
+                            {"unit", def == nullptr ? "" : def->unit},
+                            {"n", m.mean.n},
+                            {"mean", {{"estimate", m.mean.mean}, {"sd", m.mean.sd}, {"lower", m.mean.lower}, {"upper", m.mean.upper}}},
+                            {"median", QuantileJson(m.median)},
+                            {"p95", QuantileJson(m.p95)}});
+  }
+  j["correlations"] = Json::array();
+  j["failure_drivers"] = Json::array();
+  for (const analysis::InputLink& l : s.links) {
+    j["correlations"].push_back({{"rho", l.rho}, {"input", l.input}, {"target", l.target}});
+    if (l.target == "failure") j["failure_drivers"].push_back({{"input", l.input}, {"rho", l.rho}});
+  }
+  return j.dump(2) + "\n";
+}
 
 std::string CampaignStatsText(const std::string& dir, double confidence) {
-  const Ledger ledger(dir);
-  const Campaign campaign = StoredCampaign(ledger);
-  const analysis::CampaignStatistics s = analysis::ComputeCampaignStatistics(campaign, ledger.Rows(), confidence);
+  const auto [campaign, s] = Compute(dir, confidence);
   std::string out = fmt::format("campaign {}: {} of {} trials recorded; confidence {:.0f}%\n", campaign.name, s.n,
                                 campaign.trials, 100 * confidence);
   if (s.n == 0) return out;

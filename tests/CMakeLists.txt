@@ -37,6 +37,11 @@ dasr_add_test(cli_test SOURCES cli/cli_test.cc DEPS nlohmann_json::nlohmann_json
 target_compile_definitions(cli_test PRIVATE DASR_BINARY="$<TARGET_FILE:dasr>")
 add_dependencies(cli_test dasr)
 target_include_directories(cli_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# dasr list, params, stats/fit --json, export --output - and --wide; Python's json and csv read the output.
+dasr_add_test(commands_test SOURCES cli/commands_test.cc SLOW)
+target_compile_definitions(commands_test PRIVATE DASR_BINARY="$<TARGET_FILE:dasr>")
+add_dependencies(commands_test dasr)
+target_include_directories(commands_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
 dasr_add_test(report_data_test SOURCES reports/report_data_test.cc DEPS dasr::reports)
 target_include_directories(report_data_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

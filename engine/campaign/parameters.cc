@@ -249,6 +249,23 @@ const std::vector<ParameterSpec>& ParameterTable() {
   return table;
 }
 
+namespace {
+
+const ParameterSpec* SpecOfPattern(const std::string& pattern) {
+  for (const ParameterSpec& spec : ParameterTable()) {
+    if (spec.pattern == pattern) return &spec;
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+const ParameterSpec* FindParameterSpec(const std::string& name) {
+  std::string pattern, error;
+  std::int64_t index = -1;
+  return Normalise(name, &pattern, &index, &error) ? SpecOfPattern(pattern) : nullptr;
+}
+
 std::string FormatParameterTable() {
   std::string out = fmt::format("{:<44} {:<7} {:<5} {:<37} {}\n", "parameter", "unit", "size", "changes", "meaning");
   for (const ParameterSpec& p : ParameterTable()) {
@@ -270,9 +287,7 @@ std::optional<BoundParameter> BindParameter(const Scenario& base, const std::str
   BoundParameter bound;
   std::string pattern;
   if (!Normalise(name, &pattern, &bound.index, error)) return std::nullopt;
-  for (const ParameterSpec& spec : ParameterTable()) {
-    if (spec.pattern == pattern) bound.spec = &spec;
-  }
+  bound.spec = SpecOfPattern(pattern);
   if (bound.spec == nullptr) return *error = "no such parameter (dasr run --list-parameters lists them)", std::nullopt;
   bound.name = name;
   TrialEdit edit(base);

@@ -48,6 +48,9 @@ const std::vector<ParameterSpec>& ParameterTable();
 /// The table as text (pattern, SI unit, size, what it changes, meaning): `dasr run --list-parameters`
 /// and the README's parameter list.
 std::string FormatParameterTable();
+/// The table entry whose pattern `name` is an instance of ("robot.mission_arm.links[2].mass_kg" ->
+/// "robot.mission_arm.links[i].mass_kg"), or nullptr; whether the index exists is not checked.
+const ParameterSpec* FindParameterSpec(const std::string& name);
 /// The SI unit of a dimension, for people ("kg", "kg m^2", "m", "rad", "s", "1/s", ...; "" for "1").
 const char* SiUnit(const std::string& dimension);
 

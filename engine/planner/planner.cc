@@ -9,6 +9,13 @@
 #include "planner/sdls.h"
 
 namespace dasr {
+namespace {
+
+InputError UnknownPlanner(const std::string& name) {
+  return InputError(fmt::format("unknown planner '{}' (known: {})", name, fmt::join(PlannerOptions::Names(), ", ")));
+}
+
+}  // namespace
 
 bool PlannerOptions::IsValid(std::string* why) const {
   auto fail = [why](const std::string& message) {
@@ -28,6 +35,15 @@ const std::vector<std::string>& PlannerOptions::Names() {
   return names;
 }
 
+const char* PlannerOptions::Describe(const std::string& name) {
+  if (name == "pose_feedback") return "the paper's planner, eqs. (19)-(29) with ERRATA E1-E5: pose feedback on the end effector and the base";
+  if (name == "open_loop") return "pose_feedback with k_e = k_0 = 0: the comparison planner, a stand-in for Xu et al. (ERRATA P3)";
+  if (name == "dls") return "mission arm with constant damping lambda_m (Wampler 1986)";
+  if (name == "chiaverini") return "mission arm damped on its smallest singular value only, below xi (Chiaverini 1997)";
+  if (name == "sdls") return "mission arm by selectively damped least squares (Buss & Kim 2005), clamped per period";
+  throw UnknownPlanner(name);
+}
+
 PlannerOptions PlannerOptions::ForName(const std::string& name, const PlannerOptions& base) {
   PlannerOptions out = base;
   out.name = name;
@@ -44,7 +60,7 @@ PlannerOptions PlannerOptions::ForName(const std::string& name, const PlannerOpt
   } else if (name == "sdls") {
     out.mission_inverse = MissionInverse::kSdls;
   } else {
-    throw InputError(fmt::format("unknown planner '{}' (known: {})", name, fmt::join(Names(), ", ")));
+    throw UnknownPlanner(name);
   }
   return out;
 }

@@ -39,6 +39,8 @@ struct PlannerOptions {
   /// `base` with the gains and inverse of the planner called `name`; throws InputError if unknown.
   static PlannerOptions ForName(const std::string& name, const PlannerOptions& base);
   static const std::vector<std::string>& Names();
+  /// One line for people about the planner called `name` (`dasr list`); throws InputError if unknown.
+  static const char* Describe(const std::string& name);
 };
 
 /// What the planner sees at the start of a control period.
