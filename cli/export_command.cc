@@ -73,10 +73,12 @@ std::string WideCsv(const Ledger& ledger) {
   header.push_back("u");
   for (const MetricDef& m : NumericMetrics()) header.push_back(m.name + UnitSuffix(m.unit));
   for (const TextMetricDef& m : TextMetrics()) header.push_back(m.name);
-  const std::set<std::string> distinct(header.begin(), header.end());
-  if (distinct.size() != header.size()) {
-    throw InputError(ledger.path() + ": two dispersed inputs spread into columns of one name (a vector and one of its "
-                     "entries): use the narrow export");
+  std::set<std::string> distinct;
+  for (const std::string& name : header) {
+    if (!distinct.insert(name).second) {
+      throw InputError(ledger.path() + ": two dispersed inputs spread into columns of one name, " + name +
+                       " (a vector and one of its entries): use the narrow export");
+    }
   }
   std::string out;
   for (std::size_t i = 0; i < header.size(); ++i) out += (i == 0 ? "" : ",") + Field(header[i]);

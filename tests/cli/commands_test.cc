@@ -270,4 +270,20 @@ TEST_F(CommandsOnACampaign, WideExportSpreadsEveryInputIntoColumnsWithUnitsAndTh
   }
 }
 
+TEST(Commands, WideExportRefusesInputsWhoseColumnsWouldShareAName) {
+  // A dispersed vector and one of its entries would both make path.goal.mission_arm_joints_rad[0] [rad].
+  const std::filesystem::path dir = TempDir("commands_wide_collision");
+  std::filesystem::create_directories(dir);
+  std::string text = dasr::testing::TestCampaignText("small", "half_second_S1.toml");
+  text.replace(text.find("trials = 40"), 11, "trials = 2");
+  text.replace(text.find("[retention]"), 11, "[[dispersions]]\nparameter = \"path.goal.mission_arm_joints_rad\"\n"
+               "distribution = \"normal\"\nmode = \"offset\"\nsigma = 0.1\nunit = \"deg\"\n\n[retention]");
+  std::ofstream(dir / "collision.toml") << text;
+  ASSERT_EQ(Dasr("run " + (dir / "collision.toml").string() + " --no-report --out " + (dir / "out").string()).exit_code, 0);
+  const Result wide = Dasr("export " + (dir / "out").string() + " --wide --output -");
+  EXPECT_EQ(wide.exit_code, 2) << wide.output;
+  EXPECT_NE(wide.output.find("columns of one name, path.goal.mission_arm_joints_rad[0] [rad] ("), std::string::npos) << wide.output;
+  EXPECT_EQ(Dasr("export " + (dir / "out").string() + " --output -").exit_code, 0) << "the narrow export holds them";
+}
+
 }  // namespace
