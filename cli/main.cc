@@ -23,7 +23,10 @@
 #include "campaign/run_campaign.h"
 #include "campaign/trial.h"
 #include "cli/dry_run.h"
+#include "cli/export_command.h"
 #include "cli/fit_command.h"
+#include "cli/list_command.h"
+#include "cli/params_command.h"
 #include "cluster/mpi_campaign.h"
 #include "cli/scenario_json.h"
 #include "cli/stats_command.h"
@@ -106,6 +109,17 @@ std::optional<std::pair<int, int>> ParseShard(const std::string& text) {
   return std::pair{*i, *n};
 }
 
+// --threads: a whole number from 1 to kMaxThreads, said plainly otherwise.
+CLI::Validator ThreadsValidator() {
+  return CLI::Validator(
+      [](const std::string& text) {
+        return WholeNumber(text, kMaxThreads).value_or(0) >= 1
+                   ? std::string()
+                   : "expected a whole number of threads from 1 to " + std::to_string(kMaxThreads) + " (got " + text + ")";
+      },
+      "N");
+}
+
 // This program's own path, so that the report's replay commands can be pasted anywhere.
 std::string ProgramPath() {
   std::error_code ec;
@@ -126,7 +140,7 @@ int WriteReport(const std::string& dir, const std::string& out, double confidenc
 
 int RunCampaignCommand(const RunArgs& args) {
   if (args.list_parameters) {
-    if (IsRoot()) std::fputs(dasr::FormatParameterTable().c_str(), stdout);
+    if (IsRoot()) std::fputs(dasr::FormatParameters(dasr::LoadScenario("S1")).c_str(), stdout);
     return 0;
   }
   const std::optional<std::pair<int, int>> shard = args.shard.empty() ? std::pair{0, 1} : ParseShard(args.shard);
@@ -176,14 +190,6 @@ int RunCampaignCommand(const RunArgs& args) {
   }
   for (const std::string& line : verdict.lines) std::printf("%s\n", line.c_str());
   return code;
-}
-
-int ExportCommand(const std::string& dir, const std::string& output) {
-  const dasr::Ledger ledger(dir);
-  const std::string path = output.empty() ? dir + "/trials.csv" : output;
-  dasr::WriteFileAtomically(path, ledger.ExportCsv());
-  std::printf("wrote %s\n", path.c_str());
-  return 0;
 }
 
 int ReplayCommand(const std::string& dir, long long trial, const std::string& output) {
@@ -270,33 +276,28 @@ int main(int argc, char** argv) {
   CLI::App* run = app.add_subcommand("run", "Run a campaign (default: the built-in 'default' campaign) into a database");
   run->add_option("CAMPAIGN", run_args.campaign, "campaign file (TOML) or shipped name")->capture_default_str();
   run->add_option("--out", run_args.out, "output folder (default: runs/<campaign name>)");
-  run->add_option("--threads", run_args.threads, "worker threads (default: every core)")
-      ->check(CLI::Validator(
-          [](const std::string& text) {
-            return WholeNumber(text, kMaxThreads).value_or(0) >= 1
-                       ? std::string()
-                       : "expected a whole number of threads from 1 to " + std::to_string(kMaxThreads) + " (got " + text + ")";
-          },
-          "N"));
+  run->add_option("--threads", run_args.threads, "worker threads (default: every core)")->check(ThreadsValidator());
   run->add_flag("--fresh", run_args.fresh, "delete an existing database of this folder first");
   run->add_flag("!--no-report", run_args.report, "do not write the report (DIR/report) at the end");
   run->add_option("--shard", run_args.shard, "run only the trials i, i+n, i+2n, ... (i/n), for array jobs");
   run->add_flag("--dry-run", run_args.dry_run,
                 "print the input space (d, each input's block of u and its law) and trial 0's as-applied values; run nothing");
-  run->add_flag("--list-parameters", run_args.list_parameters, "print every parameter a campaign may disperse, and exit");
+  run->add_flag("--list-parameters", run_args.list_parameters, "the same as dasr params: every parameter a campaign may disperse, and exit");
   run->add_option("--junit", run_args.junit, "write the [verdict] and every failing trial as a JUnit XML file");
   RunArgs check_args;
   check_args.campaign = "ci_quick";
   CLI::App* check = app.add_subcommand("check", "Run the shipped CI campaign ci_quick and its [verdict]: exit 0 if proved, 1 if not");
   check->add_option("--out", check_args.out, "output folder (default: a new folder under the temporary directory)");
-  check->add_option("--threads", check_args.threads, "worker threads (default: every core)")->check(CLI::PositiveNumber);
+  check->add_option("--threads", check_args.threads, "worker threads (default: every core)")->check(ThreadsValidator());
   check->add_option("--junit", check_args.junit, "write the verdict and every failing trial as a JUnit XML file");
   check->add_flag("!--no-report", check_args.report, "do not write the report (DIR/report) at the end");
   std::string ledger_dir, export_output, replay_output;
   long long replay_trial = -1;
   CLI::App* export_cmd = app.add_subcommand("export", "Write a campaign's trial table as CSV");
   export_cmd->add_option("DIR", ledger_dir, "the campaign's output folder")->required();
-  export_cmd->add_option("--output", export_output, "CSV file (default: DIR/trials.csv)");
+  export_cmd->add_option("--output", export_output, "CSV file (default: DIR/trials.csv); - : standard output");
+  bool export_wide = false;
+  export_cmd->add_flag("--wide", export_wide, "one column per input component, units in the header");
   std::string merge_out;
   std::vector<std::string> merge_shards;
   CLI::App* merge = app.add_subcommand("merge", "Join shards of one campaign (dasr run --shard i/n) into one database");
@@ -307,6 +308,8 @@ int main(int argc, char** argv) {
   CLI::App* stats = app.add_subcommand("stats", "Pass rates, requirement verdicts, metric statistics and failure drivers");
   stats->add_option("DIR", stats_dir, "the campaign's output folder")->required();
   stats->add_option("--confidence", confidence, "confidence level of every interval")->check(CLI::Range(0.5, 0.9999))->capture_default_str();
+  bool stats_json = false, fit_json = false;
+  stats->add_flag("--json", stats_json, "print one JSON object");
   std::string report_dir, report_out;
   CLI::App* report = app.add_subcommand("report", "Write a campaign's report: self-contained HTML, Markdown and SVG figures");
   report->add_option("DIR", report_dir, "the campaign's output folder")->required();
@@ -316,6 +319,7 @@ int main(int argc, char** argv) {
   CLI::App* fit = app.add_subcommand("fit", "Identify decay rates and fit them against the chosen gains (k_hat = alpha k + beta)");
   fit->add_option("DIR", fit_dir, "the campaign's output folder")->required();
   fit->add_option("--confidence", confidence, "confidence level of the intervals")->check(CLI::Range(0.5, 0.9999))->capture_default_str();
+  fit->add_flag("--json", fit_json, "print one JSON object");
   CLI::App* replay = app.add_subcommand("replay", "Rerun one trial bit-for-bit and write its full time series");
   replay->add_option("DIR", ledger_dir, "the campaign's output folder")->required();
   replay->add_option("TRIAL", replay_trial, "trial index")->required();
@@ -332,6 +336,11 @@ int main(int argc, char** argv) {
   scenario->add_option("--planner", planner_name, "override the scenario's planner")
       ->check(CLI::IsMember(dasr::PlannerOptions::Names()));
   scenario->add_option("--series", series_path, "also write the time series (one row per control period) as CSV");
+
+  CLI::App* list = app.add_subcommand("list", "List the shipped campaigns, scenarios and robots, and the planners");
+  std::string params_scenario = "S1";
+  CLI::App* params = app.add_subcommand("params", "Every parameter a campaign may disperse, with its unit and nominal value");
+  params->add_option("SCENARIO", params_scenario, "scenario file (TOML) or shipped name")->capture_default_str();
 
   std::string paper_dir;
   CLI::App* paper = app.add_subcommand("paper", "Run S1 and S2 with both planners; write CSVs, SVG figures and comparison.md");
@@ -354,11 +363,17 @@ int main(int argc, char** argv) {
     if (check->parsed() && check_args.out.empty() && IsRoot()) check_args.out = dasr::NewCheckFolder();
     if (check->parsed()) return RunCampaignCommand(check_args);
     if (!IsRoot()) return 0;  // every other command is one process's work: rank 0 does it
-    if (export_cmd->parsed()) return ExportCommand(ledger_dir, export_output);
+    if (export_cmd->parsed()) return dasr::ExportCommand(ledger_dir, export_output, export_wide);
     if (merge->parsed()) return MergeCommand(merge_out, merge_shards);
     if (report->parsed()) return WriteReport(report_dir, report_out, confidence);
-    if (fit->parsed()) return std::printf("%s", dasr::FitCampaignText(fit_dir, confidence).c_str()) < 0;
-    if (stats->parsed()) return std::printf("%s", dasr::CampaignStatsText(stats_dir, confidence).c_str()) < 0;
+    if (fit->parsed()) {
+      return std::printf("%s", (fit_json ? dasr::FitCampaignJson : dasr::FitCampaignText)(fit_dir, confidence).c_str()) < 0;
+    }
+    if (stats->parsed()) {
+      return std::printf("%s", (stats_json ? dasr::CampaignStatsJson : dasr::CampaignStatsText)(stats_dir, confidence).c_str()) < 0;
+    }
+    if (list->parsed()) return std::printf("%s", dasr::FormatShippedList().c_str()) < 0;
+    if (params->parsed()) return std::printf("%s", dasr::FormatParameters(dasr::LoadScenario(params_scenario)).c_str()) < 0;
     if (replay->parsed()) return ReplayCommand(ledger_dir, replay_trial, replay_output);
     if (robot->parsed()) return PrintRobot(robot_path);
     if (scenario->parsed()) return RunOneScenario(scenario_arg, planner_name, json, series_path);

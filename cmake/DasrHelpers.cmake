@@ -1,14 +1,19 @@
-# dasr_add_test(<name> SOURCES <files...> [DEPS <targets...>] [LABEL <label>] [NO_LEAK_CHECK] [SLOW])
+# dasr_add_test(<name> SOURCES <files...> [DEPS <targets...>] [LABEL <label>] [NO_LEAK_CHECK] [SLOW] [PROGRAM])
 # One GoogleTest executable whose tests ctest discovers one by one. LABEL tsan: run by the tsan
-# preset. SLOW: its tests start dasr processes; ctest starts them first (a high COST), so that the
+# preset. PROGRAM: it runs the dasr program (DASR_BINARY, built first; tests/support/program.h). SLOW: its tests start dasr processes; ctest starts them first (a high COST), so that the
 # longest ones do not run alone at the end of a parallel run. In a sanitizer build (DASR_SANITIZE) each test gets its sanitizer's options, which the dasr
 # processes it starts inherit; NO_LEAK_CHECK turns LeakSanitizer off for it (the MPI tests: Open
 # MPI's allocations at exit live in dlclose'd plugins, which no suppression by module name reaches).
 function(dasr_add_test name)
-  cmake_parse_arguments(ARG "NO_LEAK_CHECK;SLOW" "LABEL" "SOURCES;DEPS" ${ARGN})
+  cmake_parse_arguments(ARG "NO_LEAK_CHECK;SLOW;PROGRAM" "LABEL" "SOURCES;DEPS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE DASR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  if(ARG_PROGRAM)
+    target_compile_definitions(${name} PRIVATE DASR_BINARY="$<TARGET_FILE:dasr>")
+    add_dependencies(${name} dasr)
+    target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  endif()
   # One value per property: gtest_discover_tests flattens lists.
   set(properties "")
   if(ARG_LABEL)
