@@ -4,6 +4,7 @@
 #include <fmt/ranges.h>
 #include <vector>
 
+#include "analysis/statistics.h"
 #include "campaign/sampling_design.h"
 
 namespace dasr {
@@ -12,6 +13,12 @@ std::string FormatDryRun(const Campaign& c) {
   std::string out = fmt::format("campaign {}: {} trials of scenario {}, seed {}, design {} (nothing is run)\n", c.name, c.trials,
                                 c.base.name, c.seed, ToString(c.design->kind()));
   out += c.inputs.Describe();
+  for (const Criterion& v : c.verdict) {
+    const std::int64_t needed = analysis::TrialsNeeded(v.at_least, v.confidence);
+    out += fmt::format("verdict: {} in >= {:g}% of trials at {:g}% confidence (provable with no failure once {} trials ran{})\n",
+                       v.requirement ? v.text : "all (the trial passes)", 100 * v.at_least, 100 * v.confidence, needed,
+                       needed > c.trials ? fmt::format(": more than this campaign's {}", c.trials) : "");
+  }
   Eigen::VectorXd u;
   c.design->Point(0, &u);
   TrialEdit edit(c.base);

@@ -265,7 +265,7 @@ TEST_F(CommandsOnACampaign, WideExportSpreadsEveryInputIntoColumnsWithUnitsAndTh
   for (const char* column : {"trial,outcome,detail,robot.base.mass_kg [kg],robot.base.inertia_kgm2[0] [kg m^2]",
                              ",robot.base.inertia_kgm2[8] [kg m^2],", ",planner.k_e_per_s[5] [1/s],",
                              ",path.goal.mission_arm_joints_rad[0] [rad],", ",plant_robot.mission_arm.links[1].a_m[2] [m],",
-                             ",final_position_error_m [m],", ",momentum_residual [N s],", ",min_sigma_Jm [1],", ",base_hold_end,"}) {
+                             ",final_position_error_m [m],", ",\"momentum_residual [N s, N m s]\",", ",min_sigma_Jm [1],", ",base_hold_end,"}) {
     EXPECT_NE(header.find(column), std::string::npos) << column << "\n" << header;
   }
 }

@@ -216,6 +216,15 @@ TEST(Verdict, AJunitFileForAShardOrOneThatCannotBeWrittenExitsTwo) {
   EXPECT_NE(unwritable.output.find("/nonexistent/dir/v.xml: cannot write file"), std::string::npos) << unwritable.output;
 }
 
+TEST(Verdict, ADryRunSaysEachCriterionAndTheTrialsItNeeds) {
+  const Result r = Dasr("run " + dasr::testing::TestCampaign("verdict") + " --dry-run");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  // 0.9^n <= 0.1 first at n = 22 (0.9^21 = 0.109, 0.9^22 = 0.098).
+  EXPECT_NE(r.output.find("verdict: all (the trial passes) in >= 90% of trials at 90% confidence (provable with no failure "
+                          "once 22 trials ran)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("verdict: momentum_residual < 1e-9 in >= 90%"), std::string::npos) << r.output;
+}
+
 TEST(Verdict, AChangedVerdictIsAnotherCampaign) {
   const std::filesystem::path campaign = WriteCampaign("changed", "verdict");
   const std::filesystem::path out = campaign.parent_path() / "run";
