@@ -43,7 +43,9 @@ std::vector<InputColumns> InputLayout(const std::string& path, const std::vector
   std::vector<InputColumns> layout;
   for (const Ledger::Row& row : rows) {
     inputs->push_back(nlohmann::ordered_json::parse(row.inputs));
-    for (const auto& [parameter, value] : inputs->back().items()) {
+    for (const auto& item : inputs->back().items()) {
+      const std::string& parameter = item.key();
+      const nlohmann::ordered_json& value = item.value();
       auto column = std::find_if(layout.begin(), layout.end(), [&](const InputColumns& c) { return c.parameter == parameter; });
       if (column == layout.end()) column = layout.insert(layout.end(), {parameter, value.is_array(), value.is_array() ? value.size() : 1});
       if (value.is_null()) continue;  // a non-finite scalar: an empty cell in any layout

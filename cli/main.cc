@@ -287,6 +287,7 @@ int main(int argc, char** argv) {
   RunArgs check_args;
   check_args.campaign = "ci_quick";
   CLI::App* check = app.add_subcommand("check", "Run the shipped CI campaign ci_quick and its [verdict]: exit 0 if proved, 1 if not");
+  check->add_option("CAMPAIGN", check_args.campaign, "a campaign with a [verdict] (file or shipped name)")->capture_default_str();
   check->add_option("--out", check_args.out, "output folder (default: a new folder under the temporary directory)");
   check->add_option("--threads", check_args.threads, "worker threads (default: every core)")->check(ThreadsValidator());
   check->add_option("--junit", check_args.junit, "write the verdict and every failing trial as a JUnit XML file");

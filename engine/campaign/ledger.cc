@@ -61,9 +61,9 @@ Ledger::Ledger(const std::string& dir, const Campaign& campaign, bool fresh)
   const bool existed = std::filesystem::exists(path_);
   try {
     db_ = std::make_unique<SQLite::Database>(path_, SQLite::OPEN_READWRITE | SQLite::OPEN_CREATE);
+    db_->setBusyTimeout(10000);  // first: a reader (dasr stats) may hold the new file while it turns to WAL
     db_->exec("PRAGMA journal_mode=WAL");
     db_->exec("PRAGMA synchronous=NORMAL");
-    db_->setBusyTimeout(10000);
     CreateSchema();
     CheckSchema();
   } catch (const SQLite::Exception& e) {

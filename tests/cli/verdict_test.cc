@@ -241,13 +241,22 @@ TEST(Verdict, AChangedVerdictIsAnotherCampaign) {
 TEST(Verdict, CheckRunsTheShippedQuickCampaignAndProvesItsVerdict) {
   const std::filesystem::path dir = TempDir("verdict_check");
   const std::filesystem::path junit = dir.string() + ".xml";
-  const Result run = Dasr("check --no-report --threads 2 --out " + dir.string() + " --junit " + junit.string());
+#ifdef DASR_SANITIZED
+  // A 20-s S1 trial takes about 4 s under the sanitizers: there, the same command on the 30 half-second
+  // trials of verdict.toml (dasr check CAMPAIGN).
+  const std::string campaign = " " + dasr::testing::TestCampaign("verdict"), ran = "campaign verdict: 30 trials";
+  const std::string first = "verdict: all (the trial passes) in >= 90% of trials at 90% confidence: PROVED — 30/30 passed";
+  const std::string second = "verdict: momentum_residual < 1e-9 in >= 90% of trials at 90% confidence: PROVED";
+#else
+  const std::string campaign, ran = "campaign ci_quick: 64 trials of scenario S1";
+  const std::string first = "verdict: all (the trial passes) in >= 95% of trials at 90% confidence: PROVED — 64/64 passed";
+  const std::string second = "verdict: final_position_error_m < 1e-6 in >= 95% of trials at 90% confidence: PROVED";
+#endif
+  const Result run = Dasr("check" + campaign + " --no-report --threads 2 --out " + dir.string() + " --junit " + junit.string());
   ASSERT_EQ(run.exit_code, 0) << run.output;
-  EXPECT_NE(run.output.find("campaign ci_quick: 64 trials of scenario S1"), std::string::npos) << run.output;
-  EXPECT_NE(run.output.find("verdict: all (the trial passes) in >= 95% of trials at 90% confidence: PROVED — 64/64 passed"),
-            std::string::npos) << run.output;
-  EXPECT_NE(run.output.find("verdict: final_position_error_m < 1e-6 in >= 95% of trials at 90% confidence: PROVED"),
-            std::string::npos) << run.output;
+  EXPECT_NE(run.output.find(ran), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find(first), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find(second), std::string::npos) << run.output;
   const nlohmann::json j = ReadJunit(junit);
   EXPECT_EQ(j["tests"], 2);
   EXPECT_EQ(j["failures"], 0);
