@@ -6,6 +6,7 @@
 
 #include "analysis/campaign_rates.h"
 #include "analysis/campaign_statistics.h"
+#include "cli/json_interval.h"
 
 namespace dasr {
 namespace {
@@ -105,11 +106,11 @@ std::string FitCampaignJson(const std::string& dir, double confidence) {
                     {"windows", c.windows}, {"no_window", c.no_window}};
     Json alpha = nullptr, beta = nullptr;
     if (c.kind == analysis::ChannelRates::Kind::kOneGain) {
-      alpha = {{"estimate", c.ratio}, {"lower", c.ratio_lower}, {"upper", c.ratio_upper}};
+      alpha = IntervalJson(c.ratio, c.ratio_lower, c.ratio_upper);
       channel["gain_per_s"] = c.k[0];
     } else if (c.kind == analysis::ChannelRates::Kind::kLine) {
-      alpha = {{"estimate", c.fit.alpha}, {"lower", c.fit.alpha_lower}, {"upper", c.fit.alpha_upper}};
-      beta = {{"estimate", c.fit.beta}, {"lower", c.fit.beta_lower}, {"upper", c.fit.beta_upper}};
+      alpha = IntervalJson(c.fit.alpha, c.fit.alpha_lower, c.fit.alpha_upper);
+      beta = IntervalJson(c.fit.beta, c.fit.beta_lower, c.fit.beta_upper);
       channel["residual_sd_per_s"] = c.fit.residual_sd;
     }
     channel["alpha"] = alpha;

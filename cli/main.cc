@@ -120,6 +120,15 @@ CLI::Validator ThreadsValidator() {
       "N");
 }
 
+// What dasr run and dasr check share: CAMPAIGN, --out, --threads, --no-report, --junit.
+void AddCampaignRunOptions(CLI::App* command, const std::string& campaign_help, const std::string& out_help, RunArgs* args) {
+  command->add_option("CAMPAIGN", args->campaign, campaign_help)->capture_default_str();
+  command->add_option("--out", args->out, out_help);
+  command->add_option("--threads", args->threads, "worker threads (default: every core)")->check(ThreadsValidator());
+  command->add_flag("!--no-report", args->report, "do not write the report (DIR/report) at the end");
+  command->add_option("--junit", args->junit, "write the [verdict] and every failing trial as a JUnit XML file");
+}
+
 // This program's own path, so that the report's replay commands can be pasted anywhere.
 std::string ProgramPath() {
   std::error_code ec;
@@ -274,24 +283,17 @@ int main(int argc, char** argv) {
 
   RunArgs run_args;
   CLI::App* run = app.add_subcommand("run", "Run a campaign (default: the built-in 'default' campaign) into a database");
-  run->add_option("CAMPAIGN", run_args.campaign, "campaign file (TOML) or shipped name")->capture_default_str();
-  run->add_option("--out", run_args.out, "output folder (default: runs/<campaign name>)");
-  run->add_option("--threads", run_args.threads, "worker threads (default: every core)")->check(ThreadsValidator());
+  AddCampaignRunOptions(run, "campaign file (TOML) or shipped name", "output folder (default: runs/<campaign name>)", &run_args);
   run->add_flag("--fresh", run_args.fresh, "delete an existing database of this folder first");
-  run->add_flag("!--no-report", run_args.report, "do not write the report (DIR/report) at the end");
   run->add_option("--shard", run_args.shard, "run only the trials i, i+n, i+2n, ... (i/n), for array jobs");
   run->add_flag("--dry-run", run_args.dry_run,
                 "print the input space (d, each input's block of u and its law) and trial 0's as-applied values; run nothing");
   run->add_flag("--list-parameters", run_args.list_parameters, "the same as dasr params: every parameter a campaign may disperse, and exit");
-  run->add_option("--junit", run_args.junit, "write the [verdict] and every failing trial as a JUnit XML file");
   RunArgs check_args;
   check_args.campaign = "ci_quick";
   CLI::App* check = app.add_subcommand("check", "Run the shipped CI campaign ci_quick and its [verdict]: exit 0 if proved, 1 if not");
-  check->add_option("CAMPAIGN", check_args.campaign, "a campaign with a [verdict] (file or shipped name)")->capture_default_str();
-  check->add_option("--out", check_args.out, "output folder (default: a new folder under the temporary directory)");
-  check->add_option("--threads", check_args.threads, "worker threads (default: every core)")->check(ThreadsValidator());
-  check->add_option("--junit", check_args.junit, "write the verdict and every failing trial as a JUnit XML file");
-  check->add_flag("!--no-report", check_args.report, "do not write the report (DIR/report) at the end");
+  AddCampaignRunOptions(check, "a campaign with a [verdict] (file or shipped name)",
+                        "output folder (default: a new folder under the temporary directory)", &check_args);
   std::string ledger_dir, export_output, replay_output;
   long long replay_trial = -1;
   CLI::App* export_cmd = app.add_subcommand("export", "Write a campaign's trial table as CSV");

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/campaign_statistics.h"
+#include "cli/json_interval.h"
 #include "campaign/metrics.h"
 
 namespace dasr {
@@ -24,9 +25,9 @@ Stats Compute(const std::string& dir, double confidence) {
 
 using Json = nlohmann::ordered_json;
 
-Json ProportionJson(const analysis::Proportion& p) { return {{"estimate", p.estimate}, {"lower", p.lower}, {"upper", p.upper}}; }
+Json ProportionJson(const analysis::Proportion& p) { return IntervalJson(p.estimate, p.lower, p.upper); }
 
-Json QuantileJson(const analysis::QuantileInterval& q) { return {{"estimate", q.estimate}, {"lower", q.lower}, {"upper", q.upper}}; }
+Json QuantileJson(const analysis::QuantileInterval& q) { return IntervalJson(q.estimate, q.lower, q.upper); }
 
 }  // namespace
 

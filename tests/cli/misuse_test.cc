@@ -110,6 +110,15 @@ bool Kill(pid_t pid) {
   return WIFSIGNALED(status);
 }
 
+// Starts `dasr run` of the long_running campaign into `out` on one thread and waits for its first
+// committed row; returns its pid (-1, the run killed, if no row came within a minute).
+pid_t StartLongRun(const fs::path& out) {
+  const pid_t pid = Start({"run", TestCampaign("long_running"), "--threads", "1", "--no-report", "--out", out.string()});
+  if (WaitFor([&] { return Rows(out) > 0; })) return pid;
+  Kill(pid);
+  return -1;
+}
+
 TEST(Misuse, BadArgumentsGetThePlainMessageAPersonExpects) {
   const Result zero = Dasr("run --threads 0 --dry-run");
   EXPECT_EQ(zero.exit_code, 2);
@@ -178,8 +187,8 @@ TEST(Misuse, ASecondWriterOfAFolderIsRefusedNamingTheFirst) {
   // Once, a run started 2 s after another into the same folder ran beside it, computing trials twice.
   const fs::path out = TempDir("misuse_lock");
   const std::string campaign = TestCampaign("long_running");
-  const pid_t first = Start({"run", campaign, "--threads", "1", "--no-report", "--out", out.string()});
-  ASSERT_TRUE(WaitFor([&] { return Rows(out) > 0; }));
+  const pid_t first = StartLongRun(out);
+  ASSERT_GT(first, 0) << "the first run recorded nothing";
   // (timeout: a second writer that is not refused would run the whole campaign)
   const Result second = dasr::testing::RunCommand("timeout 60 " + std::string(DASR_BINARY) + " run " + campaign +
                                                   " --threads 1 --no-report --out " + out.string());
@@ -204,8 +213,8 @@ TEST(Misuse, AKilledRunsTimeIsCountedInRunSeconds) {
   // Once, run_seconds held only the time of runs that finished (1.6 s recorded against 13.7 s spent).
   const fs::path out = TempDir("misuse_time");
   const auto start = std::chrono::steady_clock::now();
-  const pid_t pid = Start({"run", TestCampaign("long_running"), "--threads", "1", "--no-report", "--out", out.string()});
-  ASSERT_TRUE(WaitFor([&] { return Rows(out) > 0; }));
+  const pid_t pid = StartLongRun(out);
+  ASSERT_GT(pid, 0) << "the run recorded nothing";
   std::this_thread::sleep_for(std::chrono::seconds(3));
   ASSERT_TRUE(Kill(pid));
   const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
