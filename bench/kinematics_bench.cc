@@ -14,7 +14,7 @@ void BM_KinematicsAndMomentumMap(benchmark::State& bench) {
   dasr::Kinematics kin(robot);
   for (auto _ : bench) {
     state.theta_a[0] += 1e-9;  // a different state each time, so nothing is hoisted
-    benchmark::DoNotOptimize(dasr::ComputeKinematics(robot, state, &kin).H0_lu);
+    benchmark::DoNotOptimize(dasr::ComputeKinematics(robot, state, &kin).I_Scm_N_inverse);
     benchmark::ClobberMemory();
   }
 }

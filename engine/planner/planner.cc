@@ -77,18 +77,20 @@ Planner::Planner(const Robot& robot, PlannerOptions options) : robot_(robot), op
 }
 
 const Kinematics& Planner::Observe(const RobotState& measured, PlannerWorkspace* ws) const {
+  ws->observed = &ws->kin;
   return ComputeKinematics(robot_, measured, &ws->kin);
 }
 
 const Kinematics& Planner::Observe(const RobotState& measured, const Kinematics& kin, PlannerWorkspace* ws) const {
   assert(kin.p_NC0 == measured.p_NC0 || !measured.p_NC0.allFinite());
   (void)measured;
-  ws->kin = kin;  // same sizes: no allocation
-  return ws->kin;
+  ws->observed = &kin;
+  return kin;
 }
 
 const PlannerCommand& Planner::Plan(const PlannerInput& in, PlannerWorkspace* ws) const {
-  const Kinematics& kin = ws->kin;
+  assert(ws->observed != nullptr);  // Observe() came first
+  const Kinematics& kin = *ws->observed;
   assert(kin.p_NC0 == in.measured->p_NC0 || !in.measured->p_NC0.allFinite());  // Observe() came first
   PlannerCommand& cmd = ws->command;
   const DampingOptions paper{DampingSchedule::kPaperCosine, options_.xi, options_.lambda_m};

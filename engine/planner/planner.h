@@ -70,7 +70,11 @@ struct PlannerCommand {
 /// Per-thread scratch of one planner.
 struct PlannerWorkspace {
   explicit PlannerWorkspace(const Robot& robot);
+  PlannerWorkspace(const PlannerWorkspace&) = delete;  // `observed` may point into it
+  PlannerWorkspace& operator=(const PlannerWorkspace&) = delete;
   Kinematics kin;
+  /// What Plan() reads: `kin`, or the caller's kinematics named by the last Observe().
+  const Kinematics* observed = nullptr;
   PlannerCommand command;
 };
 
@@ -84,7 +88,8 @@ class Planner {
   /// estimate, say). Plan() requires it to have been called for `*input.measured`.
   const Kinematics& Observe(const RobotState& measured, PlannerWorkspace* ws) const;
   /// The same as Observe(measured, ws) when `kin` was computed by ComputeKinematics for the planner's
-  /// own robot at `measured`: copies it instead of recomputing (bit-identical, and cheaper).
+  /// own robot at `measured`: Plan() reads `kin` itself (bit-identical, and cheaper), so `kin` must
+  /// stay unchanged until Plan() has returned.
   const Kinematics& Observe(const RobotState& measured, const Kinematics& kin, PlannerWorkspace* ws) const;
   /// The rates for one period, eqs. (19)-(29) with ERRATA E1-E5.
   const PlannerCommand& Plan(const PlannerInput& input, PlannerWorkspace* ws) const;

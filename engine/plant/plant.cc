@@ -1,6 +1,7 @@
 #include "plant/plant.h"
 
 #include <cmath>
+#include <limits>
 
 #include "common/input_error.h"
 #include "robot/momentum.h"
@@ -34,7 +35,8 @@ Plant::Plant(const Robot& robot, PlantOptions options, const RobotState& initial
       F_(F0),
       velocity_(RobotVelocity::Zero(robot)),
       kin_(robot),
-      stage_kin_(robot),
+      joints_kin_{Kinematics(robot), Kinematics(robot)},
+      joints_offset_{std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()},
       noise_(options_.noise_seed, "plant.noise") {
   std::string why;
   if (!options_.IsValid(&why)) throw InputError("plant: " + why);
@@ -56,17 +58,25 @@ Vector6d Plant::WrenchAt(double t) const {
   return w;
 }
 
+const Kinematics& Plant::JointsAt(double t_offset) {
+  for (int i = 0; i < 2; ++i) {
+    if (joints_offset_[i] == t_offset) return joints_kin_[i];
+  }
+  const int slot = joints_oldest_;
+  joints_oldest_ = 1 - slot;
+  joints_offset_[slot] = t_offset;
+  stage_.p_NC0.setZero();
+  stage_.q_NB.setIdentity();
+  stage_.theta_a = period_start_.theta_a + t_offset * velocity_.theta_dot_a;
+  stage_.theta_b = period_start_.theta_b + t_offset * velocity_.theta_dot_b;
+  return ComputeKinematics(robot_, stage_, &joints_kin_[slot]);
+}
+
 Plant::Derivative Plant::Evaluate(double t_offset, const Eigen::Vector3d& p, const Eigen::Quaterniond& q,
                                   const Vector6d& F, const Vector6d& wrench, bool reuse_current) {
-  const Kinematics* kin = &kin_;
-  if (!reuse_current) {
-    stage_.p_NC0 = p;
-    stage_.q_NB = q;
-    stage_.theta_a = period_start_.theta_a + t_offset * velocity_.theta_dot_a;
-    stage_.theta_b = period_start_.theta_b + t_offset * velocity_.theta_dot_b;
-    kin = &ComputeKinematics(robot_, stage_, &stage_kin_);
-  }
-  const Vector6d V0 = BaseVelocity(*kin, F, velocity_);  // eq. (6), the plant's own robot
+  // eq. (6), the plant's own robot
+  const Vector6d V0 = reuse_current ? BaseVelocity(kin_, F, velocity_)
+                                    : BaseVelocityAtBasePose(JointsAt(t_offset), q.toRotationMatrix(), p, F, velocity_);
   Derivative d;
   d.p_dot = V0.head<3>();
   const Eigen::Vector3d w = V0.tail<3>();  // in N: q_dot = 1/2 [0, w] (x) q
@@ -130,6 +140,7 @@ void Plant::Step(const Eigen::VectorXd& theta_dot_a, const Eigen::VectorXd& thet
   wheel_speed_limited_ = Saturate(options_.wheel_speed_limit, &velocity_.wheel_speeds);
 
   period_start_ = state_;
+  joints_offset_[0] = joints_offset_[1] = std::numeric_limits<double>::quiet_NaN();  // a new period's joints
   const double t_start = time_;
   const double t_end = static_cast<double>(steps_ + 1) * h;
   double t = t_start;
@@ -174,6 +185,10 @@ double Plant::MomentumResidual(double* largest_body_momentum) const {
   return (MomentumBodyByBody(robot_, kin_, velocity_, largest_body_momentum) - F_).norm();
 }
 
-bool Plant::H0_singular() const { return !(kin_.H0_lu.rcond() > 1e-14); }
+bool Plant::H0_singular() const {
+  const double norm1 = kin_.I_Scm_N.cwiseAbs().colwise().sum().maxCoeff();
+  const double inverse_norm1 = kin_.I_Scm_N_inverse.cwiseAbs().colwise().sum().maxCoeff();
+  return !(1.0 / (norm1 * inverse_norm1) > 1e-14);  // NaN too
+}
 
 }  // namespace dasr

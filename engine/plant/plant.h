@@ -72,7 +72,8 @@ class Plant {
   /// Whether the last step's rates hit the joint-rate or wheel-speed limit.
   bool joint_rate_limited() const { return joint_rate_limited_; }
   bool wheel_speed_limited() const { return wheel_speed_limited_; }
-  /// H0 numerically singular at the current state (reciprocal condition number < 1e-14).
+  /// H0 numerically singular at the current state: the system's central inertia, whose 3x3 solve
+  /// gives eq. (6) (momentum.h), has a reciprocal condition number (1-norm) below 1e-14, or is NaN.
   bool H0_singular() const;
 
  private:
@@ -83,6 +84,10 @@ class Plant {
   };
   Derivative Evaluate(double t_offset, const Eigen::Vector3d& p, const Eigen::Quaterniond& q, const Vector6d& F,
                       const Vector6d& wrench, bool reuse_current);
+  // Kinematics with the base at N's origin, unturned, and the joints `t_offset` [s] into the period:
+  // one of two slots, computed only when neither holds that offset (RK4's two mid stages share one,
+  // and the last stage's serves the next split's first).
+  const Kinematics& JointsAt(double t_offset);
   void Integrate(double t0, double t1, double t_period_start);
   Vector6d WrenchAt(double t) const;
   void UpdateBaseVelocity();
@@ -95,7 +100,9 @@ class Plant {
   Vector6d F_;
   RobotVelocity velocity_;
   Kinematics kin_;         // at state_
-  Kinematics stage_kin_;
+  Kinematics joints_kin_[2];
+  double joints_offset_[2];
+  int joints_oldest_ = 0;
   double time_ = 0.0;
   std::int64_t steps_ = 0;
   bool joint_rate_limited_ = false;

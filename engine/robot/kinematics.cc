@@ -15,8 +15,7 @@ Kinematics::Kinematics(const Robot& robot)
       Jm(6, robot.num_joints(ArmId::kMission)),
       Ha(6, robot.num_joints(ArmId::kMission)),
       Hb(6, robot.num_joints(ArmId::kBalance)),
-      Hw(6, robot.num_wheels()),
-      H0_lu(6) {}
+      Hw(6, robot.num_wheels()) {}
 
 namespace {
 
@@ -31,7 +30,7 @@ Eigen::Vector3d ArmPoses(const Robot& robot, ArmId id, const Eigen::VectorXd& th
     const int body = robot.body_index(id, i);
     kin->z_N[body] = R_NL * link.axis;
     kin->p_NJ[body] = p_NJ;
-    R_NL = R_NL * RotationAboutAxis(link.axis, theta[i]);
+    R_NL = TurnAboutOwnAxis(R_NL, link.axis, theta[i]);
     kin->R_NL[body] = R_NL;
     kin->p_NCm[body] = p_NJ + R_NL * link.a;
     p_NJ = kin->p_NCm[body] + R_NL * link.b;
@@ -39,24 +38,44 @@ Eigen::Vector3d ArmPoses(const Robot& robot, ArmId id, const Eigen::VectorXd& th
   return p_NJ;
 }
 
-// Adds one arm's joint columns to the momentum map: joint j moves every link i >= j of its arm
-// with v_i = z_j x (c_i - p_Jj), w_i = z_j; P += m_i v_i, L += I_i^N w_i + m_i c_i x v_i.
-void ArmMomentumColumns(const Robot& robot, ArmId id, const Kinematics& kin, Matrix6Xd* H) {
-  const int n = robot.num_joints(id);
-  H->setZero();
-  for (int i = 0; i < n; ++i) {
-    const int body = robot.body_index(id, i);
-    const double m = robot.body_mass(body);
-    const Eigen::Matrix3d& I_N = kin.I_N[body];
-    const Eigen::Vector3d& c = kin.p_NCm[body];
-    for (int j = 0; j <= i; ++j) {
-      const int joint_body = robot.body_index(id, j);
-      const Eigen::Vector3d& z = kin.z_N[joint_body];
-      const Eigen::Vector3d v = z.cross(c - kin.p_NJ[joint_body]);
-      H->col(j).head<3>() += m * v;
-      H->col(j).tail<3>() += I_N * z + m * c.cross(v);
-    }
+// Mass, first moment and rotational inertia of a set of bodies about the base centre of mass C0,
+// in N: m = sum m_i, h = sum m_i r_i, K = sum I_i + m_i [r_i]x^T [r_i]x with r_i = c_i - C0.
+struct Composite {
+  double m = 0.0;
+  Eigen::Vector3d h = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d K = Eigen::Matrix3d::Zero();
+
+  void Add(double body_mass, const Eigen::Matrix3d& I_N, const Eigen::Vector3d& r) {
+    m += body_mass;
+    h += body_mass * r;
+    K += I_N - body_mass * (r * r.transpose());
+    K.diagonal().array() += body_mass * r.squaredNorm();
   }
+  void Add(const Composite& other) {
+    m += other.m;
+    h += other.h;
+    K += other.K;
+  }
+};
+
+// One arm's joint columns of the momentum map, from the composites of its subtrees, inwards: joint j
+// moves links i >= j with the twist (z_j about J_j), so with q = p_Jj - C0 and the subtree's (m, h, K),
+// P = z_j x (h - m q) and L about C0 = K z_j - h x (z_j x q); L about N's origin adds C0 x P.
+// Returns the whole arm's composite.
+Composite ArmMomentumColumns(const Robot& robot, ArmId id, Kinematics* kin, Matrix6Xd* H) {
+  Composite subtree;
+  const Eigen::Vector3d& p0 = kin->p_NC0;
+  for (int j = robot.num_joints(id) - 1; j >= 0; --j) {
+    const int body = robot.body_index(id, j);
+    kin->I_N[body] = kin->R_NL[body] * robot.body_inertia(body) * kin->R_NL[body].transpose();
+    subtree.Add(robot.body_mass(body), kin->I_N[body], kin->p_NCm[body] - p0);
+    const Eigen::Vector3d& z = kin->z_N[body];
+    const Eigen::Vector3d q = kin->p_NJ[body] - p0;
+    const Eigen::Vector3d P = z.cross(subtree.h - subtree.m * q);
+    H->col(j).head<3>() = P;
+    H->col(j).tail<3>() = subtree.K * z - subtree.h.cross(z.cross(q)) + p0.cross(P);
+  }
+  return subtree;
 }
 
 }  // namespace
@@ -75,10 +94,6 @@ const Kinematics& ComputeKinematics(const Robot& robot, const RobotState& state,
   kin->R_NE = kin->R_NL[robot.body_index(ArmId::kMission, robot.num_joints(ArmId::kMission) - 1)];
   ArmPoses(robot, ArmId::kBalance, state.theta_b, kin);
 
-  Eigen::Vector3d moment = Eigen::Vector3d::Zero();
-  for (int b = 0; b < robot.num_bodies(); ++b) moment += robot.body_mass(b) * kin->p_NCm[b];
-  kin->p_NScm = moment / robot.total_mass();
-
   // eq. (1): J0 carries the base twist to the end-effector; Jm column j = [z_j x (p_NE - p_NJj); z_j].
   kin->J0.setIdentity();
   kin->J0.topRightCorner<3, 3>() = -Skew(kin->p_NE - kin->p_NC0);
@@ -88,31 +103,33 @@ const Kinematics& ComputeKinematics(const Robot& robot, const RobotState& state,
     kin->Jm.col(j).tail<3>() = kin->z_N[body];
   }
 
-  // eqs. (2)-(5) from the definition of momentum (ERRATA E4, E7): a base twist moves every body
-  // rigidly, v_b = v0 + w0 x (c_b - C0), w_b = w0.
-  kin->H0.setZero();
-  for (int b = 0; b < robot.num_bodies(); ++b) {
-    const double m = robot.body_mass(b);
-    const Eigen::Vector3d& c = kin->p_NCm[b];
-    kin->I_N[b] = kin->R_NL[b] * robot.body_inertia(b) * kin->R_NL[b].transpose();
-    const Eigen::Matrix3d& I_N = kin->I_N[b];
-    const Eigen::Vector3d r = c - kin->p_NC0;
-    kin->H0.topLeftCorner<3, 3>().diagonal().array() += m;
-    kin->H0.topRightCorner<3, 3>() -= m * Skew(r);
-    kin->H0.bottomLeftCorner<3, 3>() += m * Skew(c);
-    // I_N - m [c]x [r]x, with [c]x [r]x = r c^T - (c . r) I.
-    kin->H0.bottomRightCorner<3, 3>() += I_N - m * (r * c.transpose());
-    kin->H0.bottomRightCorner<3, 3>().diagonal().array() += m * c.dot(r);
-  }
-  ArmMomentumColumns(robot, ArmId::kMission, *kin, &kin->Ha);
-  ArmMomentumColumns(robot, ArmId::kBalance, *kin, &kin->Hb);
+  // eqs. (2)-(5) from the definition of momentum (ERRATA E4, E7), through the composites about C0.
+  // A base twist moves every body rigidly (v_b = v0 + w0 x (c_b - C0), w_b = w0): with the system's
+  // (M, h, K), P = M v0 + w0 x h, L about C0 = K w0 + h x v0; L about N's origin adds C0 x P.
+  kin->I_N[0] = kin->R_NB * robot.body_inertia(0) * kin->R_NB.transpose();
+  Composite system;
+  system.Add(robot.body_mass(0), kin->I_N[0], Eigen::Vector3d::Zero());
+  system.Add(ArmMomentumColumns(robot, ArmId::kMission, kin, &kin->Ha));
+  system.Add(ArmMomentumColumns(robot, ArmId::kBalance, kin, &kin->Hb));
+  const Eigen::Vector3d& p0 = kin->p_NC0;
+  kin->H0.topLeftCorner<3, 3>() = system.m * Eigen::Matrix3d::Identity();
+  kin->H0.topRightCorner<3, 3>() = -Skew(system.h);
+  kin->H0.bottomLeftCorner<3, 3>() = Skew(system.h + system.m * p0);
+  kin->H0.bottomRightCorner<3, 3>() = system.K - Skew(p0) * Skew(system.h);
   // Wheels: spin about R_NB u_k adds only angular momentum J_k R_NB u_k (ERRATA G6).
   for (int k = 0; k < robot.num_wheels(); ++k) {
     const WheelParams& wheel = robot.params().wheels[k];
     kin->Hw.col(k).head<3>().setZero();
     kin->Hw.col(k).tail<3>() = wheel.spin_inertia * (kin->R_NB * wheel.axis);
   }
-  kin->H0_lu.compute(kin->H0);
+  // Centre of mass, and the inertia about it (parallel axes): I_Scm = K - M [d]x^T [d]x, d = h / M.
+  kin->mass = system.m;
+  kin->p_C0Scm_N = system.h / system.m;
+  kin->p_NScm = p0 + kin->p_C0Scm_N;
+  const Eigen::Vector3d& d = kin->p_C0Scm_N;
+  kin->I_Scm_N = system.K + system.m * (d * d.transpose());
+  kin->I_Scm_N.diagonal().array() -= system.m * d.squaredNorm();
+  kin->I_Scm_N_inverse = kin->I_Scm_N.inverse();  // closed form (cofactors) for 3x3
   return *kin;
 }
 

@@ -10,7 +10,9 @@
 namespace dasr {
 
 /// Everything computed at one state: body poses, the end-effector pose and Jacobians (eq. 1) and
-/// the momentum map (eqs. 2-5 with ERRATA E4, built body by body from its definition, E7).
+/// the momentum map (eqs. 2-5 with ERRATA E4, E7), built in one sweep: poses outwards, then each
+/// arm's subtree composites (mass, first moment, rotational inertia about C0) inwards, from which
+/// every column of the map is O(1).
 /// One per thread: ComputeKinematics overwrites it in place and allocates nothing once it is
 /// constructed for a robot. Not thread-safe to share.
 struct Kinematics {
@@ -28,6 +30,8 @@ struct Kinematics {
   Eigen::Vector3d p_NE;    ///< end-effector origin (point after the last mission link's b) [m]
   Eigen::Matrix3d R_NE;    ///< end-effector frame = last mission link frame
   Eigen::Vector3d p_NScm;  ///< system centre of mass [m]
+  Eigen::Vector3d p_C0Scm_N;  ///< system centre of mass from C0, in N [m]
+  double mass = 0.0;          ///< the whole system's [kg]
 
   /// eq. (1): V_e = J0 V0 + Jm theta_dot_a, V_e = [v of p_NE; w of E], all in N.
   Matrix6d J0;
@@ -37,7 +41,10 @@ struct Kinematics {
   Matrix6Xd Ha;  ///< 6 x n_a
   Matrix6Xd Hb;  ///< 6 x n_b
   Matrix6Xd Hw;  ///< 6 x n_w
-  Eigen::PartialPivLU<Matrix6d> H0_lu;  ///< factorisation of H0, for eq. (6)
+  /// The system's inertia about its centre of mass, in N [kg m^2], and its inverse: eq. (6) reduces
+  /// to this 3x3 solve (momentum.h, BaseVelocity), the Schur complement of H0's mass block.
+  Eigen::Matrix3d I_Scm_N;
+  Eigen::Matrix3d I_Scm_N_inverse;
 };
 
 /// Fills `kin` for `state`. `kin` must have been constructed for `robot`; `state`'s joint vectors

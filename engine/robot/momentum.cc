@@ -1,6 +1,7 @@
 #include "robot/momentum.h"
 
 #include <algorithm>
+#include <cassert>
 
 namespace dasr {
 
@@ -28,9 +29,8 @@ void AddArm(const Robot& robot, ArmId id, const Kinematics& kin, const RobotVelo
     const Eigen::Vector3d& c = kin.p_NCm[body];
     const Eigen::Vector3d v_NC = v_NJ + w.cross(c - kin.p_NJ[body]);
     const double m = robot.body_mass(body);
-    const Eigen::Matrix3d I_N = kin.R_NL[body] * robot.body_inertia(body) * kin.R_NL[body].transpose();
     F->head<3>() += m * v_NC;
-    F->tail<3>() += I_N * w + m * c.cross(v_NC);
+    F->tail<3>() += kin.I_N[body] * w + m * c.cross(v_NC);
     *largest = std::max(*largest, m * v_NC.norm());
     p_prev = kin.p_NJ[body];
     v_prev = v_NJ;
@@ -45,9 +45,8 @@ Vector6d MomentumBodyByBody(const Robot& robot, const Kinematics& kin, const Rob
   double largest = robot.body_mass(0) * velocity.V0.head<3>().norm();
   const Eigen::Vector3d v0 = velocity.V0.head<3>();
   const Eigen::Vector3d w0 = velocity.V0.tail<3>();
-  const Eigen::Matrix3d I0_N = kin.R_NB * robot.body_inertia(0) * kin.R_NB.transpose();
   F.head<3>() += robot.body_mass(0) * v0;
-  F.tail<3>() += I0_N * w0 + robot.body_mass(0) * kin.p_NC0.cross(v0);
+  F.tail<3>() += kin.I_N[0] * w0 + robot.body_mass(0) * kin.p_NC0.cross(v0);
   AddArm(robot, ArmId::kMission, kin, velocity, velocity.theta_dot_a, &F, &largest);
   AddArm(robot, ArmId::kBalance, kin, velocity, velocity.theta_dot_b, &F, &largest);
   if (largest_body_momentum != nullptr) *largest_body_momentum = largest;
@@ -58,10 +57,41 @@ Vector6d MomentumBodyByBody(const Robot& robot, const Kinematics& kin, const Rob
   return F;
 }
 
+namespace {
+
+// V0 from the base's share `G` of the momentum (F minus the joints' and wheels' share) about N's
+// origin, in N: H0 V0 = G with P = M v0 + w0 x h and L = K w0 + h x v0 + C0 x P (kinematics.cc);
+// eliminating v0 = P / M - w0 x d (d = h / M) leaves I_Scm w0 = L_C0 - d x P, L_C0 = L - C0 x P.
+Vector6d SolveBaseTwist(const Kinematics& kin, const Eigen::Vector3d& P, const Eigen::Vector3d& L_C0) {
+  const Eigen::Vector3d& d = kin.p_C0Scm_N;
+  const Eigen::Vector3d w0 = kin.I_Scm_N_inverse * (L_C0 - d.cross(P));
+  Vector6d V0;
+  V0 << P / kin.mass - w0.cross(d), w0;
+  return V0;
+}
+
+Vector6d JointAndWheelMomentum(const Kinematics& kin, const RobotVelocity& velocity) {
+  return kin.Ha * velocity.theta_dot_a + kin.Hb * velocity.theta_dot_b + kin.Hw * velocity.wheel_speeds;
+}
+
+}  // namespace
+
 Vector6d BaseVelocity(const Kinematics& kin, const Vector6d& F, const RobotVelocity& velocity) {
-  const Vector6d rhs = F - kin.Ha * velocity.theta_dot_a - kin.Hb * velocity.theta_dot_b -
-                       kin.Hw * velocity.wheel_speeds;
-  return kin.H0_lu.solve(rhs);
+  const Vector6d G = F - JointAndWheelMomentum(kin, velocity);
+  const Eigen::Vector3d P = G.head<3>();
+  return SolveBaseTwist(kin, P, G.tail<3>() - kin.p_NC0.cross(P));
+}
+
+Vector6d BaseVelocityAtBasePose(const Kinematics& kin_B, const Eigen::Matrix3d& R_NB, const Eigen::Vector3d& p_NC0,
+                                const Vector6d& F, const RobotVelocity& velocity) {
+  assert(kin_B.p_NC0.isZero() && kin_B.R_NB.isIdentity());
+  const Vector6d joints_B = JointAndWheelMomentum(kin_B, velocity);  // about C0, in B
+  const Eigen::Vector3d P_B = R_NB.transpose() * F.head<3>() - joints_B.head<3>();
+  const Eigen::Vector3d L_B = R_NB.transpose() * (F.tail<3>() - p_NC0.cross(F.head<3>())) - joints_B.tail<3>();
+  const Vector6d V0_B = SolveBaseTwist(kin_B, P_B, L_B);
+  Vector6d V0;
+  V0 << R_NB * V0_B.head<3>(), R_NB * V0_B.tail<3>();
+  return V0;
 }
 
 }  // namespace dasr

@@ -17,8 +17,16 @@ Vector6d MomentumFromMap(const Kinematics& kin, const RobotVelocity& velocity);
 Vector6d MomentumBodyByBody(const Robot& robot, const Kinematics& kin, const RobotVelocity& velocity,
                             double* largest_body_momentum = nullptr);
 
-/// eq. (6): V0 = H0^-1 (F - Ha theta_dot_a - Hb theta_dot_b - Hw w_c), from the factorised H0 in
-/// `kin`. `velocity.V0` is ignored. Allocation-free.
+/// eq. (6): V0 = H0^-1 (F - Ha theta_dot_a - Hb theta_dot_b - Hw w_c), solved through H0's
+/// structure: a 3x3 solve with the system's central inertia (`kin.I_Scm_N_inverse`), not a 6x6 LU.
+/// `velocity.V0` is ignored. Allocation-free.
 Vector6d BaseVelocity(const Kinematics& kin, const Vector6d& F, const RobotVelocity& velocity);
+
+/// eq. (6) with the base at pose (R_NB, p_NC0) and the joints where `kin_B` was computed with the
+/// base at N's origin, unturned: the momentum map relative to the base depends on the joints alone,
+/// so kin_B's quantities are the map's in B about C0, and the solve is BaseVelocity's in B with F
+/// turned into B. Lets one sweep serve every RK4 stage at the same joint angles. Allocation-free.
+Vector6d BaseVelocityAtBasePose(const Kinematics& kin_B, const Eigen::Matrix3d& R_NB, const Eigen::Vector3d& p_NC0,
+                                const Vector6d& F, const RobotVelocity& velocity);
 
 }  // namespace dasr

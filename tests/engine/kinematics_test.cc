@@ -115,6 +115,28 @@ TEST_P(KinematicsRegimeTest, BaseVelocityOfEquation6InvertsEquation4) {
   }
 }
 
+// The plant's RK4 stages solve eq. (6) from kinematics taken with the base at N's origin, unturned,
+// and the stage's base pose applied afterwards: the same base velocity as at the posed state.
+TEST_P(KinematicsRegimeTest, BaseVelocityFromTheBaseFrameEqualsTheOneAtThePose) {
+  const Robot robot = DefaultRobot();
+  std::mt19937_64 rng(11 + static_cast<int>(GetParam()));
+  for (int trial = 0; trial < 20; ++trial) {
+    RobotState state = testing::RandomState(robot, GetParam(), rng);
+    state.p_NC0 += Eigen::Vector3d(3.0, -2.0, 1.5) * trial;  // also away from N's origin
+    const RobotVelocity velocity = testing::RandomVelocity(robot, rng);
+    Kinematics kin(robot), kin_B(robot);
+    ComputeKinematics(robot, state, &kin);
+    RobotState at_origin = state;
+    at_origin.p_NC0.setZero();
+    at_origin.q_NB.setIdentity();
+    ComputeKinematics(robot, at_origin, &kin_B);
+    const Vector6d F = MomentumBodyByBody(robot, kin, velocity);
+    const Vector6d V0 = BaseVelocityAtBasePose(kin_B, state.q_NB.normalized().toRotationMatrix(), state.p_NC0, F, velocity);
+    EXPECT_LT((V0 - velocity.V0).norm(), 1e-11 * velocity.V0.norm()) << V0.transpose() << "\n" << velocity.V0.transpose();
+    EXPECT_LT((V0 - BaseVelocity(kin, F, velocity)).norm(), 1e-11 * velocity.V0.norm());
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Regimes, KinematicsRegimeTest,
                          ::testing::Values(Regime::kZero, Regime::kNearSingular, Regime::kRandom),
                          [](const ::testing::TestParamInfo<Regime>& info) {
@@ -124,6 +146,23 @@ INSTANTIATE_TEST_SUITE_P(Regimes, KinematicsRegimeTest,
                              default: return std::string("Random");
                            }
                          });
+
+// The coordinate-axis shortcut of TurnAboutOwnAxis against Eigen's angle-axis matrix, and any other
+// axis (a negative or oblique one) through Rodrigues' matrix.
+TEST(Kinematics, TurningAFrameAboutItsOwnAxisMatchesTheAngleAxisRotation) {
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> angle(-4.0, 4.0);
+  const Eigen::Matrix3d R = Eigen::Quaterniond(Eigen::Vector4d::Random().normalized()).toRotationMatrix();
+  for (const Eigen::Vector3d& axis : {Eigen::Vector3d::UnitX().eval(), Eigen::Vector3d::UnitY().eval(),
+                                      Eigen::Vector3d::UnitZ().eval(), (-Eigen::Vector3d::UnitY()).eval(),
+                                      Eigen::Vector3d(1.0, 2.0, -2.0).normalized()}) {
+    for (int i = 0; i < 10; ++i) {
+      const double a = angle(rng);
+      const Eigen::Matrix3d expected = R * Eigen::AngleAxisd(a, axis).toRotationMatrix();
+      EXPECT_LT((TurnAboutOwnAxis(R, axis, a) - expected).norm(), 2e-15) << axis.transpose() << " " << a;
+    }
+  }
+}
 
 TEST(Kinematics, WristSingularityAtTheta5Zero) {
   // REFERENCE.md: the Z-Y-Z wrist is singular when theta5 = 0 (axes 4 and 6 line up).

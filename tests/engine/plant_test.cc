@@ -9,6 +9,24 @@
 namespace dasr {
 namespace {
 
+// Point masses on one line have no inertia about it: H0 is singular, and the plant says so.
+TEST(Plant, H0IsSingularForPointMassesOnALineAndNotForThePaperRobot) {
+  const Robot paper = DefaultRobot();
+  EXPECT_FALSE(Plant(paper, PlantOptions{}, RobotState::Initial(paper), Vector6d::Zero()).H0_singular());
+  RobotParams params;
+  params.base_mass = 1.0;
+  for (ArmParams* arm : {&params.mission_arm, &params.balance_arm}) {
+    arm->b0 = Eigen::Vector3d(0.1, 0.0, 0.0);
+    LinkParams link;
+    link.mass = 1.0;
+    link.a = link.b = Eigen::Vector3d(0.1, 0.0, 0.0);
+    arm->links = {link, link};
+  }
+  params.initial_state.theta_a = params.initial_state.theta_b = Eigen::VectorXd::Zero(2);
+  const Robot line(params);
+  EXPECT_TRUE(Plant(line, PlantOptions{}, RobotState::Initial(line), Vector6d::Zero()).H0_singular());
+}
+
 TEST(Plant, APulseChangesMomentumByExactlyItsImpulse) {
   const Robot robot = DefaultRobot();
   PlantOptions options;
