@@ -47,11 +47,19 @@ add_subdirectory(cluster)
 add_subdirectory(cli)
 include(DasrInstall)
 
+# The robot as a MuJoCo model (tests/support/mujoco_model.cc): the tests' oracle and the
+# benchmarks' anchor (bench/mujoco_anchor_bench.cc), so either build needs MuJoCo.
+if(DASR_BUILD_TESTS OR DASR_BUILD_BENCHMARKS)
+  find_package(mujoco REQUIRED)
+  add_library(dasr_mujoco_model STATIC tests/support/mujoco_model.cc)
+  target_include_directories(dasr_mujoco_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+  target_link_libraries(dasr_mujoco_model PUBLIC dasr::engine PRIVATE fmt::fmt)
+endif()
+
 if(DASR_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   find_package(rapidcheck REQUIRED)
-  find_package(mujoco REQUIRED)
   find_package(orocos_kdl REQUIRED)
   add_subdirectory(properties)
   add_subdirectory(tests)

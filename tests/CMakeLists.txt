@@ -4,10 +4,10 @@ include(GoogleTest)
 add_library(dasr_test_support STATIC
   support/random_state.cc
   support/finite_difference.cc
-  support/mujoco_model.cc
   support/kdl_chain.cc)
 target_include_directories(dasr_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${orocos_kdl_INCLUDE_DIRS})
-target_link_libraries(dasr_test_support PUBLIC dasr::engine ${orocos_kdl_LIBRARIES} PRIVATE fmt::fmt)
+# support/mujoco_model.cc is the top-level dasr_mujoco_model, which the benchmarks link too.
+target_link_libraries(dasr_test_support PUBLIC dasr::engine dasr_mujoco_model ${orocos_kdl_LIBRARIES} PRIVATE fmt::fmt)
 
 dasr_add_test(kinematics_test SOURCES engine/kinematics_test.cc DEPS dasr_test_support)
 dasr_add_test(robot_file_test SOURCES engine/robot_file_test.cc DEPS dasr_test_support)
