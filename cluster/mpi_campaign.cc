@@ -73,6 +73,15 @@ std::string Broadcast(std::string text) {
   return text;
 }
 
+// `trials` as rank 0 has them, on every rank.
+std::vector<std::int64_t> BroadcastTrials(std::vector<std::int64_t> trials) {
+  std::uint64_t size = trials.size();
+  MPI_Bcast(&size, 1, MPI_UINT64_T, 0, MPI_COMM_WORLD);
+  trials.resize(size);
+  MPI_Bcast(trials.data(), static_cast<int>(size), MPI_INT64_T, 0, MPI_COMM_WORLD);
+  return trials;
+}
+
 // Runs `f` on rank 0: "" if it succeeded, else the error as "I<message>" for an InputError (exit
 // code 2) or "E<message>" for any other failure (exit code 1), to broadcast.
 std::string Attempt(const std::function<void()>& f) {
@@ -114,12 +123,12 @@ class Dispenser {
 // Rank 0's side of a phase: serve requests, take results, and compute on its own threads too.
 // Returns how many trials each rank computed.
 std::vector<std::int64_t> RootPhase(int phase, const MpiSession& mpi, tbb::task_arena& arena, int threads,
-                                    const Campaign& campaign, TrialQueue indices, bool record_series,
+                                    const Campaign& campaign, TrialQueue indices, const SeriesWanted& series_wanted,
                                     std::function<std::int64_t()> stop_at,
                                     const std::function<void(const TrialOutput&)>& write) {
   std::vector<std::int64_t> counted(static_cast<std::size_t>(mpi.size()), 0);  // trials each rank computed
   Dispenser dispenser(std::move(indices), std::move(stop_at));
-  BackgroundTrials local(arena, threads, campaign, record_series, [&]() -> std::optional<std::int64_t> {
+  BackgroundTrials local(arena, threads, campaign, series_wanted, [&]() -> std::optional<std::int64_t> {
     const std::vector<std::int64_t> one = dispenser.Take(1);
     return one.empty() ? std::nullopt : std::optional<std::int64_t>(one[0]);
   });
@@ -176,12 +185,12 @@ std::vector<std::int64_t> RootPhase(int phase, const MpiSession& mpi, tbb::task_
 }
 
 // A worker rank's side: keep `threads + 1` trials queued or running, send each result back.
-std::int64_t WorkerPhase(int phase, tbb::task_arena& arena, int threads, const Campaign& campaign, bool record_series) {
+std::int64_t WorkerPhase(int phase, tbb::task_arena& arena, int threads, const Campaign& campaign, const SeriesWanted& series_wanted) {
   std::mutex mutex;
   std::condition_variable ready;
   std::deque<std::int64_t> queued;
   bool closed = false;
-  BackgroundTrials results(arena, threads, campaign, record_series, [&]() -> std::optional<std::int64_t> {
+  BackgroundTrials results(arena, threads, campaign, series_wanted, [&]() -> std::optional<std::int64_t> {
     std::unique_lock<std::mutex> lock(mutex);
     ready.wait(lock, [&] { return !queued.empty() || closed; });
     if (queued.empty()) return std::nullopt;
@@ -320,18 +329,22 @@ CampaignSummary RunCampaignMpi(const Campaign& campaign, const CampaignRunOption
   std::string error;
   if (mpi.rank() == 0) error = Attempt([&] { coordinator = std::make_unique<CampaignCoordinator>(campaign, options); });
   RethrowEverywhere(Broadcast(error));
+  // Every rank records the series of the trials the coordinator names on their first run.
+  const std::vector<std::int64_t> sampled = BroadcastTrials(mpi.rank() == 0 ? coordinator->SampledTrials() : std::vector<std::int64_t>{});
+  const SeriesWanted first_run = [&](std::int64_t i) { return std::binary_search(sampled.begin(), sampled.end(), i); };
+  const SeriesWanted rerun = [](std::int64_t) { return true; };
 
   try {
     if (mpi.rank() != 0) {
       CampaignSummary share;
-      share.ran = WorkerPhase(1, arena, threads, campaign, false);
-      WorkerPhase(2, arena, threads, campaign, true);
+      share.ran = WorkerPhase(1, arena, threads, campaign, first_run);
+      WorkerPhase(2, arena, threads, campaign, rerun);
       return share;
     }
     const std::vector<std::int64_t> per_rank =
-        RootPhase(1, mpi, arena, threads, campaign, coordinator->Todo(), false, [&] { return coordinator->StopAt(); },
-                  [&](const TrialOutput& out) { coordinator->Record(out.row); });
-    RootPhase(2, mpi, arena, threads, campaign, coordinator->EndRows(), true, [] { return std::numeric_limits<std::int64_t>::max(); },
+        RootPhase(1, mpi, arena, threads, campaign, coordinator->Todo(), first_run, [&] { return coordinator->StopAt(); },
+                  [&](const TrialOutput& out) { coordinator->Record(out.row, out.series); });
+    RootPhase(2, mpi, arena, threads, campaign, coordinator->EndRows(), rerun, [] { return std::numeric_limits<std::int64_t>::max(); },
               [&](const TrialOutput& out) { coordinator->RecordSeries(out.row.trial, out.series); });
     CampaignSummary summary = coordinator->Finish();
     summary.per_rank = per_rank;

@@ -34,7 +34,7 @@ dasr_add_test(statistics_test SOURCES analysis/statistics_test.cc DEPS dasr::ana
 dasr_add_test(linear_fit_test SOURCES analysis/linear_fit_test.cc DEPS dasr::analysis)
 dasr_add_test(rate_fit_test SOURCES analysis/rate_fit_test.cc DEPS dasr::analysis dasr::engine)
 dasr_add_test(rate_windows_test SOURCES analysis/rate_windows_test.cc DEPS dasr_test_support dasr::analysis)
-dasr_add_test(cli_test SOURCES cli/cli_test.cc DEPS nlohmann_json::nlohmann_json SLOW PROGRAM)
+dasr_add_test(cli_test SOURCES cli/cli_test.cc DEPS nlohmann_json::nlohmann_json SQLiteCpp SLOW PROGRAM)
 dasr_add_test(misuse_test SOURCES cli/misuse_test.cc DEPS SQLiteCpp SLOW PROGRAM)
 dasr_add_test(verdict_test SOURCES cli/verdict_test.cc DEPS nlohmann_json::nlohmann_json fmt::fmt SLOW PROGRAM)
 # dasr list, params, stats/fit --json, export --output - and --wide; Python's json and csv read the output.

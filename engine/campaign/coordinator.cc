@@ -1,5 +1,6 @@
 #include "campaign/coordinator.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <set>
@@ -87,6 +88,13 @@ CampaignCoordinator::CampaignCoordinator(const Campaign& campaign, const Campaig
   for (const std::int64_t i : ledger_.DoneTrials()) {
     if (i % n == k && i < end) done_.push_back(i);
   }
+  // The sample is drawn from the trials that count; while an early stop may still move their number
+  // it is unknown (and known only once every trial it is drawn from is recorded: no first run left).
+  if (!early_stop_ || !stop_reason_.empty() || !stopped_at_text.empty()) {
+    for (const std::int64_t i : RandomlyRetainedTrials(campaign, end)) {
+      if (i % n == k) sampled_.push_back(i);
+    }
+  }
   progress_ = std::make_unique<Progress>(options.progress, in_shard_, static_cast<std::int64_t>(done_.size()));
   summary_.trials = campaign.trials;
   summary_.database = ledger_.path();
@@ -98,8 +106,19 @@ TrialQueue CampaignCoordinator::Todo() {
   return TrialQueue::Shard(campaign_.trials, options_.shard_index, options_.shard_count, done_);
 }
 
-void CampaignCoordinator::Record(const Ledger::Row& row) {
-  ledger_.InsertRow(row);  // autocommit: one durable row per finished trial
+bool CampaignCoordinator::SeriesOnFirstRun(std::int64_t trial) const {
+  return std::binary_search(sampled_.begin(), sampled_.end(), trial);
+}
+
+void CampaignCoordinator::Record(const Ledger::Row& row, const std::string& series) {
+  if (SeriesOnFirstRun(row.trial)) {
+    ledger_.InOneTransaction([&] {  // a kill leaves both or neither
+      ledger_.InsertRow(row);
+      ledger_.InsertSeries(row.trial, series);
+    });
+  } else {
+    ledger_.InsertRow(row);  // autocommit: one durable row per finished trial
+  }
   ++recorded_now_;
   if (row.outcome != "pass") ++failures_;
   if (early_stop_ && stop_reason_.empty()) {
@@ -129,7 +148,8 @@ TrialQueue CampaignCoordinator::EndRows() {
   }
   summary_.stop_reason = ledger_.Manifest("stop_reason");
   // Retention: failures, the worst k and a seeded random sample keep their series; a trial is a pure
-  // function of its index, so they are rerun with recording on (and already kept ones skipped).
+  // function of its index, so those not yet kept (the sample mostly is, since its first run) are
+  // rerun with recording on.
   std::set<std::int64_t> keep;
   if (campaign_.retention.failures) {
     for (std::int64_t i : ledger_.NonPassing()) keep.insert(i);
@@ -147,6 +167,7 @@ TrialQueue CampaignCoordinator::EndRows() {
 
 void CampaignCoordinator::RecordSeries(std::int64_t trial, const std::string& csv) {
   ledger_.InsertSeries(trial, csv);
+  ++summary_.series_rerun;
   NoteRunTime(/*final=*/false);
 }
 

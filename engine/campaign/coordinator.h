@@ -30,11 +30,20 @@ class CampaignCoordinator {
   TrialQueue Todo();
   /// Trials at or past this index are not part of the campaign (it stopped early); any thread.
   std::int64_t StopAt() const { return stop_at_.load(std::memory_order_relaxed); }
-  /// Commits one finished trial's row, durably, and advances the stop rule and the progress display.
-  void Record(const Ledger::Row& row);
+  /// The trials of this shard whose series retention keeps whatever the rows turn out to be, sorted:
+  /// the random sample, once the number of trials it is drawn from is certain (no early stop, or one
+  /// already decided); else none. Fixed at construction.
+  const std::vector<std::int64_t>& SampledTrials() const { return sampled_; }
+  /// Whether `trial` is one of SampledTrials(), to be run with its series recorded; any thread.
+  bool SeriesOnFirstRun(std::int64_t trial) const;
+  /// Commits one finished trial's row, durably (with `series`, in the same transaction, for a
+  /// trial of SampledTrials()), and advances the stop rule and the progress display.
+  void Record(const Ledger::Row& row, const std::string& series);
   /// After the last row: drops rows past an early stop and returns the trials of this shard whose
-  /// series the retention rule keeps and the ledger lacks (failures, the worst, a seeded sample).
+  /// series the retention rule keeps and the ledger lacks (failures, the worst, a seeded sample not
+  /// recorded on its first run), to rerun with their series recorded.
   TrialQueue EndRows();
+  /// Commits a rerun trial's series.
   void RecordSeries(std::int64_t trial, const std::string& csv);
   /// Totals over every recorded row; adds this run's time to the manifest.
   CampaignSummary Finish();
@@ -49,6 +58,7 @@ class CampaignCoordinator {
   std::chrono::steady_clock::time_point start_, noted_;
   Ledger ledger_;
   std::vector<std::int64_t> done_;  ///< trials of this shard recorded before this run, sorted
+  std::vector<std::int64_t> sampled_;  ///< SampledTrials()
   std::int64_t in_shard_ = 0, recorded_now_ = 0, failures_ = 0;
   bool early_stop_ = false;
   std::string stop_reason_;

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <fmt/format.h>
+#include <limits>
 #include <set>
 #include <thread>
 
@@ -42,8 +43,8 @@ std::string CampaignSummary::Brief() const {
   for (std::size_t r = 0; r < per_rank.size(); ++r) ranks += fmt::format("{}{}", r ? ", " : "\ntrials computed per MPI rank: ", per_rank[r]);
   return (stop_reason.empty() ? "" : "stopped early: " + stop_reason + "\n") +
          fmt::format("{} of {} trials recorded ({} this run, {:.2f} s): {} pass, {} requirement violated, {} numerical "
-                     "failure, {} timed out; {} time series kept; {}",
-                     recorded, trials, ran, seconds, passed, violated, failed, timed_out, series_kept, database) +
+                     "failure, {} timed out; {} time series kept ({} by a rerun); {}",
+                     recorded, trials, ran, seconds, passed, violated, failed, timed_out, series_kept, series_rerun, database) +
          ranks;
 }
 
@@ -51,14 +52,14 @@ int ThreadCount(int requested) {
   return requested > 0 ? requested : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
 }
 
-BackgroundTrials::BackgroundTrials(tbb::task_arena& arena, int in_flight, const Campaign& campaign, bool record_series,
+BackgroundTrials::BackgroundTrials(tbb::task_arena& arena, int in_flight, const Campaign& campaign, SeriesWanted series_wanted,
                                    std::function<std::optional<std::int64_t>()> next)
-    : next_(std::move(next)) {
+    : series_wanted_(std::move(series_wanted)), next_(std::move(next)) {
   queue_.set_capacity(1024);
-  thread_ = std::thread([this, &arena, in_flight, &campaign, record_series] {
+  thread_ = std::thread([this, &arena, in_flight, &campaign] {
     try {
       RunTrialPipeline(
-          arena, in_flight, campaign, record_series,
+          arena, in_flight, campaign, series_wanted_,
           [this]() -> std::optional<std::int64_t> { return stopping_ ? std::nullopt : next_(); },
           [this](TrialOutput&& out) { queue_.push(std::move(out)); });
     } catch (...) {
@@ -101,9 +102,9 @@ BackgroundTrials::Poll BackgroundTrials::TryPop(TrialOutput* out) {
 namespace {
 
 // Computes the queue's trials (those before stop_at()) on the arena while this thread writes each output.
-void ComputeAndWrite(tbb::task_arena& arena, int threads, const Campaign& campaign, TrialQueue queue, bool record_series,
+void ComputeAndWrite(tbb::task_arena& arena, int threads, const Campaign& campaign, TrialQueue queue, SeriesWanted series_wanted,
                      const std::function<std::int64_t()>& stop_at, const std::function<void(const TrialOutput&)>& write) {
-  BackgroundTrials trials(arena, 2 * threads, campaign, record_series, [&] { return queue.Next(stop_at()); });
+  BackgroundTrials trials(arena, 2 * threads, campaign, std::move(series_wanted), [&] { return queue.Next(stop_at()); });
   for (TrialOutput out; trials.Pop(&out);) write(out);
 }
 
@@ -115,9 +116,10 @@ CampaignSummary RunCampaign(const Campaign& campaign, const CampaignRunOptions& 
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
   tbb::task_arena arena(threads);
   auto stop_at = [&] { return coordinator.StopAt(); };
-  ComputeAndWrite(arena, threads, campaign, coordinator.Todo(), false, stop_at,
-                  [&](const TrialOutput& out) { coordinator.Record(out.row); });
-  ComputeAndWrite(arena, threads, campaign, coordinator.EndRows(), true, [] { return std::numeric_limits<std::int64_t>::max(); },
+  ComputeAndWrite(arena, threads, campaign, coordinator.Todo(), [&](std::int64_t i) { return coordinator.SeriesOnFirstRun(i); },
+                  stop_at, [&](const TrialOutput& out) { coordinator.Record(out.row, out.series); });
+  ComputeAndWrite(arena, threads, campaign, coordinator.EndRows(), [](std::int64_t) { return true; },
+                  [] { return std::numeric_limits<std::int64_t>::max(); },
                   [&](const TrialOutput& out) { coordinator.RecordSeries(out.row.trial, out.series); });
   return coordinator.Finish();
 }

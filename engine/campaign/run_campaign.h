@@ -27,6 +27,9 @@ struct CampaignSummary {
   std::int64_t ran = 0;           ///< trials this call ran
   std::int64_t passed = 0, violated = 0, failed = 0, timed_out = 0;  ///< over all recorded rows
   std::int64_t series_kept = 0;
+  /// Trials this call computed a second time, after the rows, to record a series retention keeps:
+  /// failures and the worst. The random sample records its series on the trial's first run.
+  std::int64_t series_rerun = 0;
   double seconds = 0.0;
   std::string database;
   std::string stop_reason;  ///< why the campaign stopped early, if it did
@@ -42,9 +45,11 @@ std::vector<std::int64_t> RandomlyRetainedTrials(const Campaign& campaign, std::
 int ThreadCount(int requested);
 
 /// Runs every trial of `campaign` not yet in the ledger of `options.out_dir`, in parallel (oneTBB,
-/// one task per trial, no locks on the trial path), committing each row as it finishes; then keeps
-/// the time series that the retention rule names. Killed at any moment, it loses at most the trials
-/// in flight; run again, it finishes with exactly the rows an uninterrupted run writes.
+/// one task per trial, no locks on the trial path), committing each row as it finishes (with its
+/// series, for a trial of the random sample whose draw is already certain); then reruns the other
+/// trials whose time series the retention rule names, to keep them. Killed at any moment, it loses
+/// at most the trials in flight; run again, it finishes with exactly the rows and series an
+/// uninterrupted run writes.
 /// Throws InputError for a ledger of another campaign (see Ledger).
 CampaignSummary RunCampaign(const Campaign& campaign, const CampaignRunOptions& options);
 

@@ -26,12 +26,15 @@ struct TrialOutput {
 /// Runs trial `index` of `campaign`: the row, and with `record_series` the retained series.
 TrialOutput ComputeTrial(const Campaign& campaign, std::int64_t index, bool record_series);
 
+/// Whether a pipeline records trial `index`'s series as it computes it; called from any thread.
+using SeriesWanted = std::function<bool(std::int64_t index)>;
+
 /// Computes trials on `arena`, at most `in_flight` at once: indices come from `next` (called
 /// serially; it may block; std::nullopt ends the stream), each is computed by ComputeTrial in
-/// parallel, and each output goes to `emit` (called serially, in completion order). Returns when
-/// `next` has ended and every output is emitted. Trials of unequal cost balance themselves: a
+/// parallel (with its series where `series_wanted` says so), and each output goes to `emit`
+/// (called serially, in completion order). Returns when `next` has ended and every output is emitted. Trials of unequal cost balance themselves: a
 /// thread takes the next index as soon as it is free.
-inline void RunTrialPipeline(tbb::task_arena& arena, int in_flight, const Campaign& campaign, bool record_series,
+inline void RunTrialPipeline(tbb::task_arena& arena, int in_flight, const Campaign& campaign, const SeriesWanted& series_wanted,
                              const std::function<std::optional<std::int64_t>()>& next,
                              const std::function<void(TrialOutput&&)>& emit) {
   arena.execute([&] {
@@ -45,7 +48,7 @@ inline void RunTrialPipeline(tbb::task_arena& arena, int in_flight, const Campai
                                              }) &
             tbb::make_filter<std::int64_t, TrialOutput>(
                 tbb::filter_mode::parallel,
-                [&](std::int64_t index) { return ComputeTrial(campaign, index, record_series); }) &
+                [&](std::int64_t index) { return ComputeTrial(campaign, index, series_wanted(index)); }) &
             tbb::make_filter<TrialOutput, void>(tbb::filter_mode::serial_out_of_order,
                                                 [&](TrialOutput output) { emit(std::move(output)); }));
   });
@@ -57,7 +60,7 @@ inline void RunTrialPipeline(tbb::task_arena& arena, int in_flight, const Campai
 /// for the thread.
 class BackgroundTrials {
  public:
-  BackgroundTrials(tbb::task_arena& arena, int in_flight, const Campaign& campaign, bool record_series,
+  BackgroundTrials(tbb::task_arena& arena, int in_flight, const Campaign& campaign, SeriesWanted series_wanted,
                    std::function<std::optional<std::int64_t>()> next);
   ~BackgroundTrials();
   BackgroundTrials(const BackgroundTrials&) = delete;
@@ -72,6 +75,7 @@ class BackgroundTrials {
  private:
   /// One item from the queue: the output, or the end (rethrowing a computing error); false at the end.
   bool Take(std::optional<TrialOutput>&& item, TrialOutput* out);
+  SeriesWanted series_wanted_;
   std::function<std::optional<std::int64_t>()> next_;
   std::atomic<bool> stopping_{false};
   std::exception_ptr error_;  ///< set by the thread before it pushes the end

@@ -10,6 +10,7 @@
 #include <limits>
 #include <stdexcept>
 #include <map>
+#include <set>
 #include <fstream>
 
 #include "analysis/early_stop.h"
@@ -18,6 +19,7 @@
 #include "campaign/metrics.h"
 #include "campaign/sampling_design.h"
 #include "campaign/trial.h"
+#include "campaign/trial_pipeline.h"
 #include "common/builtin_files.h"
 #include "common/input_error.h"
 #include "scenario/series_csv.h"
@@ -141,6 +143,65 @@ TEST(Campaign, NumericalFailuresAreRecordedAndTheCampaignCompletes) {
   const std::string csv = Ledger(dir).ExportCsv();
   EXPECT_NE(csv.find("numerical_failure,\"sampled robot is not physical: robot: base mass"), std::string::npos) << csv;
   EXPECT_EQ(s.series_kept, s.failed);  // failures keep their time series
+}
+
+// The small campaign keeping 2 failures or worst trials and `random_count` drawn at random.
+Campaign WithRandomRetention(int random_count, const std::string& extra = "") {
+  std::string text = ReadSource(kData + "small.toml");
+  text.replace(text.find("random_count = 2"), 16, "random_count = " + std::to_string(random_count));
+  return ParseCampaign(text + extra, kData + "small.toml");
+}
+
+TEST(Campaign, TheRandomSampleKeepsItsSeriesOnTheFirstRunAndOnlyFailuresAndTheWorstAreRerun) {
+  const Campaign c = WithRandomRetention(12);
+  const std::string dir = FreshDir("sample_first_run");
+  const CampaignSummary s = RunInto(c, dir, 2);
+  const Ledger ledger(dir);
+  const std::vector<std::int64_t> sample = RandomlyRetainedTrials(c, c.trials);
+  std::set<std::int64_t> rerun;  // failures and the worst, less what the sample holds
+  for (const std::int64_t i : ledger.NonPassing()) rerun.insert(i);
+  for (const std::int64_t i : ledger.Worst(c.retention.worst_metric, c.retention.worst_count)) rerun.insert(i);
+  for (const std::int64_t i : sample) rerun.erase(i);
+  ASSERT_GT(sample.size(), 5u);
+  ASSERT_FALSE(rerun.empty());
+  EXPECT_EQ(s.series_rerun, static_cast<std::int64_t>(rerun.size()));  // the old code reran the sample too
+  EXPECT_EQ(s.series_kept, static_cast<std::int64_t>(sample.size() + rerun.size()));
+  // A series recorded on the first run is the one a rerun records, byte for byte.
+  for (const std::int64_t i : sample) EXPECT_EQ(ledger.Series(i), ComputeTrial(c, i, true).series) << "trial " << i;
+}
+
+TEST(Campaign, SampledRowsWithoutTheirSeriesAreCompletedByTheRerun) {
+  // An older dasr's ledger, killed between its rows and its series: the rows of the sample are there
+  // without their series, which the next run computes, as it did before.
+  const Campaign c = WithRandomRetention(12);
+  const std::string whole = FreshDir("sample_whole"), part = FreshDir("sample_part");
+  RunInto(c, whole, 2);
+  RunInto(c, part, 1);
+  {
+    SQLite::Database db(part + "/" + Ledger::kFileName, SQLite::OPEN_READWRITE);
+    db.exec("DELETE FROM series");
+  }
+  const CampaignSummary resumed = RunInto(c, part, 2);
+  EXPECT_EQ(resumed.ran, 0);
+  EXPECT_EQ(resumed.series_rerun, resumed.series_kept);
+  const Ledger a(whole), b(part);
+  EXPECT_EQ(a.ExportCsv(), b.ExportCsv());
+  ASSERT_EQ(a.SeriesTrials(), b.SeriesTrials());
+  for (const std::int64_t i : a.SeriesTrials()) EXPECT_EQ(a.Series(i), b.Series(i)) << "trial " << i;
+}
+
+TEST(Campaign, AnEarlyStopDrawsTheSampleWhenItStopsAndRerunsIt) {
+  // Where an early stop falls is known only once every trial before it is recorded: nothing is
+  // certain in advance, so the whole sample is rerun, the same for any thread count.
+  const Campaign c = ParseCampaign(ReadSource(kData + "early_stop.toml") + "\n[retention]\nrandom_count = 6\n", kData + "early_stop.toml");
+  const std::string a = FreshDir("early_sample1"), b = FreshDir("early_sample2");
+  const CampaignSummary one = RunInto(c, a, 1), two = RunInto(c, b, 2);
+  ASSERT_FALSE(one.stop_reason.empty());
+  const std::vector<std::int64_t> sample = RandomlyRetainedTrials(c, one.recorded);
+  EXPECT_EQ(Ledger(a).SeriesTrials(), sample);
+  EXPECT_EQ(one.series_rerun, static_cast<std::int64_t>(sample.size()));
+  EXPECT_EQ(Ledger(a).ExportCsv(), Ledger(b).ExportCsv());
+  for (const std::int64_t i : sample) EXPECT_EQ(Ledger(a).Series(i), Ledger(b).Series(i)) << "trial " << i;
 }
 
 // The metric table reaches the ledger: its columns (read back through SQL by ExportCsv), the

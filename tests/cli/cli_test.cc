@@ -14,6 +14,7 @@
 #include <vector>
 #include <string>
 
+#include <SQLiteCpp/SQLiteCpp.h>
 #include <nlohmann/json.hpp>
 
 #include "support/program.h"
@@ -169,6 +170,15 @@ int RowsIn(const std::filesystem::path& dir) {
   return rows;
 }
 
+// Every retained series of DIR's ledger, as "trial: csv" lines in trial order.
+std::string SeriesIn(const std::filesystem::path& dir) {
+  SQLite::Database db((dir / "campaign.sqlite").string(), SQLite::OPEN_READONLY);
+  SQLite::Statement q(db, "SELECT trial, csv FROM series ORDER BY trial");
+  std::string out;
+  while (q.executeStep()) out += std::to_string(q.getColumn(0).getInt64()) + ": " + q.getColumn(1).getString() + "\n";
+  return out;
+}
+
 TEST(Cli, AKilledCampaignResumesToTheRowsOfAnUninterruptedRun) {
   // The default campaign: 64 S1 trials, about 5 s on 2 threads. Kill it with SIGKILL part-way.
   const std::filesystem::path killed = TempDir("killed"), whole = TempDir("whole");
@@ -205,6 +215,8 @@ TEST(Cli, AKilledCampaignResumesToTheRowsOfAnUninterruptedRun) {
   ASSERT_EQ(Dasr("export " + killed.string()).exit_code, 0);
   ASSERT_EQ(Dasr("export " + whole.string()).exit_code, 0);
   EXPECT_EQ(ReadAll(killed / "trials.csv"), ReadAll(whole / "trials.csv"));
+  // The series too: the random sample's, committed with their rows before the kill, and the rest.
+  EXPECT_EQ(SeriesIn(killed), SeriesIn(whole));
 
   // A finished campaign does nothing when rerun; a replay reproduces its row bit for bit.
   const Result again = Dasr("run " + campaign + " --out " + killed.string());

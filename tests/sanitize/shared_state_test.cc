@@ -46,7 +46,10 @@ TEST(SharedState, StopIndexIsReadByOtherThreadsWhileRecordMovesIt) {
       seen[r] = s;
     });
   }
-  for (std::int64_t i = 0; i < c.trials && i < coordinator.StopAt(); ++i) coordinator.Record(Ledger::RowOf(RunTrial(c, i, false)));
+  for (std::int64_t i = 0; i < c.trials && i < coordinator.StopAt(); ++i) {
+    const TrialOutput out = ComputeTrial(c, i, coordinator.SeriesOnFirstRun(i));
+    coordinator.Record(out.row, out.series);
+  }
   for (std::thread& t : readers) t.join();
   EXPECT_EQ(coordinator.StopAt(), 25);
   EXPECT_EQ(seen, std::vector<std::int64_t>(2, 25));
@@ -58,7 +61,7 @@ TEST(SharedState, AComputingErrorReachesTheOwnerAfterTheOutputsBeforeIt) {
   const Campaign c = LoadCampaign(testing::TestCampaign("small"));
   tbb::task_arena arena(2);
   std::int64_t next = 0;  // only the serial index source touches it
-  BackgroundTrials trials(arena, 2, c, false, [&next]() -> std::optional<std::int64_t> {
+  BackgroundTrials trials(arena, 2, c, [](std::int64_t) { return false; }, [&next]() -> std::optional<std::int64_t> {
     if (next == 3) throw std::runtime_error("the index source failed");
     return next++;
   });
@@ -85,7 +88,7 @@ TEST(SharedState, AnOwnerThatLeavesEarlyStopsTheBackgroundThread) {
   std::int64_t next = 0;
   std::atomic<std::int64_t> handed_out{0};
   {
-    BackgroundTrials trials(arena, 2, c, false, [&]() -> std::optional<std::int64_t> {
+    BackgroundTrials trials(arena, 2, c, [](std::int64_t) { return false; }, [&]() -> std::optional<std::int64_t> {
       handed_out = next + 1;
       return next++ % c.trials;
     });
