@@ -1,4 +1,4 @@
-add_executable(dasr_bench campaign_bench.cc kinematics_bench.cc mpi_bench.cc scenario_bench.cc)
+add_executable(dasr_bench campaign_bench.cc damped_inverse_bench.cc kinematics_bench.cc mpi_bench.cc scenario_bench.cc)
 target_link_libraries(dasr_bench PRIVATE dasr::engine benchmark::benchmark benchmark::benchmark_main)
 target_compile_definitions(dasr_bench PRIVATE DASR_BINARY="$<TARGET_FILE:dasr>" DASR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(dasr_bench dasr)

@@ -7,6 +7,9 @@
 #include <Eigen/SVD>
 #include <cstdio>
 #include <random>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "math/smallest_singular_value.h"
 #include "planner/sdls.h"
@@ -115,6 +118,128 @@ TEST(DampedInverse, RectangularMatricesGiveThePseudoInverse) {
   ApplyDampedInverse(tall, x, kPaper, &y);
   const Eigen::MatrixXd T = tall;
   EXPECT_LT((Eigen::VectorXd(y) - T.colPivHouseholderQr().solve(Eigen::VectorXd(x))).norm(), 1e-12);  // least squares
+}
+
+// The route through A^T A against the SVD it replaces, for every schedule, in the regimes of its doc
+// comment: random, sigma_min from 1e-8 to 1, clusters of equal small singular values, rank-deficient.
+// y must agree to kTolGramRelative of |y|; sigma_min to the SVD's own round-off, kTolSigmaAbsolute sigma_max.
+constexpr double kTolGramRelative = 1e-10;
+constexpr double kTolSigmaAbsolute = 1e-14;
+
+struct Agreement {
+  double worst_y = 0.0, worst_sigma = 0.0;
+  int cases = 0, by_svd = 0;  // by_svd: y identical to the SVD's to the bit, the fallback served
+};
+
+void ExpectAgreesWithTheSvd(const SmallMatrix& A, const SmallVector& x, const DampingOptions& options,
+                            const std::string& what, Agreement* agreement) {
+  SmallVector y, y_svd;
+  const DampedInverseInfo info = ApplyDampedInverse(A, x, options, &y);
+  const DampedInverseInfo svd = ApplyDampedInverseBySvd(A, x, options, &y_svd);
+  const double sigma_max = SingularValues(A)[0];
+  const double dy = (y - y_svd).norm() / y_svd.norm();
+  ++agreement->cases;
+  agreement->by_svd += (y.array() == y_svd.array()).all();
+  agreement->worst_y = std::max(agreement->worst_y, dy);
+  EXPECT_LE(dy, kTolGramRelative) << what << "\ny     = " << y.transpose() << "\nby SVD " << y_svd.transpose();
+  const SmallVector s = SingularValues(A);
+  const bool at_xi = ((s.array() - options.xi).abs() < 1e-12 * options.xi).any();  // the flag is round-off there
+  if (!at_xi) {
+    EXPECT_EQ(info.damped, svd.damped) << what;
+  }
+  if (info.sigma_min_exact) {  // else the LU shortcut served, with its bound
+    const double dsigma = std::abs(info.sigma_min - svd.sigma_min) / sigma_max;
+    agreement->worst_sigma = std::max(agreement->worst_sigma, dsigma);
+    EXPECT_LE(dsigma, kTolSigmaAbsolute) << what << ": sigma_min " << info.sigma_min << " by SVD " << svd.sigma_min;
+  }
+}
+
+const DampingOptions kSchedules[] = {{DampingSchedule::kPaperCosine, 0.05, 0.05},
+                                     {DampingSchedule::kConstant, 0.05, 0.05},
+                                     {DampingSchedule::kSmallestOnly, 0.05, 0.05},
+                                     {DampingSchedule::kPaperCosine, 0.01, 0.2}};  // steep: L = 990
+
+std::string Describe(const Eigen::Matrix<double, 6, 1>& s, const DampingOptions& o) {
+  std::ostringstream out;
+  out << "schedule " << static_cast<int>(o.schedule) << " xi " << o.xi << " lambda_m " << o.lambda_m << ", singular values "
+      << s.transpose();
+  return out.str();
+}
+
+void Print(const char* regime, const Agreement& a) {
+  std::printf("agreement: Gram route vs JacobiSVD, %s: %d cases, %d by the SVD fallback; worst |dy|/|y| %.2e, "
+              "worst |d sigma_min| / sigma_max %.2e\n", regime, a.cases, a.by_svd, a.worst_y, a.worst_sigma);
+}
+
+TEST(DampedInverse, TheGramRouteEqualsTheSvdAtRandomMatrices) {
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> n(0.0, 1.0);
+  Agreement agreement;
+  for (int trial = 0; trial < 500; ++trial) {
+    for (const DampingOptions& options : kSchedules) {
+      for (int size : {3, 6}) {
+        SmallMatrix A(size, size);
+        for (int i = 0; i < size * size; ++i) A(i) = 0.1 * n(rng);  // sigma_min often below xi
+        ExpectAgreesWithTheSvd(A, RandomVector(size, rng), options, "random", &agreement);
+      }
+    }
+  }
+  Print("random 3x3 and 6x6", agreement);
+}
+
+TEST(DampedInverse, TheGramRouteEqualsTheSvdNearSingularInClustersAndAtRankLoss) {
+  std::mt19937_64 rng(12);
+  std::vector<Eigen::Matrix<double, 6, 1>> spectra;
+  for (double smallest = 1e-8; smallest <= 1.0; smallest *= 3.0) {
+    Eigen::Matrix<double, 6, 1> s;
+    s << 3, 2, 1, 0.7, 0.3, smallest;
+    spectra.push_back(s);
+  }
+  for (double cluster : {1e-6, 1e-3, 0.01, 0.04, 0.049999, 0.05, 0.0500001, 0.2}) {
+    Eigen::Matrix<double, 6, 1> two, three, near;
+    two << 3, 2, 1, 0.7, cluster, cluster;
+    three << 3, 2, 1, cluster, cluster, cluster;
+    near << 3, 2, 1, 0.7, cluster * (1 + 1e-9), cluster;
+    spectra.insert(spectra.end(), {two, three, near});
+  }
+  for (int zeros = 1; zeros <= 3; ++zeros) {
+    Eigen::Matrix<double, 6, 1> s;
+    s << 3, 2, 1, 0.7, 0.3, 0.1;
+    s.tail(zeros).setZero();
+    spectra.push_back(s);
+  }
+  Agreement agreement;
+  for (const Eigen::Matrix<double, 6, 1>& s : spectra) {
+    for (const DampingOptions& options : kSchedules) {
+      for (int trial = 0; trial < 20; ++trial) {
+        ExpectAgreesWithTheSvd(WithSingularValues(s, rng), RandomVector(6, rng), options, Describe(s, options), &agreement);
+      }
+    }
+  }
+  Print("controlled singular values", agreement);
+}
+
+TEST(DampedInverse, TheSvdServesWhereTheGramRouteIsNotAccurate) {
+  std::mt19937_64 rng(13);
+  auto served_by_svd = [&](const Eigen::Matrix<double, 6, 1>& s, const DampingOptions& options) {
+    const SmallMatrix A = WithSingularValues(s, rng);
+    const SmallVector x = RandomVector(6, rng);
+    SmallVector y, y_svd;
+    ApplyDampedInverse(A, x, options, &y);
+    ApplyDampedInverseBySvd(A, x, options, &y_svd);
+    return (y.array() == y_svd.array()).all();
+  };
+  Eigen::Matrix<double, 6, 1> tiny, cluster, lone;
+  tiny << 3, 2, 1, 0.7, 0.3, 1e-4;
+  cluster << 3, 2, 1, 0.7, 0.01, 0.01;
+  lone << 3, 2, 1, 0.7, 0.06, 0.01;
+  // lambda_m = 0: the exact inverse of a matrix with sigma_min = 1e-4 (estimate eps 9 / 1e-8 = 2e-7).
+  EXPECT_TRUE(served_by_svd(tiny, {DampingSchedule::kPaperCosine, 0.05, 0.0}));
+  EXPECT_FALSE(served_by_svd(tiny, {DampingSchedule::kPaperCosine, 0.05, 0.05}));
+  // kSmallestOnly with two singular values below xi: which one is "the smallest" is not a function of A^T A.
+  EXPECT_TRUE(served_by_svd(cluster, {DampingSchedule::kSmallestOnly, 0.05, 0.05}));
+  EXPECT_FALSE(served_by_svd(lone, {DampingSchedule::kSmallestOnly, 0.05, 0.05}));
+  EXPECT_FALSE(served_by_svd(cluster, {DampingSchedule::kPaperCosine, 0.05, 0.05}));  // a cluster is fine there
 }
 
 TEST(Sdls, FarFromSingularAndForSmallStepsItIsTheExactInverse) {
