@@ -27,12 +27,39 @@ double DampingSquared(double sigma, bool smallest, const DampingOptions& options
 
 namespace {
 
+// A^-1 by Gauss-Jordan elimination with partial pivoting, on the stack: for 6x6 a fraction of
+// PartialPivLU::inverse(), which goes through Eigen's blocked triangular solves. A zero pivot (A
+// singular) gives infinities, so that the caller's bound is not finite.
+template <int N>
+Eigen::Matrix<double, N, N> GaussJordanInverse(const SmallMatrix& A_in) {
+  Eigen::Matrix<double, N, N> A = A_in;
+  Eigen::Matrix<double, N, N> X = Eigen::Matrix<double, N, N>::Identity();
+  for (int k = 0; k < N; ++k) {
+    int pivot = k;
+    for (int i = k + 1; i < N; ++i) {
+      if (std::abs(A(i, k)) > std::abs(A(pivot, k))) pivot = i;
+    }
+    A.row(k).swap(A.row(pivot));
+    X.row(k).swap(X.row(pivot));
+    const double scale = 1.0 / A(k, k);
+    A.row(k) *= scale;
+    X.row(k) *= scale;
+    for (int i = 0; i < N; ++i) {
+      if (i == k) continue;
+      const double factor = A(i, k);
+      A.row(i) -= factor * A.row(k);
+      X.row(i) -= factor * X.row(k);
+    }
+  }
+  return X;
+}
+
 // y = A^-1 x if 1 / |A^-1|_F > xi, a lower bound on sigma_min (sigma_min = 1 / |A^-1|_2 >= 1 / |A^-1|_F),
 // so that no singular value would be damped. Fixed sizes for the common 3x3 and 6x6 blocks.
 template <int N>
 bool FixedInverse(const SmallMatrix& A, const SmallVector& x, double xi, SmallVector* y, double* bound) {
   using Matrix = Eigen::Matrix<double, N, N>;
-  const Matrix A_inv = Matrix(A).inverse();
+  const Matrix A_inv = N <= 4 ? Matrix(A).inverse() : GaussJordanInverse<N>(A);
   *bound = 1.0 / A_inv.norm();
   if (!(std::isfinite(*bound) && *bound > xi)) return false;
   *y = A_inv * Eigen::Matrix<double, N, 1>(x);

@@ -51,6 +51,9 @@ TEST(DampedInverse, EqualsTheExactInverseWhenEverySingularValueExceedsXi) {
     EXPECT_LE(info.sigma_min, smallest * (1 + 1e-12));
     if (info.sigma_min_exact) {
       EXPECT_NEAR(info.sigma_min, smallest, 1e-12);
+    } else {  // the shortcut's bound 1 / |A^-1|_F, against an inverse from a full-pivoting LU
+      const double bound = 1.0 / Eigen::MatrixXd(A).fullPivLu().inverse().norm();
+      EXPECT_NEAR(info.sigma_min, bound, 1e-12 * bound) << smallest;
     }
   }
 }
