@@ -7,11 +7,7 @@
 #include <vector>
 
 #include "math/damped_inverse.h"
-#include "path/line_slerp_path.h"
-#include "planner/planner.h"
-#include "plant/plant.h"
-#include "scenario/run_scenario.h"
-#include "scenario/scenario_file.h"
+#include "s1_loop.h"
 
 namespace {
 
@@ -22,37 +18,17 @@ struct Sample {
 
 // J_m and a right-hand side x every 10 ms of S1 between `from` and `to` [s].
 std::vector<Sample> S1Samples(double from, double to) {
-  const dasr::Scenario s1 = dasr::LoadScenario("S1");
-  const dasr::Robot& robot = *s1.robot;
-  dasr::Kinematics kin(robot);
-  dasr::ComputeKinematics(robot, s1.initial, &kin);
-  Eigen::Vector3d p_goal;
-  Eigen::Quaterniond q_goal;
-  dasr::ResolveGoal(s1, &p_goal, &q_goal);
-  const dasr::LineSlerpPath path(kin.p_NE, Eigen::Quaterniond(kin.R_NE), p_goal, q_goal, s1.path_duration);
-  const dasr::Planner planner(robot, s1.planner);
-  dasr::PlannerWorkspace ws(robot);
-  dasr::PlantMeasurement measured;
-  dasr::PlannerInput input;
-  input.desired_base.p_NX = s1.initial.p_NC0;
-  input.desired_base.q_NX = s1.initial.q_NB;
-  dasr::Plant plant(robot, s1.plant, s1.initial, s1.initial_momentum);
+  dasr_bench::S1Loop loop;
   std::vector<Sample> samples;
-  while (plant.time() < to) {
-    plant.Measure(&measured);
-    planner.Observe(measured.state, plant.kinematics(), &ws);
-    input.measured = &measured.state;
-    input.p_NE = measured.p_NE;
-    input.q_NE = measured.q_NE;
-    input.F = plant.momentum();
-    input.desired_ee = path.At(plant.time());
-    const dasr::PlannerCommand& cmd = planner.Plan(input, &ws);
-    if (plant.time() >= from && plant.steps() % 10 == 0) {
+  while (loop.plant().time() < to) {
+    const dasr::PlannerCommand& cmd = loop.Plan();
+    if (loop.plant().time() >= from && loop.plant().steps() % 10 == 0) {
       // x = J_m times the commanded rates, a right-hand side of the size the planner meets (the cost does
       // not depend on x).
-      samples.push_back({dasr::SmallMatrix(plant.kinematics().Jm), dasr::SmallMatrix(plant.kinematics().Jm) * cmd.theta_dot_a});
+      const dasr::SmallMatrix Jm = loop.plant().kinematics().Jm;
+      samples.push_back({Jm, Jm * cmd.theta_dot_a});
     }
-    plant.Step(cmd.theta_dot_a, cmd.theta_dot_b, cmd.wheel_speeds, s1.control_period);
+    loop.Step(cmd);
   }
   return samples;
 }
