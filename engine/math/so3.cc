@@ -5,6 +5,10 @@
 
 namespace dasr {
 
+Eigen::Matrix3d RotationAboutAxis(const Eigen::Vector3d& axis, double c, double s) {
+  return c * Eigen::Matrix3d::Identity() + s * Skew(axis) + (1.0 - c) * (axis * axis.transpose());
+}
+
 Eigen::Matrix3d RotationFromEuler(const Eigen::Vector3d& phi) {
   return (Eigen::AngleAxisd(phi.z(), Eigen::Vector3d::UnitZ()) *
           Eigen::AngleAxisd(phi.y(), Eigen::Vector3d::UnitY()) *

@@ -37,6 +37,8 @@ Plant::Plant(const Robot& robot, PlantOptions options, const RobotState& initial
       kin_(robot),
       joints_kin_{Kinematics(robot), Kinematics(robot)},
       joints_offset_{std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()},
+      delta_a_(initial.theta_a.size()),
+      delta_b_(initial.theta_b.size()),
       noise_(options_.noise_seed, "plant.noise") {
   std::string why;
   if (!options_.IsValid(&why)) throw InputError("plant: " + why);
@@ -65,11 +67,18 @@ const Kinematics& Plant::JointsAt(double t_offset) {
   const int slot = joints_oldest_;
   joints_oldest_ = 1 - slot;
   joints_offset_[slot] = t_offset;
-  stage_.p_NC0.setZero();
-  stage_.q_NB.setIdentity();
-  stage_.theta_a = period_start_.theta_a + t_offset * velocity_.theta_dot_a;
-  stage_.theta_b = period_start_.theta_b + t_offset * velocity_.theta_dot_b;
-  return ComputeKinematics(robot_, stage_, &joints_kin_[slot]);
+  if (t_offset == period_length_) {  // directly: it seeds the next period's angle additions
+    SetJoints(t_offset, &stage_);
+    return ComputeKinematicsInBaseFrame(robot_, stage_.theta_a, stage_.theta_b, &joints_kin_[slot]);
+  }
+  delta_a_ = t_offset * velocity_.theta_dot_a;
+  delta_b_ = t_offset * velocity_.theta_dot_b;
+  return ComputeKinematicsInBaseFrame(robot_, kin_, delta_a_, delta_b_, &joints_kin_[slot]);
+}
+
+void Plant::SetJoints(double t_offset, RobotState* state) const {
+  state->theta_a = period_start_.theta_a + t_offset * velocity_.theta_dot_a;
+  state->theta_b = period_start_.theta_b + t_offset * velocity_.theta_dot_b;
 }
 
 Plant::Derivative Plant::Evaluate(double t_offset, const Eigen::Vector3d& p, const Eigen::Quaterniond& q,
@@ -107,8 +116,7 @@ void Plant::Integrate(double t0, double t1, double t_period_start) {
   state_.p_NC0 = p + h / 6 * (k1.p_dot + 2 * k2.p_dot + 2 * k3.p_dot + k4.p_dot);
   state_.q_NB = advance(k1.q_dot + 2 * k2.q_dot + 2 * k3.q_dot + k4.q_dot, h / 6);
   F_ = F + h / 6 * (k1.F_dot + 2 * k2.F_dot + 2 * k3.F_dot + k4.F_dot);
-  state_.theta_a = period_start_.theta_a + (t1 - t_period_start) * velocity_.theta_dot_a;
-  state_.theta_b = period_start_.theta_b + (t1 - t_period_start) * velocity_.theta_dot_b;
+  SetJoints(t1 - t_period_start, &state_);
 }
 
 namespace {
@@ -139,10 +147,11 @@ void Plant::Step(const Eigen::VectorXd& theta_dot_a, const Eigen::VectorXd& thet
   joint_rate_limited_ = Saturate(options_.joint_rate_limit, &velocity_.theta_dot_b) || joint_rate_limited_;
   wheel_speed_limited_ = Saturate(options_.wheel_speed_limit, &velocity_.wheel_speeds);
 
-  period_start_ = state_;
+  period_start_ = state_;  // kin_ is at this state
   joints_offset_[0] = joints_offset_[1] = std::numeric_limits<double>::quiet_NaN();  // a new period's joints
   const double t_start = time_;
   const double t_end = static_cast<double>(steps_ + 1) * h;
+  period_length_ = t_end - t_start;
   double t = t_start;
   while (t < t_end) {
     double t_next = t_end;  // split the period where a pulse starts or ends
@@ -156,7 +165,9 @@ void Plant::Step(const Eigen::VectorXd& theta_dot_a, const Eigen::VectorXd& thet
   }
   ++steps_;
   time_ = t_end;
-  ComputeKinematics(robot_, state_, &kin_);
+  // The end state has the last stage's joint angles (one SetJoints for both): its kinematics are that
+  // stage's, moved to the base pose.
+  MoveToBasePose(robot_, JointsAt(period_length_), state_.q_NB.normalized().toRotationMatrix(), state_.p_NC0, &kin_);
   UpdateBaseVelocity();
 }
 

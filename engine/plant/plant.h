@@ -86,8 +86,12 @@ class Plant {
                       const Vector6d& wrench, bool reuse_current);
   // Kinematics with the base at N's origin, unturned, and the joints `t_offset` [s] into the period:
   // one of two slots, computed only when neither holds that offset (RK4's two mid stages share one,
-  // and the last stage's serves the next split's first).
+  // and the last stage's serves the next split's first and the end state). Inside the period the
+  // joints' cos and sin come by angle addition from kin_'s (the period's start); at its end they are
+  // computed afresh, so that no rounding carries over from period to period.
   const Kinematics& JointsAt(double t_offset);
+  // Sets `state`'s joints `t_offset` [s] into the period, at the held rates.
+  void SetJoints(double t_offset, RobotState* state) const;
   void Integrate(double t0, double t1, double t_period_start);
   Vector6d WrenchAt(double t) const;
   void UpdateBaseVelocity();
@@ -103,6 +107,8 @@ class Plant {
   Kinematics joints_kin_[2];
   double joints_offset_[2];
   int joints_oldest_ = 0;
+  double period_length_ = 0.0;            // [s]
+  Eigen::VectorXd delta_a_, delta_b_;     // joint angle increments [rad], scratch for JointsAt
   double time_ = 0.0;
   std::int64_t steps_ = 0;
   bool joint_rate_limited_ = false;

@@ -1,6 +1,7 @@
 #include "robot/kinematics.h"
 
 #include <cassert>
+#include <cmath>
 
 #include "math/so3.h"
 
@@ -11,7 +12,8 @@ Kinematics::Kinematics(const Robot& robot)
       p_NCm(robot.num_bodies()),
       p_NJ(robot.num_bodies()),
       z_N(robot.num_bodies(), Eigen::Vector3d::Zero()),
-      I_N(robot.num_bodies()),
+      cos_q(robot.num_bodies(), 1.0),
+      sin_q(robot.num_bodies(), 0.0),
       Jm(6, robot.num_joints(ArmId::kMission)),
       Ha(6, robot.num_joints(ArmId::kMission)),
       Hb(6, robot.num_joints(ArmId::kBalance)),
@@ -21,7 +23,8 @@ namespace {
 
 // Poses of one arm's links: R_NLi = R_NL(i-1) Rot(u_i, theta_i), p_NCi = p_NJi + R_NLi a_i,
 // p_NJ(i+1) = p_NCi + R_NLi b_i (REFERENCE.md, Geometry). Returns the point after the last b.
-Eigen::Vector3d ArmPoses(const Robot& robot, ArmId id, const Eigen::VectorXd& theta, Kinematics* kin) {
+// The joint angles' cos and sin are kin->cos_q, sin_q.
+Eigen::Vector3d ArmPoses(const Robot& robot, ArmId id, Kinematics* kin) {
   const ArmParams& arm = robot.arm(id);
   Eigen::Matrix3d R_NL = kin->R_NB * robot.R_BM(id);
   Eigen::Vector3d p_NJ = kin->p_NC0 + R_NL * arm.b0;
@@ -30,12 +33,45 @@ Eigen::Vector3d ArmPoses(const Robot& robot, ArmId id, const Eigen::VectorXd& th
     const int body = robot.body_index(id, i);
     kin->z_N[body] = R_NL * link.axis;
     kin->p_NJ[body] = p_NJ;
-    R_NL = TurnAboutOwnAxis(R_NL, link.axis, theta[i]);
+    R_NL = TurnAboutOwnAxis(R_NL, link.axis, kin->cos_q[body], kin->sin_q[body]);
     kin->R_NL[body] = R_NL;
     kin->p_NCm[body] = p_NJ + R_NL * link.a;
     p_NJ = kin->p_NCm[body] + R_NL * link.b;
   }
   return p_NJ;
+}
+
+// cos and sin of one arm's joint angles, into kin->cos_q, sin_q.
+void SetTrig(const Robot& robot, ArmId id, const Eigen::VectorXd& theta, Kinematics* kin) {
+  assert(theta.size() == robot.num_joints(id));
+  for (int i = 0; i < robot.num_joints(id); ++i) {
+    const int body = robot.body_index(id, i);
+    const double angle = theta[i];  // a local: the compiler joins cos and sin into one sincos
+    kin->cos_q[body] = std::cos(angle);
+    kin->sin_q[body] = std::sin(angle);
+  }
+}
+
+// cos and sin of one arm's joint angles theta + delta from start's cos and sin of theta:
+// cos(theta + d) = cos theta cos d - sin theta sin d, sin(theta + d) = sin theta cos d + cos theta sin d.
+void SetTrigByAngleAddition(const Robot& robot, ArmId id, const Kinematics& start, const Eigen::VectorXd& delta,
+                            Kinematics* kin) {
+  assert(delta.size() == robot.num_joints(id));
+  for (int i = 0; i < robot.num_joints(id); ++i) {
+    const int body = robot.body_index(id, i);
+    const double d = delta[i], d2 = d * d;
+    double cos_d, sin_d;
+    if (std::abs(d) <= 1e-2) {  // next terms d^9 / 9! and d^10 / 10!: below 1e-22 relative
+      sin_d = d * (1.0 - d2 / 6.0 * (1.0 - d2 / 20.0 * (1.0 - d2 / 42.0)));
+      cos_d = 1.0 - d2 / 2.0 * (1.0 - d2 / 12.0 * (1.0 - d2 / 30.0 * (1.0 - d2 / 56.0)));
+    } else {
+      cos_d = std::cos(d);
+      sin_d = std::sin(d);
+    }
+    const double c = start.cos_q[body], s = start.sin_q[body];
+    kin->cos_q[body] = c * cos_d - s * sin_d;
+    kin->sin_q[body] = s * cos_d + c * sin_d;
+  }
 }
 
 // Mass, first moment and rotational inertia of a set of bodies about the base centre of mass C0,
@@ -67,8 +103,8 @@ Composite ArmMomentumColumns(const Robot& robot, ArmId id, Kinematics* kin, Matr
   const Eigen::Vector3d& p0 = kin->p_NC0;
   for (int j = robot.num_joints(id) - 1; j >= 0; --j) {
     const int body = robot.body_index(id, j);
-    kin->I_N[body] = kin->R_NL[body] * robot.body_inertia(body) * kin->R_NL[body].transpose();
-    subtree.Add(robot.body_mass(body), kin->I_N[body], kin->p_NCm[body] - p0);
+    const Eigen::Matrix3d& R_NL = kin->R_NL[body];
+    subtree.Add(robot.body_mass(body), R_NL * robot.body_inertia(body) * R_NL.transpose(), kin->p_NCm[body] - p0);
     const Eigen::Vector3d& z = kin->z_N[body];
     const Eigen::Vector3d q = kin->p_NJ[body] - p0;
     const Eigen::Vector3d P = z.cross(subtree.h - subtree.m * q);
@@ -78,23 +114,9 @@ Composite ArmMomentumColumns(const Robot& robot, ArmId id, Kinematics* kin, Matr
   return subtree;
 }
 
-}  // namespace
-
-const Kinematics& ComputeKinematics(const Robot& robot, const RobotState& state, Kinematics* kin) {
-  assert(state.theta_a.size() == robot.num_joints(ArmId::kMission));
-  assert(state.theta_b.size() == robot.num_joints(ArmId::kBalance));
-  assert(kin->Jm.cols() == robot.num_joints(ArmId::kMission));
-  kin->R_NB = state.q_NB.normalized().toRotationMatrix();
-  kin->p_NC0 = state.p_NC0;
-  kin->R_NL[0] = kin->R_NB;
-  kin->p_NCm[0] = state.p_NC0;
-  kin->p_NJ[0] = state.p_NC0;
-
-  kin->p_NE = ArmPoses(robot, ArmId::kMission, state.theta_a, kin);
-  kin->R_NE = kin->R_NL[robot.body_index(ArmId::kMission, robot.num_joints(ArmId::kMission) - 1)];
-  ArmPoses(robot, ArmId::kBalance, state.theta_b, kin);
-
-  // eq. (1): J0 carries the base twist to the end-effector; Jm column j = [z_j x (p_NE - p_NJj); z_j].
+// eq. (1) from the poses: J0 carries the base twist to the end effector, and Jm column j =
+// [z_j x (p_NE - p_NJj); z_j].
+void SetJacobians(const Robot& robot, Kinematics* kin) {
   kin->J0.setIdentity();
   kin->J0.topRightCorner<3, 3>() = -Skew(kin->p_NE - kin->p_NC0);
   for (int j = 0; j < robot.num_joints(ArmId::kMission); ++j) {
@@ -102,34 +124,129 @@ const Kinematics& ComputeKinematics(const Robot& robot, const RobotState& state,
     kin->Jm.col(j).head<3>() = kin->z_N[body].cross(kin->p_NE - kin->p_NJ[body]);
     kin->Jm.col(j).tail<3>() = kin->z_N[body];
   }
+}
 
-  // eqs. (2)-(5) from the definition of momentum (ERRATA E4, E7), through the composites about C0.
-  // A base twist moves every body rigidly (v_b = v0 + w0 x (c_b - C0), w_b = w0): with the system's
-  // (M, h, K), P = M v0 + w0 x h, L about C0 = K w0 + h x v0; L about N's origin adds C0 x P.
-  kin->I_N[0] = kin->R_NB * robot.body_inertia(0) * kin->R_NB.transpose();
+// The centre of mass C0 + h / M from the system's composite (kin->mass, h_C0_N, I_SC0_N), and the
+// inertia about it (parallel axes): I_Scm = K - M [d]x^T [d]x, d = h / M.
+void SetCentreOfMassTerms(Kinematics* kin) {
+  const double m = kin->mass;
+  kin->p_C0Scm_N = kin->h_C0_N / m;
+  kin->p_NScm = kin->p_NC0 + kin->p_C0Scm_N;
+  const Eigen::Vector3d& d = kin->p_C0Scm_N;
+  kin->I_Scm_N = kin->I_SC0_N + m * (d * d.transpose());
+  kin->I_Scm_N.diagonal().array() -= m * d.squaredNorm();
+  kin->I_Scm_N_inverse = kin->I_Scm_N.inverse();  // closed form (cofactors) for 3x3
+}
+
+// H0 of eq. (4) from the system's composite, eqs. (2)-(5) from the definition of momentum (ERRATA
+// E4, E7): a base twist moves every body rigidly (v_b = v0 + w0 x (c_b - C0), w_b = w0), so
+// P = M v0 + w0 x h, L about C0 = K w0 + h x v0, and L about N's origin adds C0 x P.
+void SetBaseMomentumBlock(Kinematics* kin) {
+  const double m = kin->mass;
+  const Eigen::Vector3d& h = kin->h_C0_N;
+  const Eigen::Vector3d& p0 = kin->p_NC0;
+  kin->H0.topLeftCorner<3, 3>() = m * Eigen::Matrix3d::Identity();
+  kin->H0.topRightCorner<3, 3>() = -Skew(h);
+  kin->H0.bottomLeftCorner<3, 3>() = Skew(h + m * p0);
+  kin->H0.bottomRightCorner<3, 3>() = kin->I_SC0_N - Skew(p0) * Skew(h);
+}
+
+// The sweep: poses outwards, composites and the joints' and wheels' momentum columns inwards, and
+// the centre-of-mass terms; with `all`, also J0, Jm (eq. 1) and H0.
+// The joint angles' cos and sin are set (kin->cos_q, sin_q).
+void Sweep(const Robot& robot, const Eigen::Matrix3d& R_NB, const Eigen::Vector3d& p_NC0, bool all, Kinematics* kin) {
+  assert(kin->Jm.cols() == robot.num_joints(ArmId::kMission));
+  kin->R_NB = R_NB;
+  kin->p_NC0 = p_NC0;
+  kin->R_NL[0] = R_NB;
+  kin->p_NCm[0] = p_NC0;
+  kin->p_NJ[0] = p_NC0;
+  kin->p_NE = ArmPoses(robot, ArmId::kMission, kin);
+  kin->R_NE = kin->R_NL[robot.body_index(ArmId::kMission, robot.num_joints(ArmId::kMission) - 1)];
+  ArmPoses(robot, ArmId::kBalance, kin);
+
+  // eqs. (2)-(5) through the composites about C0.
   Composite system;
-  system.Add(robot.body_mass(0), kin->I_N[0], Eigen::Vector3d::Zero());
+  system.Add(robot.body_mass(0), R_NB * robot.body_inertia(0) * R_NB.transpose(), Eigen::Vector3d::Zero());
   system.Add(ArmMomentumColumns(robot, ArmId::kMission, kin, &kin->Ha));
   system.Add(ArmMomentumColumns(robot, ArmId::kBalance, kin, &kin->Hb));
-  const Eigen::Vector3d& p0 = kin->p_NC0;
-  kin->H0.topLeftCorner<3, 3>() = system.m * Eigen::Matrix3d::Identity();
-  kin->H0.topRightCorner<3, 3>() = -Skew(system.h);
-  kin->H0.bottomLeftCorner<3, 3>() = Skew(system.h + system.m * p0);
-  kin->H0.bottomRightCorner<3, 3>() = system.K - Skew(p0) * Skew(system.h);
+  kin->mass = system.m;
+  kin->h_C0_N = system.h;
+  kin->I_SC0_N = system.K;
+  SetCentreOfMassTerms(kin);
   // Wheels: spin about R_NB u_k adds only angular momentum J_k R_NB u_k (ERRATA G6).
   for (int k = 0; k < robot.num_wheels(); ++k) {
     const WheelParams& wheel = robot.params().wheels[k];
     kin->Hw.col(k).head<3>().setZero();
-    kin->Hw.col(k).tail<3>() = wheel.spin_inertia * (kin->R_NB * wheel.axis);
+    kin->Hw.col(k).tail<3>() = wheel.spin_inertia * (R_NB * wheel.axis);
   }
-  // Centre of mass, and the inertia about it (parallel axes): I_Scm = K - M [d]x^T [d]x, d = h / M.
-  kin->mass = system.m;
-  kin->p_C0Scm_N = system.h / system.m;
-  kin->p_NScm = p0 + kin->p_C0Scm_N;
-  const Eigen::Vector3d& d = kin->p_C0Scm_N;
-  kin->I_Scm_N = system.K + system.m * (d * d.transpose());
-  kin->I_Scm_N.diagonal().array() -= system.m * d.squaredNorm();
-  kin->I_Scm_N_inverse = kin->I_Scm_N.inverse();  // closed form (cofactors) for 3x3
+  if (all) {
+    SetJacobians(robot, kin);
+    SetBaseMomentumBlock(kin);
+  }
+}
+
+}  // namespace
+
+const Kinematics& ComputeKinematics(const Robot& robot, const RobotState& state, Kinematics* kin) {
+  SetTrig(robot, ArmId::kMission, state.theta_a, kin);
+  SetTrig(robot, ArmId::kBalance, state.theta_b, kin);
+  Sweep(robot, state.q_NB.normalized().toRotationMatrix(), state.p_NC0, /*all=*/true, kin);
+  return *kin;
+}
+
+const Kinematics& ComputeKinematicsInBaseFrame(const Robot& robot, const Eigen::VectorXd& theta_a,
+                                               const Eigen::VectorXd& theta_b, Kinematics* kin) {
+  SetTrig(robot, ArmId::kMission, theta_a, kin);
+  SetTrig(robot, ArmId::kBalance, theta_b, kin);
+  Sweep(robot, Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero(), /*all=*/false, kin);
+  return *kin;
+}
+
+const Kinematics& ComputeKinematicsInBaseFrame(const Robot& robot, const Kinematics& start,
+                                               const Eigen::VectorXd& delta_a, const Eigen::VectorXd& delta_b,
+                                               Kinematics* kin) {
+  SetTrigByAngleAddition(robot, ArmId::kMission, start, delta_a, kin);
+  SetTrigByAngleAddition(robot, ArmId::kBalance, start, delta_b, kin);
+  Sweep(robot, Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero(), /*all=*/false, kin);
+  return *kin;
+}
+
+const Kinematics& MoveToBasePose(const Robot& robot, const Kinematics& kin_B, const Eigen::Matrix3d& R_NB,
+                                 const Eigen::Vector3d& p_NC0, Kinematics* kin) {
+  assert(kin_B.p_NC0.isZero() && kin_B.R_NB.isIdentity());
+  assert(kin->R_NL.size() == kin_B.R_NL.size() && kin->Ha.cols() == kin_B.Ha.cols());
+  const Eigen::Matrix3d& R = R_NB;
+  kin->R_NB = R;
+  kin->p_NC0 = p_NC0;
+  for (std::size_t b = 0; b < kin_B.R_NL.size(); ++b) {
+    kin->R_NL[b] = R * kin_B.R_NL[b];
+    kin->p_NCm[b] = p_NC0 + R * kin_B.p_NCm[b];
+    kin->p_NJ[b] = p_NC0 + R * kin_B.p_NJ[b];
+    kin->z_N[b] = R * kin_B.z_N[b];
+  }
+  kin->cos_q = kin_B.cos_q;  // same sizes: no allocation
+  kin->sin_q = kin_B.sin_q;
+  kin->p_NE = p_NC0 + R * kin_B.p_NE;
+  kin->R_NE = R * kin_B.R_NE;
+
+  // Joint columns: P turns; L about C0 turns, and about N's origin adds C0 x P.
+  auto move_columns = [&](const Matrix6Xd& H_B, Matrix6Xd* H) {
+    for (Eigen::Index j = 0; j < H_B.cols(); ++j) {
+      const Eigen::Vector3d P = R * H_B.col(j).head<3>();
+      H->col(j).head<3>() = P;
+      H->col(j).tail<3>() = R * H_B.col(j).tail<3>() + p_NC0.cross(P);
+    }
+  };
+  move_columns(kin_B.Ha, &kin->Ha);
+  move_columns(kin_B.Hb, &kin->Hb);
+  move_columns(kin_B.Hw, &kin->Hw);
+  kin->mass = kin_B.mass;
+  kin->h_C0_N = R * kin_B.h_C0_N;
+  kin->I_SC0_N = R * kin_B.I_SC0_N * R.transpose();
+  SetCentreOfMassTerms(kin);
+  SetJacobians(robot, kin);
+  SetBaseMomentumBlock(kin);
   return *kin;
 }
 

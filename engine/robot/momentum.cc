@@ -30,7 +30,7 @@ void AddArm(const Robot& robot, ArmId id, const Kinematics& kin, const RobotVelo
     const Eigen::Vector3d v_NC = v_NJ + w.cross(c - kin.p_NJ[body]);
     const double m = robot.body_mass(body);
     F->head<3>() += m * v_NC;
-    F->tail<3>() += kin.I_N[body] * w + m * c.cross(v_NC);
+    F->tail<3>() += kin.R_NL[body] * (robot.body_inertia(body) * (kin.R_NL[body].transpose() * w)) + m * c.cross(v_NC);
     *largest = std::max(*largest, m * v_NC.norm());
     p_prev = kin.p_NJ[body];
     v_prev = v_NJ;
@@ -46,7 +46,7 @@ Vector6d MomentumBodyByBody(const Robot& robot, const Kinematics& kin, const Rob
   const Eigen::Vector3d v0 = velocity.V0.head<3>();
   const Eigen::Vector3d w0 = velocity.V0.tail<3>();
   F.head<3>() += robot.body_mass(0) * v0;
-  F.tail<3>() += kin.I_N[0] * w0 + robot.body_mass(0) * kin.p_NC0.cross(v0);
+  F.tail<3>() += kin.R_NB * (robot.body_inertia(0) * (kin.R_NB.transpose() * w0)) + robot.body_mass(0) * kin.p_NC0.cross(v0);
   AddArm(robot, ArmId::kMission, kin, velocity, velocity.theta_dot_a, &F, &largest);
   AddArm(robot, ArmId::kBalance, kin, velocity, velocity.theta_dot_b, &F, &largest);
   if (largest_body_momentum != nullptr) *largest_body_momentum = largest;

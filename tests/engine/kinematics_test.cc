@@ -126,14 +126,79 @@ TEST_P(KinematicsRegimeTest, BaseVelocityFromTheBaseFrameEqualsTheOneAtThePose) 
     const RobotVelocity velocity = testing::RandomVelocity(robot, rng);
     Kinematics kin(robot), kin_B(robot);
     ComputeKinematics(robot, state, &kin);
-    RobotState at_origin = state;
-    at_origin.p_NC0.setZero();
-    at_origin.q_NB.setIdentity();
-    ComputeKinematics(robot, at_origin, &kin_B);
+    ComputeKinematicsInBaseFrame(robot, state.theta_a, state.theta_b, &kin_B);
     const Vector6d F = MomentumBodyByBody(robot, kin, velocity);
     const Vector6d V0 = BaseVelocityAtBasePose(kin_B, state.q_NB.normalized().toRotationMatrix(), state.p_NC0, F, velocity);
     EXPECT_LT((V0 - velocity.V0).norm(), 1e-11 * velocity.V0.norm()) << V0.transpose() << "\n" << velocity.V0.transpose();
     EXPECT_LT((V0 - BaseVelocity(kin, F, velocity)).norm(), 1e-11 * velocity.V0.norm());
+  }
+}
+
+// MoveToBasePose (turn and shift the base-frame kinematics) against a fresh sweep at the pose: every
+// field the planner, the plant and the metrics read, to round-off relative to its own size.
+TEST_P(KinematicsRegimeTest, MovingTheBaseFrameKinematicsToThePoseEqualsComputingThemThere) {
+  const Robot robot = DefaultRobot();
+  std::mt19937_64 rng(23 + static_cast<int>(GetParam()));
+  for (int trial = 0; trial < 20; ++trial) {
+    RobotState state = testing::RandomState(robot, GetParam(), rng);
+    state.p_NC0 += Eigen::Vector3d(3.0, -2.0, 1.5) * trial;
+    Kinematics expected(robot), kin_B(robot), moved(robot);
+    ComputeKinematics(robot, state, &expected);
+    ComputeKinematicsInBaseFrame(robot, state.theta_a, state.theta_b, &kin_B);
+    MoveToBasePose(robot, kin_B, state.q_NB.normalized().toRotationMatrix(), state.p_NC0, &moved);
+    auto near = [](const auto& a, const auto& b, const char* what) {
+      EXPECT_LT((a - b).norm(), 1e-13 * (1.0 + b.norm())) << what << "\n" << a << "\n" << b;
+    };
+    for (int b = 0; b < robot.num_bodies(); ++b) {
+      near(moved.R_NL[b], expected.R_NL[b], "R_NL");
+      near(moved.p_NCm[b], expected.p_NCm[b], "p_NCm");
+      near(moved.p_NJ[b], expected.p_NJ[b], "p_NJ");
+      near(moved.z_N[b], expected.z_N[b], "z_N");
+    }
+    near(moved.R_NB, expected.R_NB, "R_NB");
+    near(moved.p_NC0, expected.p_NC0, "p_NC0");
+    near(moved.p_NE, expected.p_NE, "p_NE");
+    near(moved.R_NE, expected.R_NE, "R_NE");
+    near(moved.p_NScm, expected.p_NScm, "p_NScm");
+    near(moved.p_C0Scm_N, expected.p_C0Scm_N, "p_C0Scm_N");
+    EXPECT_EQ(moved.mass, expected.mass);
+    near(moved.h_C0_N, expected.h_C0_N, "h_C0_N");
+    near(moved.I_SC0_N, expected.I_SC0_N, "I_SC0_N");
+    near(moved.J0, expected.J0, "J0");
+    near(moved.Jm, expected.Jm, "Jm");
+    near(moved.H0, expected.H0, "H0");
+    near(moved.Ha, expected.Ha, "Ha");
+    near(moved.Hb, expected.Hb, "Hb");
+    near(moved.Hw, expected.Hw, "Hw");
+    near(moved.I_Scm_N, expected.I_Scm_N, "I_Scm_N");
+    near(moved.I_Scm_N_inverse, expected.I_Scm_N_inverse, "I_Scm_N_inverse");
+  }
+}
+
+// The angle-addition overload (the plant's RK4 stages inside a period) against a sweep at theta + delta,
+// for the deltas of a control period (Taylor branch) and larger ones (sincos branch).
+TEST_P(KinematicsRegimeTest, BaseFrameKinematicsByAngleAdditionEqualTheSweepAtTheSummedAngles) {
+  const Robot robot = DefaultRobot();
+  std::mt19937_64 rng(31 + static_cast<int>(GetParam()));
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (double scale : {1e-6, 5e-4, 1e-2, 0.3}) {
+    const RobotState state = testing::RandomState(robot, GetParam(), rng);
+    Eigen::VectorXd delta_a(state.theta_a.size()), delta_b(state.theta_b.size());
+    for (Eigen::Index i = 0; i < delta_a.size(); ++i) delta_a[i] = scale * unit(rng);
+    for (Eigen::Index i = 0; i < delta_b.size(); ++i) delta_b[i] = scale * unit(rng);
+    Kinematics start(robot), added(robot), expected(robot);
+    ComputeKinematics(robot, state, &start);
+    ComputeKinematicsInBaseFrame(robot, start, delta_a, delta_b, &added);
+    ComputeKinematicsInBaseFrame(robot, state.theta_a + delta_a, state.theta_b + delta_b, &expected);
+    for (int b = 0; b < robot.num_bodies(); ++b) {
+      EXPECT_NEAR(added.cos_q[b], expected.cos_q[b], 1e-15) << scale << " body " << b;
+      EXPECT_NEAR(added.sin_q[b], expected.sin_q[b], 1e-15) << scale << " body " << b;
+      EXPECT_LT((added.R_NL[b] - expected.R_NL[b]).norm(), 1e-14) << scale << " body " << b;
+      EXPECT_LT((added.p_NCm[b] - expected.p_NCm[b]).norm(), 1e-14) << scale << " body " << b;
+    }
+    EXPECT_LT((added.Ha - expected.Ha).norm(), 1e-12 * expected.Ha.norm()) << scale;
+    EXPECT_LT((added.Hb - expected.Hb).norm(), 1e-12 * expected.Hb.norm()) << scale;
+    EXPECT_LT((added.I_Scm_N - expected.I_Scm_N).norm(), 1e-13 * expected.I_Scm_N.norm()) << scale;
   }
 }
 
@@ -159,7 +224,7 @@ TEST(Kinematics, TurningAFrameAboutItsOwnAxisMatchesTheAngleAxisRotation) {
     for (int i = 0; i < 10; ++i) {
       const double a = angle(rng);
       const Eigen::Matrix3d expected = R * Eigen::AngleAxisd(a, axis).toRotationMatrix();
-      EXPECT_LT((TurnAboutOwnAxis(R, axis, a) - expected).norm(), 2e-15) << axis.transpose() << " " << a;
+      EXPECT_LT((TurnAboutOwnAxis(R, axis, std::cos(a), std::sin(a)) - expected).norm(), 2e-15) << axis.transpose() << " " << a;
     }
   }
 }
