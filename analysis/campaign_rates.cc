@@ -1,5 +1,6 @@
 #include "analysis/campaign_rates.h"
 
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -80,11 +81,13 @@ std::vector<ChannelRates> IdentifyCampaignRates(const Ledger& ledger, const std:
   std::vector<ChannelRates> out(channels.size());
   std::vector<std::vector<nlohmann::json>> rated_inputs(channels.size());  // the inputs of each channel's rated trials
   for (std::size_t c = 0; c < channels.size(); ++c) out[c].channel = channels[c].name;
+  const std::vector<std::int64_t> kept = ledger.SeriesTrials();  // one query, not one per row
   for (const Ledger::Row& r : rows) {  // each trial's inputs and series read once for every channel
     const nlohmann::json inputs = nlohmann::json::parse(r.inputs);
     const bool noisy = Noisy(campaign, inputs);
-    const std::optional<SeriesTable> series =
-        ledger.HasSeries(r.trial) ? std::optional<SeriesTable>(ParseSeriesCsv(ledger.Series(r.trial))) : std::nullopt;
+    const std::optional<SeriesTable> series = std::binary_search(kept.begin(), kept.end(), r.trial)
+                                                  ? std::optional<SeriesTable>(ParseSeriesCsv(ledger.Series(r.trial)))
+                                                  : std::nullopt;
     for (std::size_t c = 0; c < channels.size(); ++c) {
       const ErrorChannel& ch = channels[c];
       ChannelRates& channel = out[c];

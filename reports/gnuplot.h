@@ -4,9 +4,10 @@
 
 namespace dasr {
 
-/// Runs gnuplot (Debian gnuplot-nox) on `script`, fed through a pipe to its standard input: no user
-/// text ever reaches a shell. Data are read from files the script names; quote every path and label
-/// with GnuplotQuote. Throws std::runtime_error with gnuplot's messages if it is missing or fails.
+/// Runs gnuplot (Debian gnuplot-nox) on `script`, written to a temporary file that gnuplot is started
+/// on without a shell: no user text ever reaches one. Data are read from files the script names or
+/// from its own datablocks; quote every path and label with GnuplotQuote. Throws std::runtime_error
+/// with gnuplot's messages if it is missing or fails.
 void RunGnuplot(const std::string& script);
 
 /// `text` as a gnuplot single-quoted string literal ('it''s'); newlines become spaces.

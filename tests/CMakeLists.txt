@@ -45,6 +45,7 @@ target_include_directories(report_data_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 dasr_add_test(report_test SOURCES reports/report_test.cc DEPS dasr::reports SLOW PROGRAM)
 dasr_add_test(report_numbers_test SOURCES reports/report_numbers_test.cc DEPS dasr::reports)
 dasr_add_test(report_failures_test SOURCES reports/report_failures_test.cc DEPS dasr::reports SLOW PROGRAM)
+dasr_add_test(gnuplot_test SOURCES reports/gnuplot_test.cc DEPS dasr::reports)
 
 dasr_add_test(mpi_test SOURCES cluster/mpi_test.cc DEPS dasr::engine LABEL tsan NO_LEAK_CHECK SLOW PROGRAM)
 dasr_add_test(wire_test SOURCES cluster/wire_test.cc DEPS dasr::cluster)
