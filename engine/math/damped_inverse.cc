@@ -1,9 +1,8 @@
 #include "math/damped_inverse.h"
 
-#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <Eigen/SVD>
-#include <algorithm>
+#include <array>
 #include <cassert>
 #include <cmath>
 #include <limits>
@@ -29,7 +28,8 @@ namespace {
 
 // A^-1 by Gauss-Jordan elimination with partial pivoting, on the stack: for 6x6 a fraction of
 // PartialPivLU::inverse(), which goes through Eigen's blocked triangular solves. A zero pivot (A
-// singular) gives infinities, so that the caller's bound is not finite.
+// singular) gives infinities, so that the caller's bound is not finite. Also for 3x3: Eigen's cofactor
+// inverse of a matrix of rank 1 is garbage of modest norm, whose bound would pass.
 template <int N>
 Eigen::Matrix<double, N, N> GaussJordanInverse(const SmallMatrix& A_in) {
   Eigen::Matrix<double, N, N> A = A_in;
@@ -59,12 +59,15 @@ Eigen::Matrix<double, N, N> GaussJordanInverse(const SmallMatrix& A_in) {
 template <int N>
 bool FixedInverse(const SmallMatrix& A, const SmallVector& x, double xi, SmallVector* y, double* bound) {
   using Matrix = Eigen::Matrix<double, N, N>;
-  const Matrix A_inv = N <= 4 ? Matrix(A).inverse() : GaussJordanInverse<N>(A);
+  const Matrix A_inv = GaussJordanInverse<N>(A);
   *bound = 1.0 / A_inv.norm();
   if (!(std::isfinite(*bound) && *bound > xi)) return false;
   *y = A_inv * Eigen::Matrix<double, N, 1>(x);
   return true;
 }
+
+// ApplyDampedInverse skips the Gauss-Jordan attempt while the last call's sigma_min was below this times xi.
+constexpr double kInsideMargin = 1.1;
 
 bool InverseIfFarFromSingular(const SmallMatrix& A, const SmallVector& x, double xi, SmallVector* y, double* bound) {
   if (A.rows() == 3) return FixedInverse<3>(A, x, xi, y, bound);
@@ -76,84 +79,94 @@ bool InverseIfFarFromSingular(const SmallMatrix& A, const SmallVector& x, double
   return true;
 }
 
-// The Gram route below serves only when its error estimate, relative to |y|, is at most this:
-// eps (1 + L) sigma_max^2 / min_i (sigma_i^2 + lambda_i^2), L a bound on |d lambda^2 / d sigma^2|.
-// The measured differences from the SVD stay two orders below the estimate (damped_inverse_test).
-constexpr double kMaxGramErrorEstimate = 1e-11;
+// The pairs (p, q) of one Jacobi sweep over N columns. For 6, round-robin: each round of three pairs
+// is disjoint, so that consecutive rotations do not wait for each other.
+template <int N>
+struct SweepOrder;
+template <>
+struct SweepOrder<3> {
+  static constexpr std::array<std::array<int, 2>, 3> kPairs{{{0, 1}, {0, 2}, {1, 2}}};
+};
+template <>
+struct SweepOrder<6> {
+  static constexpr std::array<std::array<int, 2>, 15> kPairs{{{0, 1}, {2, 3}, {4, 5}, {0, 2}, {1, 4}, {3, 5}, {0, 4}, {2, 5},
+                                                              {1, 3}, {0, 5}, {3, 4}, {1, 2}, {0, 3}, {1, 5}, {2, 4}}};
+};
 
-// A bound on |d lambda^2 / d sigma^2| of the schedule, for sigma below xi (zero above it).
-double DampingSlopeBound(const DampingOptions& options) {
-  const double lm2_over_xi2 = options.lambda_m * options.lambda_m / (options.xi * options.xi);
-  switch (options.schedule) {
-    case DampingSchedule::kPaperCosine:  // |pi lambda_m^2 sin(pi s / xi) / (4 xi s)| <= pi^2 lambda_m^2 / (4 xi^2)
-      return std::numbers::pi * std::numbers::pi / 4.0 * lm2_over_xi2;
-    case DampingSchedule::kConstant:
-      return 0.0;
-    case DampingSchedule::kSmallestOnly:
-      return lm2_over_xi2;
-  }
-  return 0.0;
+// Sweeps the one-sided Jacobi route may take before the SVD serves instead: a warm start needs about
+// three (the last one only checks), a cold one six to eight.
+constexpr int kMaxJacobiSweeps = 12;
+
+// One-sided Jacobi (Hestenes): rotates columns p and q of B, and of V with them, so that they become
+// orthogonal, unless they already are to working precision: |b_p . b_q| <= N eps |b_p| |b_q|, the
+// rounding error of the dot product itself (with eps alone the sweeps can stall at one ulp). Returns
+// whether they needed it (true, unrotated, where the squares below would underflow, for two columns
+// below 1e-75: then the sweeps never converge and the SVD serves).
+template <int N>
+bool OrthogonalizePair(int p, int q, Eigen::Matrix<double, N, N>* B, Eigen::Matrix<double, N, N>* V) {
+  using Vector = Eigen::Matrix<double, N, 1>;
+  const double alpha = B->col(p).squaredNorm(), beta = B->col(q).squaredNorm(), gamma = B->col(p).dot(B->col(q));
+  if (!(std::abs(gamma) > N * std::numeric_limits<double>::epsilon() * std::sqrt(alpha * beta))) return false;
+  // The rotation by theta with tan(2 theta) = 2 gamma / (beta - alpha), |theta| <= pi / 4, in the form
+  // with one division: w = |(beta - alpha, 2 gamma)|, h = |beta - alpha| + w, and h^2 + 4 gamma^2 = 2 w h.
+  const double d = beta - alpha, g2 = 2.0 * gamma;
+  const double w = std::sqrt(d * d + g2 * g2), h = std::abs(d) + w;
+  if (!(w > 1e-150)) return true;
+  const double r = 1.0 / std::sqrt(2.0 * w * h);
+  const double c = h * r, s = std::copysign(1.0, d) * g2 * r;
+  const Vector bp = B->col(p), bq = B->col(q), vp = V->col(p), vq = V->col(q);
+  B->col(p) = c * bp - s * bq;
+  B->col(q) = s * bp + c * bq;
+  V->col(p) = c * vp - s * vq;
+  V->col(q) = s * vp + c * vq;
+  return true;
 }
 
-// y = V diag(1 / (sigma_i^2 + lambda_i^2)) V^T A^T x from G = A^T A = V S^2 V^T, for a square A:
-// the same map as the SVD's sum, without U. Returns false, leaving *y and *info alone, where that is not
-// accurate enough (see ApplyDampedInverse's comment).
+// y = V diag(1 / (sigma_i^2 + lambda_i^2)) B^T x from a one-sided Jacobi SVD A V = B = U S, for a square
+// A: the SVD's sum without U (B^T x = S U^T x). V starts from `state` when it holds an N x N one. Returns
+// false, leaving *y, *info and *state alone, if the sweeps do not converge or |A|'s scale is extreme.
 template <int N>
-bool ApplyThroughGram(const SmallMatrix& A_in, const SmallVector& x, const DampingOptions& options, SmallVector* y,
-                      DampedInverseInfo* info) {
+bool ApplyByJacobi(const SmallMatrix& A_in, const SmallVector& x, const DampingOptions& options, SmallVector* y,
+                   DampedInverseInfo* info, DampedInverseState* state) {
   using Matrix = Eigen::Matrix<double, N, N>;
   using Vector = Eigen::Matrix<double, N, 1>;
   const Matrix A = A_in;
-  const Eigen::SelfAdjointEigenSolver<Matrix> eigen(A.transpose() * A);
-  if (eigen.info() != Eigen::Success) return false;
-  Matrix V = eigen.eigenvectors();
-  // The columns of B = A V are orthogonal up to round-off except inside a cluster of near-equal
-  // singular values (where the eigenvectors of G mix); one-sided Jacobi rotations (Hestenes) make them
-  // orthogonal, and then sigma_i = |b_i| has the SVD's error (round-off times sigma_max), where
-  // sqrt of the eigenvalue, or |A v_i| inside a cluster, would be off by up to eps sigma_max^2 / sigma_i.
+  // Entries far from 1 would over- or underflow the squared column norms: the SVD serves those.
+  const double scale = A.cwiseAbs().maxCoeff();
+  if (!(scale > 1e-60 && scale < 1e60)) return false;
+  Matrix V = Matrix::Identity();
+  if (state != nullptr && state->size == N) {
+    // A warm start. The rotations of every call leave V orthogonal only to round-off, an error that
+    // would grow call by call; one Newton-Schulz step toward the nearest orthogonal matrix keeps it at eps.
+    V = state->V.template topLeftCorner<N, N>();
+    V -= 0.5 * V * (V.transpose() * V - Matrix::Identity());
+  }
   Matrix B = A * V;
-  for (int sweep = 0; sweep < 3; ++sweep) {
-    bool rotated = false;
-    for (int p = 0; p < N - 1; ++p) {
-      for (int q = p + 1; q < N; ++q) {
-        const double alpha = B.col(p).squaredNorm(), beta = B.col(q).squaredNorm(), gamma = B.col(p).dot(B.col(q));
-        if (!(std::abs(gamma) > std::numeric_limits<double>::epsilon() * std::sqrt(alpha * beta))) continue;
-        rotated = true;
-        const double zeta = (beta - alpha) / (2.0 * gamma);
-        const double t = std::copysign(1.0, zeta) / (std::abs(zeta) + std::sqrt(1.0 + zeta * zeta));
-        const double c = 1.0 / std::sqrt(1.0 + t * t), s = c * t;
-        const Vector bp = B.col(p), vp = V.col(p);
-        B.col(p) = c * bp - s * B.col(q);
-        B.col(q) = s * bp + c * B.col(q);
-        V.col(p) = c * vp - s * V.col(q);
-        V.col(q) = s * vp + c * V.col(q);
-      }
+  bool converged = false;
+  for (int sweep = 0; sweep < kMaxJacobiSweeps && !converged; ++sweep) {
+    converged = true;
+    for (const auto& [p, q] : SweepOrder<N>::kPairs) {
+      if (OrthogonalizePair<N>(p, q, &B, &V)) converged = false;
     }
-    if (!rotated) break;
   }
+  if (!converged) return false;
   const Vector sigma = B.colwise().norm().transpose();
-  Eigen::Index last = 0;
-  const double sigma_min = sigma.minCoeff(&last);
-  const double sigma_max = sigma.maxCoeff();
-  Vector gain;  // 1 / (sigma_i^2 + lambda_i^2)
-  double min_denominator = std::numeric_limits<double>::infinity();
-  bool damped = false;
-  for (int i = 0; i < N; ++i) {
-    // kSmallestOnly is a function of sigma alone (the same for every i) only if no other sigma_i is below xi.
-    if (options.schedule == DampingSchedule::kSmallestOnly && i != last && sigma[i] < options.xi) return false;
-    const double lambda2 = DampingSquared(sigma[i], i == last, options);
-    damped = damped || lambda2 > 0.0;
-    const double denominator = sigma[i] * sigma[i] + lambda2;
-    min_denominator = std::min(min_denominator, denominator);
-    gain[i] = 1.0 / denominator;
-  }
-  const double estimate = std::numeric_limits<double>::epsilon() * (1.0 + DampingSlopeBound(options)) * sigma_max *
-                          sigma_max / min_denominator;
-  if (!(min_denominator > 0.0 && estimate <= kMaxGramErrorEstimate)) return false;
-  *y = V * gain.cwiseProduct(V.transpose() * (A.transpose() * Vector(x)));
-  info->sigma_min = sigma_min;
+  Eigen::Index smallest = 0;
+  info->sigma_min = sigma.minCoeff(&smallest);
   info->sigma_min_exact = true;
-  info->damped = damped;
+  info->damped = false;
+  Vector gain;  // 1 / (sigma_i^2 + lambda_i^2), 0 where that is 0 (as in ApplyDampedInverseBySvd)
+  for (int i = 0; i < N; ++i) {
+    const double lambda2 = DampingSquared(sigma[i], i == smallest, options);
+    info->damped = info->damped || lambda2 > 0.0;
+    const double denominator = sigma[i] * sigma[i] + lambda2;
+    gain[i] = denominator > 0.0 ? 1.0 / denominator : 0.0;
+  }
+  *y = V * gain.cwiseProduct(B.transpose() * Vector(x));
+  if (state != nullptr) {
+    state->V.template topLeftCorner<N, N>() = V;
+    state->size = N;
+  }
   return true;
 }
 
@@ -180,20 +193,31 @@ DampedInverseInfo ApplyDampedInverseBySvd(const SmallMatrix& A, const SmallVecto
 }
 
 DampedInverseInfo ApplyDampedInverse(const SmallMatrix& A, const SmallVector& x, const DampingOptions& options,
-                                     SmallVector* y) {
+                                     SmallVector* y, DampedInverseState* state) {
   assert(A.rows() == x.size());
   DampedInverseInfo info;
   if (!A.allFinite() || !x.allFinite()) {  // an SVD of NaNs may never converge: report, do not hang
     *y = SmallVector::Constant(A.cols(), std::numeric_limits<double>::quiet_NaN());
     info.sigma_min = std::numeric_limits<double>::quiet_NaN();
+    if (state != nullptr) *state = DampedInverseState{};  // cold again
     return info;
   }
-  if (A.rows() == A.cols() && options.schedule != DampingSchedule::kConstant) {
-    if (InverseIfFarFromSingular(A, x, options.xi, y, &info.sigma_min)) return info;
+  const bool square = A.rows() == A.cols();
+  // Inside the singular region (the last call's sigma_min below xi, with a margin for the bound's slack:
+  // 1 / |A^-1|_F is a few percent below sigma_min there) the Gauss-Jordan attempt would fail: skip it.
+  const bool inside = state != nullptr && state->sigma_min < kInsideMargin * options.xi;
+  const bool far = square && options.schedule != DampingSchedule::kConstant && !inside &&
+                   InverseIfFarFromSingular(A, x, options.xi, y, &info.sigma_min);
+  if (!far) {
+    const bool by_jacobi = (square && A.rows() == 6 && ApplyByJacobi<6>(A, x, options, y, &info, state)) ||
+                           (square && A.rows() == 3 && ApplyByJacobi<3>(A, x, options, y, &info, state));
+    if (!by_jacobi) {
+      info = ApplyDampedInverseBySvd(A, x, options, y);
+      if (state != nullptr) state->size = 0;
+    }
   }
-  if (A.rows() == 6 && A.cols() == 6 && ApplyThroughGram<6>(A, x, options, y, &info)) return info;
-  if (A.rows() == 3 && A.cols() == 3 && ApplyThroughGram<3>(A, x, options, y, &info)) return info;
-  return ApplyDampedInverseBySvd(A, x, options, y);
+  if (state != nullptr) state->sigma_min = info.sigma_min;
+  return info;
 }
 
 SmallVector SingularValues(const SmallMatrix& A) { return Eigen::JacobiSVD<SmallMatrix>(A).singularValues(); }

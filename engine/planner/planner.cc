@@ -114,7 +114,7 @@ const PlannerCommand& Planner::Plan(const PlannerInput& in, PlannerWorkspace* ws
     DampingOptions mission = paper;
     if (options_.mission_inverse == MissionInverse::kConstantDamping) mission.schedule = DampingSchedule::kConstant;
     if (options_.mission_inverse == MissionInverse::kSmallestOnly) mission.schedule = DampingSchedule::kSmallestOnly;
-    cmd.mission = ApplyDampedInverse(Jm, x, mission, &theta_dot_a);
+    cmd.mission = ApplyDampedInverse(Jm, x, mission, &theta_dot_a, &ws->mission_inverse);
   }
   cmd.theta_dot_a = theta_dot_a;
 
@@ -124,10 +124,10 @@ const PlannerCommand& Planner::Plan(const PlannerInput& in, PlannerWorkspace* ws
                             kin.Ha.topRows<3>() * cmd.theta_dot_a;
   SmallVector theta_dot_b;
   const SmallMatrix JTwb = kin.Hb.topRows<3>();
-  cmd.balance = ApplyDampedInverse(JTwb, rhs_b, paper, &theta_dot_b);
+  cmd.balance = ApplyDampedInverse(JTwb, rhs_b, paper, &theta_dot_b, &ws->balance_inverse);
   cmd.theta_dot_b = theta_dot_b;
   if (!cmd.balance.sigma_min_exact && JTwb.cols() == 3) {
-    // The LU shortcut gave the bound 1/|J^-1|_F (> xi, so nothing was damped); report the true value.
+    // The Gauss-Jordan shortcut gave the bound 1/|J^-1|_F (> xi, so nothing was damped); report the true value.
     // The rates are unchanged: the bound and the true value are on the same side of xi.
     cmd.balance.sigma_min = SmallestSingularValue3(Eigen::Matrix3d(JTwb));
     cmd.balance.sigma_min_exact = true;

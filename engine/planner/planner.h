@@ -60,10 +60,11 @@ struct PlannerCommand {
   Vector6d V0_cmd = Vector6d::Zero();   ///< commanded base twist -J_e^-1 k_0 e_0 (+ desired), in N
   Vector6d e_ee = Vector6d::Zero();     ///< end-effector pose error [m; MRP]
   Vector6d e_base = Vector6d::Zero();   ///< base pose error [m; MRP]
-  /// sigma_min of J_m and whether it was damped. sigma_min is exact below xi (the SVD ran) and the
-  /// lower bound 1/|J_m^-1|_F above it (sigma_min_exact false; SDLS: always exact).
+  /// sigma_min of J_m and whether it was damped. sigma_min is exact where an SVD ran (always below xi)
+  /// and otherwise the lower bound 1/|J_m^-1|_F, above xi (sigma_min_exact false; SDLS: always exact).
   DampedInverseInfo mission;
-  /// sigma_min of J_Tw^b [kg m], always exact: the SVD's below xi, SmallestSingularValue3 above it.
+  /// sigma_min of J_Tw^b [kg m], always exact: the SVD's below xi, SmallestSingularValue3 where the
+  /// Gauss-Jordan inverse served.
   DampedInverseInfo balance;
 };
 
@@ -76,6 +77,9 @@ struct PlannerWorkspace {
   /// What Plan() reads: `kin`, or the caller's kinematics named by the last Observe().
   const Kinematics* observed = nullptr;
   PlannerCommand command;
+  /// The warm starts of the damped inverses of J_m and J_Tw^b from one period to the next; cold in a
+  /// new workspace.
+  DampedInverseState mission_inverse, balance_inverse;
 };
 
 /// Immutable; Plan() is thread-safe with one workspace per thread and does not allocate.

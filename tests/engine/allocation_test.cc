@@ -91,7 +91,8 @@ TEST(Allocation, AControlStepPlanAndPlantAllocatesNothing) {
 }
 
 TEST(Allocation, TheDampedInverseNearASingularityAllocatesNothing) {
-  // Near the wrist singularity the SVD runs instead of the LU shortcut.
+  // Near the wrist singularity the one-sided Jacobi route runs instead of the Gauss-Jordan shortcut:
+  // cold, then warm-started from a state as the planner does.
   const Robot robot = DefaultRobot();
   RobotState state = RobotState::Initial(robot);
   state.theta_a[4] = 1e-3;
@@ -102,7 +103,10 @@ TEST(Allocation, TheDampedInverseNearASingularityAllocatesNothing) {
   SmallVector y;
   const long before = g_allocations.load();
   const DampedInverseInfo info = ApplyDampedInverse(Jm, x, DampingOptions{}, &y);
+  DampedInverseState warm;
+  for (int k = 0; k < 3; ++k) ApplyDampedInverse(Jm, x, DampingOptions{}, &y, &warm);
   EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(warm.size, 6);
   EXPECT_TRUE(info.sigma_min_exact);
   EXPECT_TRUE(info.damped);
 }

@@ -5,7 +5,11 @@
 
 #include <Eigen/LU>
 #include <Eigen/SVD>
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <initializer_list>
+#include <limits>
 #include <random>
 #include <sstream>
 #include <string>
@@ -17,14 +21,15 @@
 namespace dasr {
 namespace {
 
-// A 6x6 matrix with the given singular values and random singular vectors.
-SmallMatrix WithSingularValues(const Eigen::Matrix<double, 6, 1>& s, std::mt19937_64& rng) {
-  std::normal_distribution<double> n(0.0, 1.0);
-  Eigen::Matrix<double, 6, 6> a, b;
-  for (int i = 0; i < 36; ++i) a(i) = n(rng), b(i) = n(rng);
-  const Eigen::Matrix<double, 6, 6> U = Eigen::HouseholderQR<Eigen::Matrix<double, 6, 6>>(a).householderQ();
-  const Eigen::Matrix<double, 6, 6> V = Eigen::HouseholderQR<Eigen::Matrix<double, 6, 6>>(b).householderQ();
-  return U * s.asDiagonal() * V.transpose();
+// A square matrix with the given singular values and random singular vectors.
+SmallMatrix WithSingularValues(const SmallVector& s, std::mt19937_64& rng) {
+  const Eigen::Index n = s.size();
+  std::normal_distribution<double> d(0.0, 1.0);
+  Eigen::MatrixXd a(n, n), b(n, n);
+  for (Eigen::Index i = 0; i < n * n; ++i) a(i) = d(rng), b(i) = d(rng);
+  const Eigen::MatrixXd U = Eigen::HouseholderQR<Eigen::MatrixXd>(a).householderQ();
+  const Eigen::MatrixXd V = Eigen::HouseholderQR<Eigen::MatrixXd>(b).householderQ();
+  return U * Eigen::VectorXd(s).asDiagonal() * V.transpose();
 }
 
 SmallVector RandomVector(int n, std::mt19937_64& rng) {
@@ -38,7 +43,7 @@ const DampingOptions kPaper{DampingSchedule::kPaperCosine, 0.05, 0.05};
 
 TEST(DampedInverse, EqualsTheExactInverseWhenEverySingularValueExceedsXi) {
   std::mt19937_64 rng(1);
-  for (double smallest : {0.051, 0.06, 0.5}) {  // 0.051: the LU shortcut's bound fails, the SVD runs
+  for (double smallest : {0.051, 0.06, 0.5}) {  // 0.051: the shortcut's bound fails, the Jacobi route runs
     Eigen::Matrix<double, 6, 1> s;
     s << 3, 2, 1, 0.7, 0.3, smallest;
     const SmallMatrix A = WithSingularValues(s, rng);
@@ -123,58 +128,132 @@ TEST(DampedInverse, RectangularMatricesGiveThePseudoInverse) {
   EXPECT_LT((Eigen::VectorXd(y) - T.colPivHouseholderQr().solve(Eigen::VectorXd(x))).norm(), 1e-12);  // least squares
 }
 
-// The route through A^T A against the SVD it replaces, for every schedule, in the regimes of its doc
-// comment: random, sigma_min from 1e-8 to 1, clusters of equal small singular values, rank-deficient.
-// y must agree to kTolGramRelative of |y|; sigma_min to the SVD's own round-off, kTolSigmaAbsolute sigma_max.
-constexpr double kTolGramRelative = 1e-10;
+// The one-sided Jacobi route against the SVD it replaces (ApplyDampedInverseBySvd, Eigen's JacobiSVD),
+// for every schedule, cold and warm-started: random, sigma_min from 1e-12 to 1, clusters of equal
+// singular values, rank loss, slowly moving sequences through the singular region, sudden jumps.
+//
+// Tolerance. Both are backward stable: each is the exact map of a matrix within a few eps |A| of A.
+// The map A -> y = V f(S) U^T x, f(sigma) = sigma / (sigma^2 + lambda(sigma)^2), moves under a
+// perturbation dA by at most K |dA| |x| (Daleckii-Krein, through the symmetric dilation of A), where K
+// is the largest divided difference of f, extended oddly, over the singular values: |f_i - f_j| / |s_i - s_j|,
+// (f_i + f_j) / (s_i + s_j), |f'(s_i)| and f_i / s_i = 1 / (s_i^2 + lambda_i^2). So
+// |y - y_svd| <= kTolRoundoff eps sigma_max K |x|, with kTolRoundoff = 64: a few eps per operation of an
+// n = 6 matrix product, for each computation. Relative to |y| that is 1e-14 far from the singular
+// region and grows with the conditioning (1e-4 for the exact inverse at sigma_min = 1e-12 sigma_max); a
+// wrong damping or a lost singular direction moves y by O(|y|). Where K is infinite (kSmallestOnly with
+// a tie at the smallest: "the smallest" of a cluster is arbitrary, y is not a function of A) only
+// sigma_min is compared. sigma_min must agree to kTolSigmaAbsolute sigma_max (Weyl: |d sigma| <= |dA|).
+constexpr double kTolRoundoff = 64.0;
 constexpr double kTolSigmaAbsolute = 1e-14;
+constexpr double kEps = std::numeric_limits<double>::epsilon();
+
+// f(sigma) = sigma / (sigma^2 + lambda^2) (eq. 22, ERRATA E3), 0 where the denominator is 0, as
+// ApplyDampedInverseBySvd has it.
+double Gain(double sigma, bool smallest, const DampingOptions& options) {
+  const double denominator = sigma * sigma + DampingSquared(sigma, smallest, options);
+  return denominator > 0.0 ? sigma / denominator : 0.0;
+}
+
+// K above, for the singular values s (descending: the last is the smallest, whose gain differs under
+// kSmallestOnly), each known to +-delta: divided differences are taken at the worst point of that margin,
+// so that K is infinite where sigma_i may be 0 undamped (the exact inverse of a rank-deficient matrix).
+double MapCondition(const SmallVector& s, const DampingOptions& options, double delta) {
+  const Eigen::Index n = s.size();
+  auto f = [&](double sigma, Eigen::Index i) { return Gain(sigma, i == n - 1, options); };  // f_i's function
+  auto slope = [&](double sigma, Eigen::Index i) {  // by a central difference (f is C^1 but at xi)
+    const double h = 1e-6 * std::max(sigma, options.xi), low = std::max(sigma - h, 0.0);
+    return std::abs(f(sigma + h, i) - f(low, i)) / (sigma + h - low);
+  };
+  auto over_sigma = [&](double sigma, Eigen::Index i) {  // f / sigma = 1 / (sigma^2 + lambda^2)
+    return sigma > 0.0 ? f(sigma, i) / sigma : 1.0 / DampingSquared(0.0, i == n - 1, options);
+  };
+  double k = 0.0;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double low = std::max(s[i] - delta, 0.0);
+    k = std::max({k, slope(s[i], i), slope(low, i), over_sigma(s[i], i), over_sigma(low, i)});
+    for (Eigen::Index j = i + 1; j < n; ++j) {
+      // f_i - f_j: along f_i's function from s_j to s_i, plus the jump to f_j's function at s_j.
+      const double gap = s[i] - s[j];
+      const double along = gap > 1e-6 * s[i] ? std::abs(f(s[i], i) - f(s[j], i)) / gap
+                                             : std::max(slope(s[i], i), slope(s[j], i));
+      const double jump = std::abs(f(s[j], i) - f(s[j], j));
+      const double margin_gap = std::max(gap - 2.0 * delta, 0.0);
+      k = std::max(k, jump > 0.0 ? along + jump / margin_gap : along);  // infinite at a tie of unequal gains
+      if (s[i] + s[j] > 0.0) k = std::max(k, (f(s[i], i) + f(s[j], j)) / (s[i] + s[j]));
+    }
+  }
+  return k;
+}
 
 struct Agreement {
-  double worst_y = 0.0, worst_sigma = 0.0;
-  int cases = 0, by_svd = 0;  // by_svd: y identical to the SVD's to the bit, the fallback served
+  double worst_ratio = 0.0;  // |y - y_svd| / (eps sigma_max K |x|)
+  double worst_y = 0.0;      // |y - y_svd| / |y_svd|
+  double worst_sigma = 0.0;  // |d sigma_min| / sigma_max
+  int cases = 0, by_svd = 0, ill_posed = 0;  // by_svd: the SVD fallback served
+  std::string worst_case;                     // where worst_ratio was
 };
 
-void ExpectAgreesWithTheSvd(const SmallMatrix& A, const SmallVector& x, const DampingOptions& options,
-                            const std::string& what, Agreement* agreement) {
+// Returns ApplyDampedInverse's y.
+SmallVector ExpectAgreesWithTheSvd(const SmallMatrix& A, const SmallVector& x, const DampingOptions& options,
+                                   const std::string& what, Agreement* agreement, DampedInverseState* state = nullptr) {
+  DampedInverseState cold;  // a cold start, and a way to see whether the SVD fallback served
+  if (state == nullptr) state = &cold;
   SmallVector y, y_svd;
-  const DampedInverseInfo info = ApplyDampedInverse(A, x, options, &y);
+  const DampedInverseInfo info = ApplyDampedInverse(A, x, options, &y, state);
   const DampedInverseInfo svd = ApplyDampedInverseBySvd(A, x, options, &y_svd);
-  const double sigma_max = SingularValues(A)[0];
-  const double dy = (y - y_svd).norm() / y_svd.norm();
-  ++agreement->cases;
-  agreement->by_svd += (y.array() == y_svd.array()).all();
-  agreement->worst_y = std::max(agreement->worst_y, dy);
-  EXPECT_LE(dy, kTolGramRelative) << what << "\ny     = " << y.transpose() << "\nby SVD " << y_svd.transpose();
   const SmallVector s = SingularValues(A);
+  const double sigma_max = s[0];
+  ++agreement->cases;
+  agreement->by_svd += info.sigma_min_exact && state->size == 0;  // the fallback leaves the state cold
+  const double bound = kTolRoundoff * kEps * sigma_max * MapCondition(s, options, kTolSigmaAbsolute * sigma_max) * x.norm();
+  if (std::isfinite(bound)) {
+    const double dy = (y - y_svd).norm();
+    if (dy / (bound / kTolRoundoff) > agreement->worst_ratio) {
+      agreement->worst_ratio = dy / (bound / kTolRoundoff);
+      agreement->worst_case = what;
+    }
+    agreement->worst_y = std::max(agreement->worst_y, dy / y_svd.norm());
+    EXPECT_LE(dy, bound) << what << "\ny     = " << y.transpose() << "\nby SVD " << y_svd.transpose();
+  } else {
+    ++agreement->ill_posed;
+  }
   const bool at_xi = ((s.array() - options.xi).abs() < 1e-12 * options.xi).any();  // the flag is round-off there
   if (!at_xi) {
     EXPECT_EQ(info.damped, svd.damped) << what;
   }
-  if (info.sigma_min_exact) {  // else the LU shortcut served, with its bound
+  if (info.sigma_min_exact) {  // else the Gauss-Jordan shortcut served, with its bound
     const double dsigma = std::abs(info.sigma_min - svd.sigma_min) / sigma_max;
     agreement->worst_sigma = std::max(agreement->worst_sigma, dsigma);
     EXPECT_LE(dsigma, kTolSigmaAbsolute) << what << ": sigma_min " << info.sigma_min << " by SVD " << svd.sigma_min;
   }
+  return y;
 }
 
 const DampingOptions kSchedules[] = {{DampingSchedule::kPaperCosine, 0.05, 0.05},
                                      {DampingSchedule::kConstant, 0.05, 0.05},
                                      {DampingSchedule::kSmallestOnly, 0.05, 0.05},
-                                     {DampingSchedule::kPaperCosine, 0.01, 0.2}};  // steep: L = 990
+                                     {DampingSchedule::kPaperCosine, 0.01, 0.2},   // steep: |d lambda^2 / d sigma^2| 990
+                                     {DampingSchedule::kPaperCosine, 0.05, 0.0}};  // the exact inverse
 
-std::string Describe(const Eigen::Matrix<double, 6, 1>& s, const DampingOptions& o) {
+std::string Describe(const DampingOptions& o) {
   std::ostringstream out;
-  out << "schedule " << static_cast<int>(o.schedule) << " xi " << o.xi << " lambda_m " << o.lambda_m << ", singular values "
-      << s.transpose();
+  out << "schedule " << static_cast<int>(o.schedule) << " xi " << o.xi << " lambda_m " << o.lambda_m;
+  return out.str();
+}
+
+std::string Describe(const SmallVector& s, const DampingOptions& o) {
+  std::ostringstream out;
+  out << Describe(o) << ", singular values " << s.transpose();
   return out.str();
 }
 
 void Print(const char* regime, const Agreement& a) {
-  std::printf("agreement: Gram route vs JacobiSVD, %s: %d cases, %d by the SVD fallback; worst |dy|/|y| %.2e, "
-              "worst |d sigma_min| / sigma_max %.2e\n", regime, a.cases, a.by_svd, a.worst_y, a.worst_sigma);
+  std::printf("agreement: Jacobi route vs JacobiSVD, %s: %d cases, %d by the SVD fallback, %d ill-posed; worst |dy| "
+              "%.2f eps sigma_max K |x| (%s), worst |dy|/|y| %.2e, worst |d sigma_min| / sigma_max %.2e\n",
+              regime, a.cases, a.by_svd, a.ill_posed, a.worst_ratio, a.worst_case.c_str(), a.worst_y, a.worst_sigma);
 }
 
-TEST(DampedInverse, TheGramRouteEqualsTheSvdAtRandomMatrices) {
+TEST(DampedInverse, TheJacobiRouteEqualsTheSvdAtRandomMatrices) {
   std::mt19937_64 rng(11);
   std::normal_distribution<double> n(0.0, 1.0);
   Agreement agreement;
@@ -187,62 +266,156 @@ TEST(DampedInverse, TheGramRouteEqualsTheSvdAtRandomMatrices) {
       }
     }
   }
-  Print("random 3x3 and 6x6", agreement);
+  Print("random 3x3 and 6x6, cold", agreement);
+  EXPECT_EQ(agreement.by_svd, 0);
+  EXPECT_EQ(agreement.ill_posed, 0);
 }
 
-TEST(DampedInverse, TheGramRouteEqualsTheSvdNearSingularInClustersAndAtRankLoss) {
-  std::mt19937_64 rng(12);
-  std::vector<Eigen::Matrix<double, 6, 1>> spectra;
-  for (double smallest = 1e-8; smallest <= 1.0; smallest *= 3.0) {
-    Eigen::Matrix<double, 6, 1> s;
-    s << 3, 2, 1, 0.7, 0.3, smallest;
-    spectra.push_back(s);
-  }
+// The spectra of the controlled regimes, of size 6, or 3 from the first and the last two of those.
+std::vector<SmallVector> ControlledSpectra(int size) {
+  std::vector<SmallVector> spectra;
+  auto add = [&](std::initializer_list<double> six) {
+    SmallVector s(6);
+    std::copy(six.begin(), six.end(), s.data());
+    if (size == 6) {
+      spectra.push_back(s);
+    } else {
+      spectra.push_back(SmallVector(3));
+      spectra.back() << s[0], s[4], s[5];
+    }
+  };
+  for (double smallest = 1e-12; smallest <= 1.0; smallest *= 3.0) add({3, 2, 1, 0.7, 0.3, smallest});
   for (double cluster : {1e-6, 1e-3, 0.01, 0.04, 0.049999, 0.05, 0.0500001, 0.2}) {
-    Eigen::Matrix<double, 6, 1> two, three, near;
-    two << 3, 2, 1, 0.7, cluster, cluster;
-    three << 3, 2, 1, cluster, cluster, cluster;
-    near << 3, 2, 1, 0.7, cluster * (1 + 1e-9), cluster;
-    spectra.insert(spectra.end(), {two, three, near});
+    add({3, 2, 1, 0.7, cluster, cluster});
+    add({3, 2, 1, cluster, cluster, cluster});
+    add({3, 2, 1, 0.7, cluster * (1 + 1e-9), cluster});
+    add({3, 2, 1, 0.7, cluster * (1 + 1e-4), cluster});
   }
-  for (int zeros = 1; zeros <= 3; ++zeros) {
-    Eigen::Matrix<double, 6, 1> s;
-    s << 3, 2, 1, 0.7, 0.3, 0.1;
-    s.tail(zeros).setZero();
-    spectra.push_back(s);
+  add({1, 1, 1, 1, 1, 1});
+  add({0.01, 0.01, 0.01, 0.01, 0.01, 0.01});
+  for (double zero : {0.0, 1e-300}) {
+    add({3, 2, 1, 0.7, 0.3, zero});
+    add({3, 2, 1, 0.7, zero, zero});
+    add({3, 2, 1, zero, zero, zero});
   }
-  Agreement agreement;
-  for (const Eigen::Matrix<double, 6, 1>& s : spectra) {
-    for (const DampingOptions& options : kSchedules) {
-      for (int trial = 0; trial < 20; ++trial) {
-        ExpectAgreesWithTheSvd(WithSingularValues(s, rng), RandomVector(6, rng), options, Describe(s, options), &agreement);
+  return spectra;
+}
+
+TEST(DampedInverse, TheJacobiRouteEqualsTheSvdNearSingularInClustersAndAtRankLoss) {
+  std::mt19937_64 rng(12);
+  for (int size : {6, 3}) {
+    Agreement agreement;
+    for (const SmallVector& s : ControlledSpectra(size)) {
+      for (const DampingOptions& options : kSchedules) {
+        for (int trial = 0; trial < 20; ++trial) {
+          ExpectAgreesWithTheSvd(WithSingularValues(s, rng), RandomVector(size, rng), options,
+                                 Describe(s, options), &agreement);
+        }
       }
     }
+    Print(size == 6 ? "controlled singular values, 6x6, cold" : "controlled singular values, 3x3, cold", agreement);
+    EXPECT_EQ(agreement.by_svd, 0);
   }
-  Print("controlled singular values", agreement);
+}
+// An orthogonal n x n matrix that moves smoothly with t: Q0 times the Cayley transform of t W, W skew.
+struct MovingRotation {
+  Eigen::MatrixXd Q0, W;
+  MovingRotation(int n, double rate, std::mt19937_64& rng) {
+    std::normal_distribution<double> d(0.0, 1.0);
+    Eigen::MatrixXd a(n, n), w(n, n);
+    for (int i = 0; i < n * n; ++i) a(i) = d(rng), w(i) = d(rng);
+    Q0 = Eigen::HouseholderQR<Eigen::MatrixXd>(a).householderQ();
+    W = rate * (w - w.transpose()) / 2.0;
+  }
+  Eigen::MatrixXd At(double t) const {
+    const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(W.rows(), W.cols());
+    return Q0 * (I - t * W).partialPivLu().solve(I + t * W);
+  }
+};
+
+// Singular values along a path through the singular region, at t in [0, 1]: the smallest falls from
+// 0.2 to 1e-7 at t = 0.5 and rises again; the next falls from 0.3 to 0.05 and crosses it near t = 0.93.
+SmallVector PathSpectrum(int n, double t) {
+  SmallVector s(6);
+  s << 3, 2, 1 + 0.2 * t, 0.7, 0.3 - 0.25 * t, 1e-7 + 0.8 * (t - 0.5) * (t - 0.5);
+  return n == 6 ? s : SmallVector(s.tail(3));
 }
 
-TEST(DampedInverse, TheSvdServesWhereTheGramRouteIsNotAccurate) {
-  std::mt19937_64 rng(13);
-  auto served_by_svd = [&](const Eigen::Matrix<double, 6, 1>& s, const DampingOptions& options) {
-    const SmallMatrix A = WithSingularValues(s, rng);
-    const SmallVector x = RandomVector(6, rng);
-    SmallVector y, y_svd;
-    ApplyDampedInverse(A, x, options, &y);
-    ApplyDampedInverseBySvd(A, x, options, &y_svd);
-    return (y.array() == y_svd.array()).all();
-  };
-  Eigen::Matrix<double, 6, 1> tiny, cluster, lone;
-  tiny << 3, 2, 1, 0.7, 0.3, 1e-4;
-  cluster << 3, 2, 1, 0.7, 0.01, 0.01;
-  lone << 3, 2, 1, 0.7, 0.06, 0.01;
-  // lambda_m = 0: the exact inverse of a matrix with sigma_min = 1e-4 (estimate eps 9 / 1e-8 = 2e-7).
-  EXPECT_TRUE(served_by_svd(tiny, {DampingSchedule::kPaperCosine, 0.05, 0.0}));
-  EXPECT_FALSE(served_by_svd(tiny, {DampingSchedule::kPaperCosine, 0.05, 0.05}));
-  // kSmallestOnly with two singular values below xi: which one is "the smallest" is not a function of A^T A.
-  EXPECT_TRUE(served_by_svd(cluster, {DampingSchedule::kSmallestOnly, 0.05, 0.05}));
-  EXPECT_FALSE(served_by_svd(lone, {DampingSchedule::kSmallestOnly, 0.05, 0.05}));
-  EXPECT_FALSE(served_by_svd(cluster, {DampingSchedule::kPaperCosine, 0.05, 0.05}));  // a cluster is fine there
+// The warm-started route, as the planner calls it (one state per matrix), along a path of 2000 steps
+// through the singular region, with a jump to an unrelated matrix for one call at step 1000: every
+// call agrees with the SVD to kTolRoundoff, and a second run of the same calls gives the same bits.
+TEST(DampedInverse, WarmStartsAlongAMovingPathAndAfterAJumpEqualTheSvd) {
+  constexpr int kSteps = 2000;
+  for (int size : {6, 3}) {
+    for (const DampingOptions& options : kSchedules) {
+      std::mt19937_64 rng(14);
+      const MovingRotation U(size, 1.0, rng), V(size, 1.5, rng);
+      std::vector<SmallMatrix> path;
+      for (int k = 0; k < kSteps; ++k) {
+        const double t = static_cast<double>(k) / kSteps;
+        path.push_back(U.At(t) * Eigen::VectorXd(PathSpectrum(size, t)).asDiagonal() * V.At(t).transpose());
+      }
+      std::normal_distribution<double> n(0.0, 1.0);
+      for (int i = 0; i < size * size; ++i) path[kSteps / 2](i) = 0.1 * n(rng);
+      std::vector<SmallVector> x;
+      for (int k = 0; k < kSteps; ++k) x.push_back(RandomVector(size, rng));
+      Agreement agreement;
+      std::vector<SmallVector> first;
+      DampedInverseState state;
+      for (int k = 0; k < kSteps; ++k) {
+        const std::string what = "step " + std::to_string(k) + ", " + Describe(SingularValues(path[k]), options);
+        first.push_back(ExpectAgreesWithTheSvd(path[k], x[k], options, what, &agreement, &state));
+      }
+      DampedInverseState replay;
+      int identical = 0;
+      for (int k = 0; k < kSteps; ++k) {
+        SmallVector y;
+        ApplyDampedInverse(path[k], x[k], options, &y, &replay);
+        identical += (y.array() == first[k].array()).all();
+      }
+      EXPECT_EQ(identical, kSteps);
+      const std::string regime =
+          "moving path, " + std::to_string(size) + "x" + std::to_string(size) + ", warm, " + Describe(options);
+      Print(regime.c_str(), agreement);
+      EXPECT_EQ(agreement.by_svd, 0);
+    }
+  }
+}
+
+// Scaled by 1e+-30 (xi and lambda_m with it) the Jacobi route serves; by 1e+-140 its squared column
+// norms would under- or overflow, and the SVD serves.
+TEST(DampedInverse, AtExtremeScalesTheSvdServes) {
+  std::mt19937_64 rng(15);
+  SmallVector s(6);
+  s << 3, 2, 1, 0.7, 0.3, 0.01;
+  for (double scale : {1e-140, 1e-30, 1e30, 1e140}) {
+    Agreement agreement;
+    std::ostringstream what;
+    what << "scale " << scale;
+    const DampingOptions options{DampingSchedule::kPaperCosine, 0.05 * scale, 0.05 * scale};
+    for (int trial = 0; trial < 20; ++trial) {
+      ExpectAgreesWithTheSvd(SmallMatrix(scale * WithSingularValues(s, rng)), RandomVector(6, rng), options,
+                             what.str(), &agreement);
+    }
+    EXPECT_EQ(agreement.by_svd, std::abs(std::log10(scale)) > 100 ? 20 : 0) << scale;
+  }
+}
+
+TEST(DampedInverse, ANonFiniteMatrixGivesNaNAndLeavesTheStateCold) {
+  std::mt19937_64 rng(16);
+  SmallVector s(6);
+  s << 3, 2, 1, 0.7, 0.3, 0.01;
+  SmallMatrix A = WithSingularValues(s, rng);
+  const SmallVector x = RandomVector(6, rng);
+  DampedInverseState state;
+  SmallVector y;
+  ApplyDampedInverse(A, x, kPaper, &y, &state);
+  EXPECT_EQ(state.size, 6);
+  A(2, 3) = std::numeric_limits<double>::quiet_NaN();
+  const DampedInverseInfo info = ApplyDampedInverse(A, x, kPaper, &y, &state);
+  EXPECT_TRUE(y.array().isNaN().all());
+  EXPECT_TRUE(std::isnan(info.sigma_min));
+  EXPECT_EQ(state.size, 0);
 }
 
 TEST(Sdls, FarFromSingularAndForSmallStepsItIsTheExactInverse) {

@@ -89,7 +89,7 @@ TEST(PoseFeedbackPlanner, OpenLoopFollowsTheDesiredTwistOnly) {
 
 // What the planner reports as sigma_min, against an SVD of the same matrices at the initial state,
 // at random joint angles and base attitudes, and near the wrist singularity: J_Tw^b's is exact,
-// J_m's exact below xi and otherwise a lower bound.
+// J_m's exact below xi and otherwise exact or a lower bound.
 TEST(PoseFeedbackPlanner, ReportsTheTrueSigmaMinOfJTwbAndABoundOnJmsAboveXi) {
   constexpr double kTolSigmaRelative = 1e-12;
   const Robot robot = DefaultRobot();
@@ -126,7 +126,8 @@ TEST(PoseFeedbackPlanner, ReportsTheTrueSigmaMinOfJTwbAndABoundOnJmsAboveXi) {
     const Eigen::Matrix<double, 6, 1> s_m = Eigen::JacobiSVD<Eigen::Matrix<double, 6, 6>>(Jm).singularValues();
     const double svd_m = s_m[5];
     if (cmd.mission.sigma_min_exact) {
-      // Below xi the route through J_m^T J_m serves: it agrees with the SVD to their round-off, eps sigma_max.
+      // Below xi (and after a state below 1.1 xi) the one-sided Jacobi route serves: it agrees with the SVD
+      // to their round-off, eps sigma_max.
       EXPECT_NEAR(cmd.mission.sigma_min, svd_m, kTolSigmaRelative * svd_m + 1e-14 * s_m[0]) << "trial " << trial;
     } else {
       ++bounds;
