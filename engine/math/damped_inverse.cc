@@ -29,29 +29,28 @@ namespace {
 // A^-1 by Gauss-Jordan elimination with partial pivoting, on the stack: for 6x6 a fraction of
 // PartialPivLU::inverse(), which goes through Eigen's blocked triangular solves. A zero pivot (A
 // singular) gives infinities, so that the caller's bound is not finite. Also for 3x3: Eigen's cofactor
-// inverse of a matrix of rank 1 is garbage of modest norm, whose bound would pass.
+// inverse of a matrix of rank 1 is garbage of modest norm, whose bound would pass. The augmented
+// [A | X] is row-major, so that every row operation runs along one contiguous row.
 template <int N>
 Eigen::Matrix<double, N, N> GaussJordanInverse(const SmallMatrix& A_in) {
-  Eigen::Matrix<double, N, N> A = A_in;
-  Eigen::Matrix<double, N, N> X = Eigen::Matrix<double, N, N>::Identity();
+  Eigen::Matrix<double, N, 2 * N, Eigen::RowMajor> M;
+  M.template leftCols<N>() = A_in;
+  M.template rightCols<N>().setIdentity();
   for (int k = 0; k < N; ++k) {
     int pivot = k;
     for (int i = k + 1; i < N; ++i) {
-      if (std::abs(A(i, k)) > std::abs(A(pivot, k))) pivot = i;
+      if (std::abs(M(i, k)) > std::abs(M(pivot, k))) pivot = i;
     }
-    A.row(k).swap(A.row(pivot));
-    X.row(k).swap(X.row(pivot));
-    const double scale = 1.0 / A(k, k);
-    A.row(k) *= scale;
-    X.row(k) *= scale;
+    M.row(k).swap(M.row(pivot));
+    const double scale = 1.0 / M(k, k);
+    M.row(k) *= scale;
     for (int i = 0; i < N; ++i) {
       if (i == k) continue;
-      const double factor = A(i, k);
-      A.row(i) -= factor * A.row(k);
-      X.row(i) -= factor * X.row(k);
+      const double factor = M(i, k);
+      M.row(i) -= factor * M.row(k);
     }
   }
-  return X;
+  return M.template rightCols<N>();
 }
 
 // y = A^-1 x if 1 / |A^-1|_F > xi, a lower bound on sigma_min (sigma_min = 1 / |A^-1|_2 >= 1 / |A^-1|_F),

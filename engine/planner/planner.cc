@@ -74,6 +74,16 @@ PlannerWorkspace::PlannerWorkspace(const Robot& robot) : kin(robot) {
 Planner::Planner(const Robot& robot, PlannerOptions options) : robot_(robot), options_(std::move(options)) {
   std::string why;
   if (!options_.IsValid(&why)) throw InputError("planner " + options_.name + ": " + why);
+  const int n_w = robot_.num_wheels();
+  SmallMatrix W(3, n_w);
+  for (int k = 0; k < n_w; ++k) W.col(k) = robot_.params().wheels[k].spin_inertia * robot_.params().wheels[k].axis;
+  wheel_inverse_B_.resize(n_w, 3);
+  const DampingOptions paper{DampingSchedule::kPaperCosine, options_.xi, options_.lambda_m};
+  for (int i = 0; i < 3 && n_w > 0; ++i) {  // W^# is linear: its columns are W^# e_i
+    SmallVector column;
+    ApplyDampedInverse(W, Eigen::Vector3d::Unit(i), paper, &column);
+    wheel_inverse_B_.col(i) = column;
+  }
 }
 
 const Kinematics& Planner::Observe(const RobotState& measured, PlannerWorkspace* ws) const {
@@ -136,11 +146,9 @@ const PlannerCommand& Planner::Plan(const PlannerInput& in, PlannerWorkspace* ws
   // Wheels, eq. (29) with ERRATA E2: w_c = (H_w^w)^# (L - H_0w V0_cmd - H_wphi^a theta_dot_a - H_wphi^b theta_dot_b).
   if (robot_.num_wheels() > 0) {
     const double sign29 = options_.printed_sign_eq29 ? -1.0 : 1.0;
-    const SmallVector rhs_w = in.F.tail<3>() - sign29 * (kin.H0.bottomRows<3>() * cmd.V0_cmd) -
+    const Eigen::Vector3d rhs_w = in.F.tail<3>() - sign29 * (kin.H0.bottomRows<3>() * cmd.V0_cmd) -
                               kin.Ha.bottomRows<3>() * cmd.theta_dot_a - kin.Hb.bottomRows<3>() * cmd.theta_dot_b;
-    SmallVector wheel_speeds;
-    ApplyDampedInverse(kin.Hw.bottomRows<3>(), rhs_w, paper, &wheel_speeds);
-    cmd.wheel_speeds = wheel_speeds;
+    cmd.wheel_speeds.noalias() = wheel_inverse_B_ * (kin.R_NB.transpose() * rhs_w);
   }
   return cmd;
 }

@@ -101,6 +101,10 @@ class Planner {
  private:
   const Robot& robot_;
   PlannerOptions options_;
+  // eq. (29)'s damped inverse in B, W^# for W = [J_k u_k] (the wheels' angular momentum per rad/s,
+  // 3 x n_w): H_w^w = R_NB W in N, whose singular values are W's, so (R_NB W)^# = W^# R_NB^T
+  // for every damping schedule of sigma; the robot's constant, formed once. n_w x 3.
+  Eigen::Matrix<double, Eigen::Dynamic, 3> wheel_inverse_B_;
 };
 
 }  // namespace dasr

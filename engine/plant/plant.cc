@@ -60,20 +60,23 @@ Vector6d Plant::WrenchAt(double t) const {
   return w;
 }
 
-const Kinematics& Plant::JointsAt(double t_offset) {
+int Plant::JointsAt(double t_offset) {
   for (int i = 0; i < 2; ++i) {
-    if (joints_offset_[i] == t_offset) return joints_kin_[i];
+    if (joints_offset_[i] == t_offset) return i;
   }
   const int slot = joints_oldest_;
   joints_oldest_ = 1 - slot;
   joints_offset_[slot] = t_offset;
   if (t_offset == period_length_) {  // directly: it seeds the next period's angle additions
     SetJoints(t_offset, &stage_);
-    return ComputeKinematicsInBaseFrame(robot_, stage_.theta_a, stage_.theta_b, &joints_kin_[slot]);
+    ComputeKinematicsInBaseFrame(robot_, stage_.theta_a, stage_.theta_b, &joints_kin_[slot]);
+  } else {
+    delta_a_ = t_offset * velocity_.theta_dot_a;
+    delta_b_ = t_offset * velocity_.theta_dot_b;
+    ComputeKinematicsInBaseFrame(robot_, kin_, delta_a_, delta_b_, &joints_kin_[slot]);
   }
-  delta_a_ = t_offset * velocity_.theta_dot_a;
-  delta_b_ = t_offset * velocity_.theta_dot_b;
-  return ComputeKinematicsInBaseFrame(robot_, kin_, delta_a_, delta_b_, &joints_kin_[slot]);
+  joints_momentum_[slot] = JointAndWheelMomentum(joints_kin_[slot], velocity_);  // the rates hold for the period
+  return slot;
 }
 
 void Plant::SetJoints(double t_offset, RobotState* state) const {
@@ -84,8 +87,13 @@ void Plant::SetJoints(double t_offset, RobotState* state) const {
 Plant::Derivative Plant::Evaluate(double t_offset, const Eigen::Vector3d& p, const Eigen::Quaterniond& q,
                                   const Vector6d& F, const Vector6d& wrench, bool reuse_current) {
   // eq. (6), the plant's own robot
-  const Vector6d V0 = reuse_current ? BaseVelocity(kin_, F, velocity_)
-                                    : BaseVelocityAtBasePose(JointsAt(t_offset), q.toRotationMatrix(), p, F, velocity_);
+  Vector6d V0;
+  if (reuse_current) {
+    V0 = BaseVelocity(kin_, F, velocity_);
+  } else {
+    const int slot = JointsAt(t_offset);
+    V0 = BaseVelocityAtBasePose(joints_kin_[slot], joints_momentum_[slot], q.toRotationMatrix(), p, F);
+  }
   Derivative d;
   d.p_dot = V0.head<3>();
   const Eigen::Vector3d w = V0.tail<3>();  // in N: q_dot = 1/2 [0, w] (x) q
@@ -167,7 +175,7 @@ void Plant::Step(const Eigen::VectorXd& theta_dot_a, const Eigen::VectorXd& thet
   time_ = t_end;
   // The end state has the last stage's joint angles (one SetJoints for both): its kinematics are that
   // stage's, moved to the base pose.
-  MoveToBasePose(robot_, JointsAt(period_length_), state_.q_NB.normalized().toRotationMatrix(), state_.p_NC0, &kin_);
+  MoveToBasePose(robot_, joints_kin_[JointsAt(period_length_)], state_.q_NB.normalized().toRotationMatrix(), state_.p_NC0, &kin_);
   UpdateBaseVelocity();
 }
 

@@ -88,8 +88,9 @@ class Plant {
   // one of two slots, computed only when neither holds that offset (RK4's two mid stages share one,
   // and the last stage's serves the next split's first and the end state). Inside the period the
   // joints' cos and sin come by angle addition from kin_'s (the period's start); at its end they are
-  // computed afresh, so that no rounding carries over from period to period.
-  const Kinematics& JointsAt(double t_offset);
+  // computed afresh, so that no rounding carries over from period to period. Returns the slot, whose
+  // joints_momentum_ is filled with it.
+  int JointsAt(double t_offset);
   // Sets `state`'s joints `t_offset` [s] into the period, at the held rates.
   void SetJoints(double t_offset, RobotState* state) const;
   void Integrate(double t0, double t1, double t_period_start);
@@ -105,6 +106,7 @@ class Plant {
   RobotVelocity velocity_;
   Kinematics kin_;         // at state_
   Kinematics joints_kin_[2];
+  Vector6d joints_momentum_[2];  // JointAndWheelMomentum of joints_kin_, in B about C0
   double joints_offset_[2];
   int joints_oldest_ = 0;
   double period_length_ = 0.0;            // [s]

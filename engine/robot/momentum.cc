@@ -70,11 +70,15 @@ Vector6d SolveBaseTwist(const Kinematics& kin, const Eigen::Vector3d& P, const E
   return V0;
 }
 
-Vector6d JointAndWheelMomentum(const Kinematics& kin, const RobotVelocity& velocity) {
-  return kin.Ha * velocity.theta_dot_a + kin.Hb * velocity.theta_dot_b + kin.Hw * velocity.wheel_speeds;
-}
-
 }  // namespace
+
+Vector6d JointAndWheelMomentum(const Kinematics& kin, const RobotVelocity& velocity) {
+  Vector6d G = Vector6d::Zero();
+  for (Eigen::Index j = 0; j < kin.Ha.cols(); ++j) G += kin.Ha.col(j) * velocity.theta_dot_a[j];
+  for (Eigen::Index j = 0; j < kin.Hb.cols(); ++j) G += kin.Hb.col(j) * velocity.theta_dot_b[j];
+  for (Eigen::Index j = 0; j < kin.Hw.cols(); ++j) G += kin.Hw.col(j) * velocity.wheel_speeds[j];
+  return G;
+}
 
 Vector6d BaseVelocity(const Kinematics& kin, const Vector6d& F, const RobotVelocity& velocity) {
   const Vector6d G = F - JointAndWheelMomentum(kin, velocity);
@@ -82,10 +86,9 @@ Vector6d BaseVelocity(const Kinematics& kin, const Vector6d& F, const RobotVeloc
   return SolveBaseTwist(kin, P, G.tail<3>() - kin.p_NC0.cross(P));
 }
 
-Vector6d BaseVelocityAtBasePose(const Kinematics& kin_B, const Eigen::Matrix3d& R_NB, const Eigen::Vector3d& p_NC0,
-                                const Vector6d& F, const RobotVelocity& velocity) {
+Vector6d BaseVelocityAtBasePose(const Kinematics& kin_B, const Vector6d& joints_B, const Eigen::Matrix3d& R_NB,
+                                const Eigen::Vector3d& p_NC0, const Vector6d& F) {
   assert(kin_B.p_NC0.isZero() && kin_B.R_NB.isIdentity());
-  const Vector6d joints_B = JointAndWheelMomentum(kin_B, velocity);  // about C0, in B
   const Eigen::Vector3d P_B = R_NB.transpose() * F.head<3>() - joints_B.head<3>();
   const Eigen::Vector3d L_B = R_NB.transpose() * (F.tail<3>() - p_NC0.cross(F.head<3>())) - joints_B.tail<3>();
   const Vector6d V0_B = SolveBaseTwist(kin_B, P_B, L_B);

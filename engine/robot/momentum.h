@@ -22,11 +22,16 @@ Vector6d MomentumBodyByBody(const Robot& robot, const Kinematics& kin, const Rob
 /// `velocity.V0` is ignored. Allocation-free.
 Vector6d BaseVelocity(const Kinematics& kin, const Vector6d& F, const RobotVelocity& velocity);
 
+/// The joints' and wheels' share of eq. (4), Ha theta_dot_a + Hb theta_dot_b + Hw w_c, in kin's
+/// frame: about N's origin in N, or about C0 in B for base-frame kinematics. Allocation-free.
+Vector6d JointAndWheelMomentum(const Kinematics& kin, const RobotVelocity& velocity);
+
 /// eq. (6) with the base at pose (R_NB, p_NC0) and the joints where `kin_B` was computed with the
 /// base at N's origin, unturned: the momentum map relative to the base depends on the joints alone,
 /// so kin_B's quantities are the map's in B about C0, and the solve is BaseVelocity's in B with F
-/// turned into B. Lets one sweep serve every RK4 stage at the same joint angles. Allocation-free.
-Vector6d BaseVelocityAtBasePose(const Kinematics& kin_B, const Eigen::Matrix3d& R_NB, const Eigen::Vector3d& p_NC0,
-                                const Vector6d& F, const RobotVelocity& velocity);
+/// turned into B. `joints_B` = JointAndWheelMomentum(kin_B, velocity). Lets one sweep (and one
+/// product) serve every RK4 stage at the same joint angles. Allocation-free.
+Vector6d BaseVelocityAtBasePose(const Kinematics& kin_B, const Vector6d& joints_B, const Eigen::Matrix3d& R_NB,
+                                const Eigen::Vector3d& p_NC0, const Vector6d& F);
 
 }  // namespace dasr

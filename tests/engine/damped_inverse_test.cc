@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <Eigen/LU>
 #include <Eigen/SVD>
 #include <algorithm>
@@ -126,6 +127,39 @@ TEST(DampedInverse, RectangularMatricesGiveThePseudoInverse) {
   ApplyDampedInverse(tall, x, kPaper, &y);
   const Eigen::MatrixXd T = tall;
   EXPECT_LT((Eigen::VectorXd(y) - T.colPivHouseholderQr().solve(Eigen::VectorXd(x))).norm(), 1e-12);  // least squares
+}
+
+// The planner's wheel inverse of eq. (29) (planner.h, wheel_inverse_B_): for a rotation R, the
+// damped inverse of R W is W^# R^T, W^# formed column by column as W^# e_i. Square W above, across
+// and below xi (damped), and a 3 x 2 W (two wheels).
+TEST(DampedInverse, OfATurnedMatrixIsTheMatrixsDampedInverseAfterTurningBack) {
+  std::mt19937_64 rng(29);
+  std::normal_distribution<double> n(0.0, 1.0);
+  std::vector<SmallMatrix> matrices;
+  for (double sigma_min : {0.5, 0.06, 0.04, 1e-3, 0.0}) {
+    SmallVector s(3);
+    s << 1.2, 0.7, sigma_min;
+    matrices.push_back(WithSingularValues(s, rng));
+  }
+  SmallMatrix tall(3, 2);
+  for (int i = 0; i < 6; ++i) tall(i) = n(rng);
+  matrices.push_back(tall);
+  for (const SmallMatrix& W : matrices) {
+    SmallMatrix W_inverse(W.cols(), 3);
+    for (int i = 0; i < 3; ++i) {
+      SmallVector column;
+      ApplyDampedInverse(W, Eigen::Vector3d::Unit(i), kPaper, &column);
+      W_inverse.col(i) = column;
+    }
+    for (int trial = 0; trial < 20; ++trial) {
+      const Eigen::Matrix3d R = Eigen::Quaterniond(n(rng), n(rng), n(rng), n(rng)).normalized().toRotationMatrix();
+      const Eigen::Vector3d x(n(rng), n(rng), n(rng));
+      SmallVector y;
+      ApplyDampedInverse(R * W, x, kPaper, &y);
+      const SmallVector turned_back = W_inverse * (R.transpose() * x);
+      EXPECT_LT((y - turned_back).norm(), 1e-12 * (1.0 + y.norm())) << "sigma_min " << SingularValues(W).minCoeff();
+    }
+  }
 }
 
 // The one-sided Jacobi route against the SVD it replaces (ApplyDampedInverseBySvd, Eigen's JacobiSVD),

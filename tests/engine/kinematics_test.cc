@@ -128,7 +128,8 @@ TEST_P(KinematicsRegimeTest, BaseVelocityFromTheBaseFrameEqualsTheOneAtThePose) 
     ComputeKinematics(robot, state, &kin);
     ComputeKinematicsInBaseFrame(robot, state.theta_a, state.theta_b, &kin_B);
     const Vector6d F = MomentumBodyByBody(robot, kin, velocity);
-    const Vector6d V0 = BaseVelocityAtBasePose(kin_B, state.q_NB.normalized().toRotationMatrix(), state.p_NC0, F, velocity);
+    const Vector6d V0 = BaseVelocityAtBasePose(kin_B, JointAndWheelMomentum(kin_B, velocity),
+                                               state.q_NB.normalized().toRotationMatrix(), state.p_NC0, F);
     EXPECT_LT((V0 - velocity.V0).norm(), 1e-11 * velocity.V0.norm()) << V0.transpose() << "\n" << velocity.V0.transpose();
     EXPECT_LT((V0 - BaseVelocity(kin, F, velocity)).norm(), 1e-11 * velocity.V0.norm());
   }
