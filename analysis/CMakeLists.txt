@@ -7,6 +7,7 @@ add_library(dasr_analysis STATIC
   early_stop.cc
   linear_fit.cc
   rate_fit.cc
+  sequential.cc
   statistics.cc
   verdict.cc)
 add_library(dasr::analysis ALIAS dasr_analysis)

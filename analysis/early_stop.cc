@@ -1,12 +1,13 @@
 #include "analysis/early_stop.h"
 
+#include <cmath>
 #include <fmt/format.h>
 #include <map>
 #include <string>
 #include <utility>
 #include <vector>
 
-#include "analysis/statistics.h"
+#include "analysis/sequential.h"
 #include "campaign/campaign.h"
 
 namespace dasr::analysis {
@@ -14,9 +15,9 @@ namespace {
 
 // Each trial's outcome as it arrives; the complete prefix [0, known_) summed as it grows, and only
 // the outcomes past it kept (memory in the trials out of order, not in the campaign's trial count).
-class ClopperPearsonStopRule final : public StopRule {
+class AnytimeStopRule final : public StopRule {
  public:
-  explicit ClopperPearsonStopRule(const Campaign& c) : c_(c), next_(c.early_stop.check_every) {}
+  explicit AnytimeStopRule(const Campaign& c) : c_(c), next_(c.early_stop.check_every) {}
 
   void Record(std::int64_t index, bool pass, bool met) override {
     if (index >= known_) ahead_[index] = {pass, met};
@@ -39,27 +40,29 @@ class ClopperPearsonStopRule final : public StopRule {
   }
 
  private:
-  // Whether the first n trials (passed_ passes, met_count_ meeting the requirement) settle it.
+  // Whether the first n trials (passed_ passes, met_count_ meeting the requirement) settle it, by
+  // anytime-valid evidence (sequential.h): a stop at any look errs with probability <= 1 - confidence.
   bool Decide(std::int64_t n, std::string* reason) const {
     const EarlyStop& e = c_.early_stop;
-    const Proportion rate = ClopperPearson(passed_, n, e.confidence);
-    if (e.pass_rate_width > 0 && rate.upper - rate.lower < e.pass_rate_width) {
-      *reason = fmt::format("pass-rate interval [{:.4f}, {:.4f}] narrower than {} after {} trials", rate.lower, rate.upper,
-                            e.pass_rate_width, n);
-      return true;
+    if (e.pass_rate_width > 0) {
+      const Proportion rate = AnytimeInterval(passed_, n, e.confidence);
+      if (rate.upper - rate.lower < e.pass_rate_width) {
+        *reason = fmt::format("pass-rate interval [{:.4f}, {:.4f}] (anytime-valid) narrower than {} after {} trials", rate.lower,
+                              rate.upper, e.pass_rate_width, n);
+        return true;
+      }
     }
     if (e.requirement < 0) return false;
     const std::string& text = c_.requirements[e.requirement].text;
-    const double lower = LowerBound(met_count_, n, e.confidence);
-    const double upper = UpperBound(met_count_, n, e.confidence);
-    if (lower >= e.at_least) {
-      *reason = fmt::format("proved after {} trials: '{}' met in at least {:.4f} of cases at {:.0f}% confidence", n, text, lower,
-                            100 * e.confidence);
+    const double threshold = -std::log1p(-e.confidence);  // log(1 / alpha), Ville's inequality
+    if (LogEvidenceAbove(met_count_, n, e.at_least) >= threshold) {
+      *reason = fmt::format("proved after {} trials: '{}' met in at least {:.4f} of cases at {:.0f}% confidence (anytime-valid)", n,
+                            text, AnytimeLowerBound(met_count_, n, e.confidence), 100 * e.confidence);
       return true;
     }
-    if (upper < e.at_least) {
-      *reason = fmt::format("refuted after {} trials: '{}' met in at most {:.4f} of cases at {:.0f}% confidence", n, text, upper,
-                            100 * e.confidence);
+    if (LogEvidenceBelow(met_count_, n, e.at_least) >= threshold) {
+      *reason = fmt::format("refuted after {} trials: '{}' met in at most {:.4f} of cases at {:.0f}% confidence (anytime-valid)", n,
+                            text, AnytimeUpperBound(met_count_, n, e.confidence), 100 * e.confidence);
       return true;
     }
     return false;
@@ -74,7 +77,7 @@ class ClopperPearsonStopRule final : public StopRule {
 }  // namespace
 
 std::unique_ptr<StopRule> MakeEarlyStopRule(const Campaign& campaign) {
-  return std::make_unique<ClopperPearsonStopRule>(campaign);
+  return std::make_unique<AnytimeStopRule>(campaign);
 }
 
 }  // namespace dasr::analysis

@@ -49,8 +49,8 @@ double UpperBound(std::int64_t k, std::int64_t n, double confidence) {
   return boost::math::quantile(boost::math::beta_distribution<>(k + 1, n - k), confidence);
 }
 
-std::int64_t MoreSuccessesNeeded(std::int64_t k, std::int64_t n, double p, double confidence) {
-  auto enough = [&](std::int64_t m) { return LowerBound(k + m, n + m, confidence) >= p; };
+std::int64_t MoreSuccessesNeeded(std::int64_t k, std::int64_t n, double p, double confidence, LowerBoundFunction bound) {
+  auto enough = [&](std::int64_t m) { return bound(k + m, n + m, confidence) >= p; };
   if (enough(0)) return 0;
   // The bound grows with m towards 1 > p: double m until it suffices, then bisect (enough(hi), not enough(lo)).
   std::int64_t lo = 0, hi = 1;

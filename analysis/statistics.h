@@ -27,9 +27,15 @@ double LowerBound(std::int64_t k, std::int64_t n, double confidence);
 /// (1 for k = n or n <= 0).
 double UpperBound(std::int64_t k, std::int64_t n, double confidence);
 
+/// A one-sided lower bound on a proportion from k successes of n at a confidence: LowerBound, or
+/// sequential.h's AnytimeLowerBound.
+using LowerBoundFunction = double (*)(std::int64_t k, std::int64_t n, double confidence);
+
 /// The fewest further successes m after k of n for the one-sided lower bound of k + m of n + m to
-/// reach p (0 < p < 1) at `confidence`: 0 if LowerBound(k, n) >= p already; TrialsNeeded(p, c) for 0 of 0.
-std::int64_t MoreSuccessesNeeded(std::int64_t k, std::int64_t n, double p, double confidence);
+/// reach p (0 < p < 1) at `confidence`: 0 if bound(k, n) >= p already; TrialsNeeded(p, c) for 0 of 0
+/// with the Clopper-Pearson bound.
+std::int64_t MoreSuccessesNeeded(std::int64_t k, std::int64_t n, double p, double confidence,
+                                 LowerBoundFunction bound = LowerBound);
 
 /// Failure-free trials needed to claim "met in at least p with confidence c": ceil(ln(1-c) / ln p).
 std::int64_t TrialsNeeded(double p, double confidence);

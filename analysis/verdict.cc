@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fmt/format.h>
 
+#include "analysis/sequential.h"
 #include "analysis/statistics.h"
 #include "campaign/trial.h"
 
@@ -34,16 +35,17 @@ const char* ToString(VerdictOutcome outcome) {
 
 std::string CriterionVerdict::Brief() const {
   const std::string goal = fmt::format("{:g}%", 100 * at_least);
+  const char* bound = anytime ? "anytime-valid lower bound" : "lower bound";
   std::string line = fmt::format("verdict: {}: {} — {}/{} {}, ", name, ToString(outcome), met, n, whole_trial ? "passed" : "met");
   switch (outcome) {
     case VerdictOutcome::kProved:
-      return line + fmt::format("lower bound {} >= {}", Percent(lower, at_least), goal);
+      return line + fmt::format("{} {} >= {}", bound, Percent(lower, at_least), goal);
     case VerdictOutcome::kRefuted:
-      return line + fmt::format("upper bound {} < {}", Percent(upper, at_least), goal);
+      return line + fmt::format("{} {} < {}", anytime ? "anytime-valid upper bound" : "upper bound", Percent(upper, at_least), goal);
     case VerdictOutcome::kNotProved:
       break;
   }
-  return line + fmt::format("lower bound {} < {} (upper bound {}): needs {} more {}", Percent(lower, at_least), goal,
+  return line + fmt::format("{} {} < {} (upper bound {}): needs {} more {}", bound, Percent(lower, at_least), goal,
                             Percent(upper, at_least), more_needed, whole_trial ? "passing trials" : "trials that meet it");
 }
 
@@ -64,14 +66,17 @@ std::vector<CriterionVerdict> JudgeVerdict(const Campaign& campaign, const std::
     v.confidence = criterion.confidence;
     v.n = static_cast<std::int64_t>(rows.size());
     v.met = std::count_if(rows.begin(), rows.end(), [&](const Ledger::Row& r) { return Meets(criterion, r); });
-    v.lower = LowerBound(v.met, v.n, v.confidence);
-    v.upper = UpperBound(v.met, v.n, v.confidence);
+    // After an early stop, n itself was chosen by looking at the trials: only anytime-valid bounds
+    // keep their confidence there.
+    v.anytime = campaign.early_stop.enabled;
+    v.lower = (v.anytime ? AnytimeLowerBound : LowerBound)(v.met, v.n, v.confidence);
+    v.upper = (v.anytime ? AnytimeUpperBound : UpperBound)(v.met, v.n, v.confidence);
     if (v.lower >= v.at_least) {
       v.outcome = VerdictOutcome::kProved;
     } else if (v.upper < v.at_least) {
       v.outcome = VerdictOutcome::kRefuted;
     } else {
-      v.more_needed = MoreSuccessesNeeded(v.met, v.n, v.at_least, v.confidence);
+      v.more_needed = MoreSuccessesNeeded(v.met, v.n, v.at_least, v.confidence, v.anytime ? AnytimeLowerBound : LowerBound);
     }
     verdicts.push_back(std::move(v));
   }

@@ -21,6 +21,7 @@ struct CriterionVerdict {
   std::int64_t met = 0, n = 0;
   double at_least = 0.0, confidence = 0.0;
   double lower = 0.0, upper = 1.0;  ///< one-sided Clopper-Pearson bounds at `confidence` (fractions)
+  bool anytime = false;             ///< the bounds are anytime-valid (sequential.h): the campaign has an [early_stop]
   std::int64_t more_needed = 0;     ///< not proved: further trials, every one meeting it, that would prove it
   bool whole_trial = false;         ///< the criterion is "all": the trial passes
   /// The line `dasr run` prints: "verdict: NAME: OUTCOME — met/n met, the bound against at_least, ...".

@@ -31,6 +31,7 @@ dasr_add_test(campaign_test SOURCES campaign/campaign_test.cc DEPS dasr_test_sup
 dasr_add_test(verdict_file_test SOURCES campaign/verdict_file_test.cc DEPS dasr_test_support dasr::analysis)
 dasr_add_test(properties_test SOURCES properties/properties_test.cc DEPS dasr::properties rapidcheck_gtest LABEL properties)
 dasr_add_test(statistics_test SOURCES analysis/statistics_test.cc DEPS dasr::analysis)
+dasr_add_test(sequential_test SOURCES analysis/sequential_test.cc DEPS dasr::analysis)
 dasr_add_test(linear_fit_test SOURCES analysis/linear_fit_test.cc DEPS dasr::analysis)
 dasr_add_test(rate_fit_test SOURCES analysis/rate_fit_test.cc DEPS dasr::analysis dasr::engine)
 dasr_add_test(rate_windows_test SOURCES analysis/rate_windows_test.cc DEPS dasr_test_support dasr::analysis)

@@ -245,13 +245,14 @@ TEST(Campaign, EarlyStopIsTheSameForAnyThreadCountAndIsRecorded) {
   const Campaign c = LoadCampaign(kData + "early_stop.toml");
   const std::string a = FreshDir("early1"), b = FreshDir("early2");
   const CampaignSummary one = RunInto(c, a, 1), two = RunInto(c, b, 2);
-  // 0 failures in n trials proves "met in >= 90% at 90% confidence" once 0.1^(1/n) >= 0.9: n >= 22,
-  // checked every 5 trials: it stops at 25.
-  EXPECT_EQ(one.recorded, 25);
-  EXPECT_EQ(two.recorded, 25);
+  // 0 failures in n trials proves "met in >= 90% at 90% confidence" (anytime-valid) once the mixture
+  // evidence (1 - 0.9^(n+1)) / ((n + 1) 0.9^n 0.1) reaches 10: n >= 34 (a single fixed-n look would
+  // need 22), checked every 5 trials: it stops at 35.
+  EXPECT_EQ(one.recorded, 35);
+  EXPECT_EQ(two.recorded, 35);
   EXPECT_EQ(Ledger(a).ExportCsv(), Ledger(b).ExportCsv());
-  EXPECT_EQ(Ledger(a).Manifest("stopped_at"), "25");
-  EXPECT_NE(Ledger(a).Manifest("stop_reason").find("proved after 25 trials"), std::string::npos);
+  EXPECT_EQ(Ledger(a).Manifest("stopped_at"), "35");
+  EXPECT_NE(Ledger(a).Manifest("stop_reason").find("proved after 35 trials"), std::string::npos);
   EXPECT_EQ(RunInto(c, a, 2).ran, 0);  // a stopped campaign stays stopped
 }
 

@@ -117,6 +117,22 @@ TEST(VerdictFile, JudgedOverRowsAgainstTheClosedForms) {
   EXPECT_EQ(analysis::VerdictExitCode({}), 0);  // no [verdict]: today's exit code
 }
 
+// After an early stop the campaign's n was chosen by looking at the trials: the verdict's bounds are
+// the anytime-valid ones. With no failure, 34 trials prove 90% at 90% (the mixture evidence
+// (1 - 0.9^(n+1)) / ((n + 1) 0.9^n 0.1) reaches 10, analysis/sequential.h) where 22 would at a fixed n.
+TEST(VerdictFile, AfterAnEarlyStopTheBoundsAreAnytimeValid) {
+  Campaign c = LoadCampaign(kSource);
+  c.early_stop.enabled = true;
+  std::vector<analysis::CriterionVerdict> v = analysis::JudgeVerdict(c, std::vector<Ledger::Row>(30, Row("pass", 0.0)));
+  EXPECT_TRUE(v[0].anytime);
+  EXPECT_EQ(v[0].outcome, analysis::VerdictOutcome::kNotProved);  // a fixed-n bound would prove it at 30
+  EXPECT_LT(v[0].lower, std::pow(0.1, 1.0 / 30));
+  EXPECT_EQ(v[0].more_needed, 4);
+  EXPECT_NE(v[0].Brief().find("anytime-valid lower bound"), std::string::npos) << v[0].Brief();
+  v = analysis::JudgeVerdict(c, std::vector<Ledger::Row>(34, Row("pass", 0.0)));
+  EXPECT_EQ(v[0].outcome, analysis::VerdictOutcome::kProved) << v[0].Brief();
+}
+
 // A bound that rounds to the threshold is printed with the digits that tell them apart.
 TEST(VerdictFile, ABoundBesideTheThresholdIsNotPrintedAsEqualToIt) {
   analysis::CriterionVerdict v;

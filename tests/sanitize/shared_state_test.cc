@@ -23,8 +23,8 @@ namespace dasr {
 namespace {
 
 TEST(SharedState, StopIndexIsReadByOtherThreadsWhileRecordMovesIt) {
-  // early_stop.toml proves its requirement at n = 25 of 100 trials: Record() moves the stop index
-  // from 100 to 25 while two threads read it, as the pipeline's index source and the MPI
+  // early_stop.toml proves its requirement at n = 35 of 100 trials: Record() moves the stop index
+  // from 100 to 35 while two threads read it, as the pipeline's index source and the MPI
   // dispatcher do.
   const Campaign c = LoadCampaign(testing::TestCampaign("early_stop"));
   CampaignRunOptions options;
@@ -51,8 +51,8 @@ TEST(SharedState, StopIndexIsReadByOtherThreadsWhileRecordMovesIt) {
     coordinator.Record(out.row, out.series);
   }
   for (std::thread& t : readers) t.join();
-  EXPECT_EQ(coordinator.StopAt(), 25);
-  EXPECT_EQ(seen, std::vector<std::int64_t>(2, 25));
+  EXPECT_EQ(coordinator.StopAt(), 35);
+  EXPECT_EQ(seen, std::vector<std::int64_t>(2, 35));
 }
 
 TEST(SharedState, AComputingErrorReachesTheOwnerAfterTheOutputsBeforeIt) {
