@@ -37,9 +37,9 @@ struct Retention {
 };
 
 /// Optional early stop, evaluated on the first n trials for n = check_every, 2 check_every, ... so
-/// that where it stops does not depend on thread count or order: once the pass rate's
-/// Clopper-Pearson interval is narrower than `pass_rate_width`, or once `requirement` is proved
-/// (lower bound >= at_least) or refuted (upper bound < at_least) at `confidence`.
+/// that where it stops does not depend on thread count or order: once the pass rate's confidence
+/// sequence is narrower than `pass_rate_width`, or once `requirement` is proved or refuted at
+/// `confidence`, by anytime-valid evidence (analysis/early_stop.h, analysis/sequential.h).
 struct EarlyStop {
   bool enabled = false;
   double confidence = 0.9;
