@@ -26,6 +26,14 @@ double DampingSquared(double sigma, bool smallest, const DampingOptions& options
 
 namespace {
 
+// sigma^2 + lambda^2 of one singular value under the schedule (E3), marking *damped when lambda > 0:
+// the denominator both the Jacobi route and the SVD divide by.
+double DampedDenominator(double sigma, bool smallest, const DampingOptions& options, bool* damped) {
+  const double lambda2 = DampingSquared(sigma, smallest, options);
+  *damped = *damped || lambda2 > 0.0;
+  return sigma * sigma + lambda2;
+}
+
 // A^-1 by Gauss-Jordan elimination with partial pivoting, on the stack: for 6x6 a fraction of
 // PartialPivLU::inverse(), which goes through Eigen's blocked triangular solves. A zero pivot (A
 // singular) gives infinities, so that the caller's bound is not finite. Also for 3x3: Eigen's cofactor
@@ -156,9 +164,7 @@ bool ApplyByJacobi(const SmallMatrix& A_in, const SmallVector& x, const DampingO
   info->damped = false;
   Vector gain;  // 1 / (sigma_i^2 + lambda_i^2), 0 where that is 0 (as in ApplyDampedInverseBySvd)
   for (int i = 0; i < N; ++i) {
-    const double lambda2 = DampingSquared(sigma[i], i == smallest, options);
-    info->damped = info->damped || lambda2 > 0.0;
-    const double denominator = sigma[i] * sigma[i] + lambda2;
+    const double denominator = DampedDenominator(sigma[i], i == smallest, options, &info->damped);
     gain[i] = denominator > 0.0 ? 1.0 / denominator : 0.0;
   }
   *y = V * gain.cwiseProduct(B.transpose() * Vector(x));
@@ -182,9 +188,7 @@ DampedInverseInfo ApplyDampedInverseBySvd(const SmallMatrix& A, const SmallVecto
   const SmallVector ux = svd.matrixU().transpose() * x;
   SmallVector scaled(s.size());
   for (Eigen::Index i = 0; i < s.size(); ++i) {
-    const double lambda2 = DampingSquared(s[i], i == last, options);
-    info.damped = info.damped || lambda2 > 0.0;
-    const double denominator = s[i] * s[i] + lambda2;
+    const double denominator = DampedDenominator(s[i], i == last, options, &info.damped);
     scaled[i] = denominator > 0.0 ? s[i] / denominator * ux[i] : 0.0;  // sigma_i / (sigma_i^2 + lambda_i^2), E3
   }
   *y = svd.matrixV() * scaled;

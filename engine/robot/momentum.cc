@@ -74,9 +74,12 @@ Vector6d SolveBaseTwist(const Kinematics& kin, const Eigen::Vector3d& P, const E
 
 Vector6d JointAndWheelMomentum(const Kinematics& kin, const RobotVelocity& velocity) {
   Vector6d G = Vector6d::Zero();
-  for (Eigen::Index j = 0; j < kin.Ha.cols(); ++j) G += kin.Ha.col(j) * velocity.theta_dot_a[j];
-  for (Eigen::Index j = 0; j < kin.Hb.cols(); ++j) G += kin.Hb.col(j) * velocity.theta_dot_b[j];
-  for (Eigen::Index j = 0; j < kin.Hw.cols(); ++j) G += kin.Hw.col(j) * velocity.wheel_speeds[j];
+  auto add = [&G](const Matrix6Xd& H, const Eigen::VectorXd& rates) {
+    for (Eigen::Index j = 0; j < H.cols(); ++j) G += H.col(j) * rates[j];
+  };
+  add(kin.Ha, velocity.theta_dot_a);
+  add(kin.Hb, velocity.theta_dot_b);
+  add(kin.Hw, velocity.wheel_speeds);
   return G;
 }
 
