@@ -36,6 +36,7 @@ Plant::Plant(const Robot& robot, PlantOptions options, const RobotState& initial
       velocity_(RobotVelocity::Zero(robot)),
       kin_(robot),
       joints_kin_{Kinematics(robot), Kinematics(robot)},
+      velocity_B_(RobotVelocity::Zero(robot)),
       joints_offset_{std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()},
       delta_a_(initial.theta_a.size()),
       delta_b_(initial.theta_b.size()),
@@ -44,10 +45,21 @@ Plant::Plant(const Robot& robot, PlantOptions options, const RobotState& initial
   if (!options_.IsValid(&why)) throw InputError("plant: " + why);
   state_.q_NB.normalize();
   ComputeKinematics(robot_, state_, &kin_);
+  for (std::vector<Eigen::Vector3d>* v : {&kin_.p_NCm, &kin_.p_NJ, &kin_.z_N}) {
+    for (Eigen::Vector3d& x : *v) x.setConstant(std::numeric_limits<double>::quiet_NaN());
+  }
+  for (Eigen::Matrix3d& R : kin_.R_NL) R.setConstant(std::numeric_limits<double>::quiet_NaN());
+  ComputeKinematicsInBaseFrame(robot_, state_.theta_a, state_.theta_b, &joints_kin_[end_slot_]);
   UpdateBaseVelocity();
 }
 
-void Plant::UpdateBaseVelocity() { velocity_.V0 = BaseVelocity(kin_, F_, velocity_); }
+void Plant::UpdateBaseVelocity() {
+  velocity_.V0 = BaseVelocity(kin_, F_, velocity_);
+  velocity_B_.V0 << kin_.R_NB.transpose() * velocity_.V0.head<3>(), kin_.R_NB.transpose() * velocity_.V0.tail<3>();
+  velocity_B_.theta_dot_a = velocity_.theta_dot_a;  // same sizes: no allocation
+  velocity_B_.theta_dot_b = velocity_.theta_dot_b;
+  velocity_B_.wheel_speeds = velocity_.wheel_speeds;
+}
 
 Vector6d Plant::WrenchAt(double t) const {
   Vector6d w = Vector6d::Zero();  // [force; torque about C0], in N
@@ -60,6 +72,13 @@ Vector6d Plant::WrenchAt(double t) const {
   return w;
 }
 
+namespace {
+
+// The joints' cos and sin are computed afresh at the end of every this many periods (Plant::JointsAt).
+constexpr std::int64_t kFreshTrigPeriods = 16;
+
+}  // namespace
+
 int Plant::JointsAt(double t_offset) {
   for (int i = 0; i < 2; ++i) {
     if (joints_offset_[i] == t_offset) return i;
@@ -67,7 +86,9 @@ int Plant::JointsAt(double t_offset) {
   const int slot = joints_oldest_;
   joints_oldest_ = 1 - slot;
   joints_offset_[slot] = t_offset;
-  if (t_offset == period_length_) {  // directly: it seeds the next period's angle additions
+  // The end of every kFreshTrigPeriods-th period directly, so that the angle additions' rounding
+  // carries over at most that many periods.
+  if (t_offset == period_length_ && steps_ % kFreshTrigPeriods == kFreshTrigPeriods - 1) {
     SetJoints(t_offset, &stage_);
     ComputeKinematicsInBaseFrame(robot_, stage_.theta_a, stage_.theta_b, &joints_kin_[slot]);
   } else {
@@ -175,7 +196,8 @@ void Plant::Step(const Eigen::VectorXd& theta_dot_a, const Eigen::VectorXd& thet
   time_ = t_end;
   // The end state has the last stage's joint angles (one SetJoints for both): its kinematics are that
   // stage's, moved to the base pose.
-  MoveToBasePose(robot_, joints_kin_[JointsAt(period_length_)], state_.q_NB.normalized().toRotationMatrix(), state_.p_NC0, &kin_);
+  end_slot_ = JointsAt(period_length_);
+  MoveToBasePose(robot_, joints_kin_[end_slot_], state_.q_NB.normalized().toRotationMatrix(), state_.p_NC0, &kin_);
   UpdateBaseVelocity();
 }
 
@@ -201,7 +223,12 @@ void Plant::Measure(PlantMeasurement* out) const {
 }
 
 double Plant::MomentumResidual(double* largest_body_momentum) const {
-  return (MomentumBodyByBody(robot_, kin_, velocity_, largest_body_momentum) - F_).norm();
+  // In B about C0, then to N: P = R_NB P_B, L = R_NB L_B + p_NC0 x P.
+  const Vector6d F_B = MomentumBodyByBody(robot_, joints_kin_[end_slot_], velocity_B_, largest_body_momentum);
+  Vector6d F;
+  F.head<3>() = kin_.R_NB * F_B.head<3>();
+  F.tail<3>() = kin_.R_NB * F_B.tail<3>() + kin_.p_NC0.cross(F.head<3>());
+  return (F - F_).norm();
 }
 
 bool Plant::H0_singular() const {

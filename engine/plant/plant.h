@@ -62,11 +62,15 @@ class Plant {
   const RobotState& state() const { return state_; }
   /// Momentum [P; L about N's origin]: the initial one plus every impulse applied so far.
   const Vector6d& momentum() const { return F_; }
-  /// Kinematics at the current state (plant robot).
+  /// Kinematics at the current state (plant robot): the momentum map, J0, Jm, the end-effector pose
+  /// and the centres of mass. Its per-body poses are not kept (NaN): ComputeKinematics at state()
+  /// gives them.
   const Kinematics& kinematics() const { return kin_; }
   /// The rates applied over the last period, with the base twist now (eq. 6).
   const RobotVelocity& velocity() const { return velocity_; }
-  /// |momentum summed body by body from the motion now - momentum()| [N s, N m s].
+  /// |momentum summed body by body from the motion now - momentum()| [N s, N m s]: the sum over the
+  /// bodies' poses in B (the end state's own sweep, independent of the moved map kinematics() holds),
+  /// turned to N.
   /// `largest_body_momentum`, if given, receives max_i |m_i v_i| now.
   double MomentumResidual(double* largest_body_momentum = nullptr) const;
   /// Whether the last step's rates hit the joint-rate or wheel-speed limit.
@@ -87,9 +91,9 @@ class Plant {
   // Kinematics with the base at N's origin, unturned, and the joints `t_offset` [s] into the period:
   // one of two slots, computed only when neither holds that offset (RK4's two mid stages share one,
   // and the last stage's serves the next split's first and the end state). Inside the period the
-  // joints' cos and sin come by angle addition from kin_'s (the period's start); at its end they are
-  // computed afresh, so that no rounding carries over from period to period. Returns the slot, whose
-  // joints_momentum_ is filled with it.
+  // joints' cos and sin come by angle addition from kin_'s (the period's start), and so at its end,
+  // except every 16th period's end, where they are computed afresh, so that rounding carries over at
+  // most 16 periods (a few ulp). Returns the slot, whose joints_momentum_ is filled with it.
   int JointsAt(double t_offset);
   // Sets `state`'s joints `t_offset` [s] into the period, at the held rates.
   void SetJoints(double t_offset, RobotState* state) const;
@@ -104,8 +108,10 @@ class Plant {
   RobotState period_start_;
   Vector6d F_;
   RobotVelocity velocity_;
-  Kinematics kin_;         // at state_
+  Kinematics kin_;         // at state_, per-body poses NaN (MoveToBasePose does not move them)
   Kinematics joints_kin_[2];
+  int end_slot_ = 0;       // the joints_kin_ of state_'s joints
+  RobotVelocity velocity_B_;  // velocity_ with V0 in B
   Vector6d joints_momentum_[2];  // JointAndWheelMomentum of joints_kin_, in B about C0
   double joints_offset_[2];
   int joints_oldest_ = 0;

@@ -23,10 +23,11 @@ namespace {
 
 // Poses of one arm's links: R_NLi = R_NL(i-1) Rot(u_i, theta_i), p_NCi = p_NJi + R_NLi a_i,
 // p_NJ(i+1) = p_NCi + R_NLi b_i (REFERENCE.md, Geometry). Returns the point after the last b.
+// in_B: kin->R_NB is the identity, and the turn by it is skipped.
 // The joint angles' cos and sin are kin->cos_q, sin_q.
-Eigen::Vector3d ArmPoses(const Robot& robot, ArmId id, Kinematics* kin) {
+Eigen::Vector3d ArmPoses(const Robot& robot, ArmId id, bool in_B, Kinematics* kin) {
   const ArmParams& arm = robot.arm(id);
-  Eigen::Matrix3d R_NL = kin->R_NB * robot.R_BM(id);
+  Eigen::Matrix3d R_NL = in_B ? robot.R_BM(id) : Eigen::Matrix3d(kin->R_NB * robot.R_BM(id));
   Eigen::Vector3d p_NJ = kin->p_NC0 + R_NL * arm.b0;
   for (int i = 0; i < static_cast<int>(arm.links.size()); ++i) {
     const LinkParams& link = arm.links[i];
@@ -96,7 +97,7 @@ struct Composite {
 
 // One arm's joint columns of the momentum map, from the composites of its subtrees, inwards: joint j
 // moves links i >= j with the twist (z_j about J_j), so with q = p_Jj - C0 and the subtree's (m, h, K),
-// P = z_j x (h - m q) and L about C0 = K z_j - h x (z_j x q); L about N's origin adds C0 x P.
+// P = z_j x (h - m q) and L about C0 = K z_j - h x (z_j x q) (Sweep moves L to N's origin).
 // Returns the whole arm's composite.
 Composite ArmMomentumColumns(const Robot& robot, ArmId id, Kinematics* kin, Matrix6Xd* H) {
   Composite subtree;
@@ -109,20 +110,26 @@ Composite ArmMomentumColumns(const Robot& robot, ArmId id, Kinematics* kin, Matr
     const Eigen::Vector3d q = kin->p_NJ[body] - p0;
     const Eigen::Vector3d P = z.cross(subtree.h - subtree.m * q);
     H->col(j).head<3>() = P;
-    H->col(j).tail<3>() = subtree.K * z - subtree.h.cross(z.cross(q)) + p0.cross(P);
+    H->col(j).tail<3>() = subtree.K * z - subtree.h.cross(z.cross(q));
   }
   return subtree;
 }
 
-// eq. (1) from the poses: J0 carries the base twist to the end effector, and Jm column j =
-// [z_j x (p_NE - p_NJj); z_j].
-void SetJacobians(const Robot& robot, Kinematics* kin) {
+// eq. (1): J0 carries the base twist to the end effector (from kin's p_NE, p_NC0), and Jm column j =
+// [z_j x (p_E - p_Jj); z_j] from the poses of `poses` (kin itself, or the base-frame sweep it was
+// moved from), turned by *R_NB unless that is null.
+void SetJacobians(const Robot& robot, const Kinematics& poses, const Eigen::Matrix3d* R_NB, Kinematics* kin) {
   kin->J0.setIdentity();
   kin->J0.topRightCorner<3, 3>() = -Skew(kin->p_NE - kin->p_NC0);
   for (int j = 0; j < robot.num_joints(ArmId::kMission); ++j) {
     const int body = robot.body_index(ArmId::kMission, j);
-    kin->Jm.col(j).head<3>() = kin->z_N[body].cross(kin->p_NE - kin->p_NJ[body]);
-    kin->Jm.col(j).tail<3>() = kin->z_N[body];
+    const Eigen::Vector3d& z = poses.z_N[body];
+    const Eigen::Vector3d v = z.cross(poses.p_NE - poses.p_NJ[body]);
+    if (R_NB == nullptr) {
+      kin->Jm.col(j) << v, z;
+    } else {
+      kin->Jm.col(j) << *R_NB * v, *R_NB * z;
+    }
   }
 }
 
@@ -161,15 +168,24 @@ void Sweep(const Robot& robot, const Eigen::Matrix3d& R_NB, const Eigen::Vector3
   kin->R_NL[0] = R_NB;
   kin->p_NCm[0] = p_NC0;
   kin->p_NJ[0] = p_NC0;
-  kin->p_NE = ArmPoses(robot, ArmId::kMission, kin);
+  // The plant's sweeps are in B at C0 (R_NB = 1, p_NC0 = 0): there the turns by R_NB and the move of
+  // L from C0 to N's origin are identities, skipped.
+  const bool in_B = (p_NC0.array() == 0.0).all() && R_NB == Eigen::Matrix3d::Identity();
+  kin->p_NE = ArmPoses(robot, ArmId::kMission, in_B, kin);
   kin->R_NE = kin->R_NL[robot.body_index(ArmId::kMission, robot.num_joints(ArmId::kMission) - 1)];
-  ArmPoses(robot, ArmId::kBalance, kin);
+  ArmPoses(robot, ArmId::kBalance, in_B, kin);
 
   // eqs. (2)-(5) through the composites about C0.
   Composite system;
-  system.Add(robot.body_mass(0), R_NB * robot.body_inertia(0) * R_NB.transpose(), Eigen::Vector3d::Zero());
+  system.Add(robot.body_mass(0), in_B ? robot.body_inertia(0) : Eigen::Matrix3d(R_NB * robot.body_inertia(0) * R_NB.transpose()),
+             Eigen::Vector3d::Zero());
   system.Add(ArmMomentumColumns(robot, ArmId::kMission, kin, &kin->Ha));
   system.Add(ArmMomentumColumns(robot, ArmId::kBalance, kin, &kin->Hb));
+  if (!in_B) {
+    for (Matrix6Xd* H : {&kin->Ha, &kin->Hb}) {
+      for (Eigen::Index j = 0; j < H->cols(); ++j) H->col(j).tail<3>() += p_NC0.cross(H->col(j).head<3>());
+    }
+  }
   kin->mass = system.m;
   kin->h_C0_N = system.h;
   kin->I_SC0_N = system.K;
@@ -181,7 +197,7 @@ void Sweep(const Robot& robot, const Eigen::Matrix3d& R_NB, const Eigen::Vector3
     kin->Hw.col(k).tail<3>() = wheel.spin_inertia * (R_NB * wheel.axis);
   }
   if (all) {
-    SetJacobians(robot, kin);
+    SetJacobians(robot, *kin, nullptr, kin);
     SetBaseMomentumBlock(kin);
   }
 }
@@ -219,12 +235,6 @@ const Kinematics& MoveToBasePose(const Robot& robot, const Kinematics& kin_B, co
   const Eigen::Matrix3d& R = R_NB;
   kin->R_NB = R;
   kin->p_NC0 = p_NC0;
-  for (std::size_t b = 0; b < kin_B.R_NL.size(); ++b) {
-    kin->R_NL[b] = R * kin_B.R_NL[b];
-    kin->p_NCm[b] = p_NC0 + R * kin_B.p_NCm[b];
-    kin->p_NJ[b] = p_NC0 + R * kin_B.p_NJ[b];
-    kin->z_N[b] = R * kin_B.z_N[b];
-  }
   kin->cos_q = kin_B.cos_q;  // same sizes: no allocation
   kin->sin_q = kin_B.sin_q;
   kin->p_NE = p_NC0 + R * kin_B.p_NE;
@@ -245,7 +255,7 @@ const Kinematics& MoveToBasePose(const Robot& robot, const Kinematics& kin_B, co
   kin->h_C0_N = R * kin_B.h_C0_N;
   kin->I_SC0_N = R * kin_B.I_SC0_N * R.transpose();
   SetCentreOfMassTerms(kin);
-  SetJacobians(robot, kin);
+  SetJacobians(robot, kin_B, &R, kin);
   SetBaseMomentumBlock(kin);
   return *kin;
 }

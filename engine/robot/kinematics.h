@@ -18,7 +18,8 @@ namespace dasr {
 struct Kinematics {
   explicit Kinematics(const Robot& robot);
 
-  // Per body b (0 = base, then mission links, then balance links; Robot::body_index).
+  // Per body b (0 = base, then mission links, then balance links; Robot::body_index). MoveToBasePose
+  // does not fill the poses.
   std::vector<Eigen::Matrix3d> R_NL;   ///< body frame orientation (base: R_NB)
   std::vector<Eigen::Vector3d> p_NCm;  ///< body centre of mass, in N [m]
   std::vector<Eigen::Vector3d> p_NJ;   ///< the body's joint J_i, in N [m] (base: C0)
@@ -70,10 +71,12 @@ const Kinematics& ComputeKinematicsInBaseFrame(const Robot& robot, const Kinemat
                                                const Eigen::VectorXd& delta_a, const Eigen::VectorXd& delta_b,
                                                Kinematics* kin);
 
-/// Fills `kin` from `kin_B` (ComputeKinematicsInBaseFrame) for the base at (R_NB, p_NC0): points
-/// p -> p_NC0 + R_NB p, directions and inertias turned by R_NB, the momentum map's angular rows moved
-/// from C0 to N's origin (L += p_NC0 x P), and J0, Jm, H0 formed from those. Equal to
-/// ComputeKinematics at that state up to round-off, without the sweep's trigonometry and composites.
+/// Fills `kin` from `kin_B` (ComputeKinematicsInBaseFrame) for the base at (R_NB, p_NC0): the
+/// end-effector pose (p -> p_NC0 + R_NB p), the composites and the momentum map turned by R_NB with its
+/// angular rows moved from C0 to N's origin (L += p_NC0 x P), and J0, Jm, H0 formed from those: what
+/// the planner, eq. (6) and the metrics read. Equal to ComputeKinematics at that state up to round-off
+/// in those fields, without the sweep's trigonometry and composites. The per-body poses (R_NL, p_NCm,
+/// p_NJ, z_N) are not moved: `kin`'s keep what they held (kin_B has them in B); cos_q, sin_q are copied.
 /// Allocation-free; `kin` and `kin_B` constructed for `robot`. Returns *kin.
 const Kinematics& MoveToBasePose(const Robot& robot, const Kinematics& kin_B, const Eigen::Matrix3d& R_NB,
                                  const Eigen::Vector3d& p_NC0, Kinematics* kin);

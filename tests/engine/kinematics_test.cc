@@ -136,7 +136,8 @@ TEST_P(KinematicsRegimeTest, BaseVelocityFromTheBaseFrameEqualsTheOneAtThePose) 
 }
 
 // MoveToBasePose (turn and shift the base-frame kinematics) against a fresh sweep at the pose: every
-// field the planner, the plant and the metrics read, to round-off relative to its own size.
+// field the planner, the plant and the metrics read, to round-off relative to its own size (the
+// per-body poses it does not move).
 TEST_P(KinematicsRegimeTest, MovingTheBaseFrameKinematicsToThePoseEqualsComputingThemThere) {
   const Robot robot = DefaultRobot();
   std::mt19937_64 rng(23 + static_cast<int>(GetParam()));
@@ -151,10 +152,8 @@ TEST_P(KinematicsRegimeTest, MovingTheBaseFrameKinematicsToThePoseEqualsComputin
       EXPECT_LT((a - b).norm(), 1e-13 * (1.0 + b.norm())) << what << "\n" << a << "\n" << b;
     };
     for (int b = 0; b < robot.num_bodies(); ++b) {
-      near(moved.R_NL[b], expected.R_NL[b], "R_NL");
-      near(moved.p_NCm[b], expected.p_NCm[b], "p_NCm");
-      near(moved.p_NJ[b], expected.p_NJ[b], "p_NJ");
-      near(moved.z_N[b], expected.z_N[b], "z_N");
+      EXPECT_EQ(moved.cos_q[b], kin_B.cos_q[b]);
+      EXPECT_EQ(moved.sin_q[b], kin_B.sin_q[b]);
     }
     near(moved.R_NB, expected.R_NB, "R_NB");
     near(moved.p_NC0, expected.p_NC0, "p_NC0");

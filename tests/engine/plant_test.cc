@@ -57,6 +57,47 @@ TEST(Plant, APulseChangesMomentumByExactlyItsImpulse) {
   EXPECT_LT(residual, 1e-12 * largest);
 }
 
+// After many periods (the joints' cos and sin come by angle addition, afresh every 16th period; the
+// map is the base-frame sweep moved to the pose) the plant's kinematics equal a fresh sweep at its
+// state, and its momentum check, summed in B, equals the body-by-body sum in N at that state.
+TEST(Plant, KinematicsAndMomentumCheckAfterManyPeriodsEqualAFreshSweepAtTheState) {
+  const Robot robot = DefaultRobot();
+  const Eigen::VectorXd ra = (Eigen::VectorXd(6) << 0.3, -0.2, 0.4, 0.5, -0.3, 0.2).finished();
+  const Eigen::VectorXd rb = (Eigen::VectorXd(3) << -0.2, 0.3, 0.1).finished(), rw = Eigen::VectorXd::Constant(3, 0.5);
+  Vector6d F0;
+  F0 << 0.3, -0.1, 0.2, 0.05, 0.1, -0.2;
+  Plant plant(robot, PlantOptions{}, RobotState::Initial(robot), F0);
+  for (int k = 0; k < 1000; ++k) {
+    plant.Step(ra, rb, rw, 1e-3);
+    if (k % 97 != 0 && k != 999) continue;
+    Kinematics fresh(robot);
+    ComputeKinematics(robot, plant.state(), &fresh);
+    const Kinematics& kin = plant.kinematics();
+    auto near = [k](const auto& a, const auto& b, const char* what) {
+      EXPECT_LT((a - b).norm(), 1e-13 * (1.0 + b.norm())) << what << " after " << k + 1 << " periods";
+    };
+    near(kin.Jm, fresh.Jm, "Jm");
+    near(kin.J0, fresh.J0, "J0");
+    near(kin.H0, fresh.H0, "H0");
+    near(kin.Ha, fresh.Ha, "Ha");
+    near(kin.Hb, fresh.Hb, "Hb");
+    near(kin.Hw, fresh.Hw, "Hw");
+    near(kin.p_NE, fresh.p_NE, "p_NE");
+    near(kin.R_NE, fresh.R_NE, "R_NE");
+    near(kin.p_NScm, fresh.p_NScm, "p_NScm");
+    double largest = 0.0, largest_N = 0.0;
+    const double residual = plant.MomentumResidual(&largest);
+    const Vector6d F_N = MomentumBodyByBody(robot, fresh, plant.velocity(), &largest_N);
+    EXPECT_NEAR(largest, largest_N, 1e-13 * largest_N);
+    EXPECT_LT(residual, 1e-13 * largest_N);
+    EXPECT_LT((F_N - plant.momentum()).norm(), 1e-13 * largest_N);
+    EXPECT_LT((plant.momentum() - F0).norm(), 1e-15);
+  }
+  // Per-body poses are not kept in the plant's kinematics (kinematics() says so): NaN, not stale values.
+  EXPECT_TRUE(plant.kinematics().p_NCm[1].array().isNaN().all());
+  EXPECT_TRUE(plant.kinematics().R_NL[0].array().isNaN().all());
+}
+
 TEST(Plant, BasePoseIntegrationIsFourthOrder) {
   const Robot robot = DefaultRobot();
   const Eigen::VectorXd ra = (Eigen::VectorXd(6) << 0.3, -0.2, 0.4, 0.5, -0.3, 0.2).finished();

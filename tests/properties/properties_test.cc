@@ -121,7 +121,8 @@ RC_GTEST_PROP(Momentum, BodyByBodyIsConservedAndJumpsByTheImpulse, ()) {
   const Eigen::VectorXd rw = Eigen::VectorXd::NullaryExpr(robot.num_wheels(), [] { return *InRange(-1.0, 1.0); });
   for (int n = 0; n < 100; ++n) {
     plant.Step(ra, rb, rw, 1e-3);
-    const Kinematics& kin = plant.kinematics();
+    Kinematics kin(robot);  // a sweep of its own at the plant's state
+    ComputeKinematics(robot, plant.state(), &kin);
     double largest = 0.0;
     const Vector6d bodies = MomentumBodyByBody(robot, kin, plant.velocity(), &largest);
     const double scale = std::max({largest, F0.norm(), 1.0});
@@ -133,6 +134,7 @@ RC_GTEST_PROP(Momentum, BodyByBodyIsConservedAndJumpsByTheImpulse, ()) {
       RC_ASSERT((plant.momentum().head<3>() - (F0.head<3>() + d.linear_impulse)).norm() <= 1e-14 * scale);
     }
     RC_ASSERT((bodies - plant.momentum()).norm() <= 1e-12 * scale);
+    RC_ASSERT(plant.MomentumResidual() <= 1e-12 * scale);  // the plant's own check, summed in B
   }
 }
 
