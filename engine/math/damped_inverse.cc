@@ -49,7 +49,7 @@ Eigen::Matrix<double, N, N> GaussJordanInverse(const SmallMatrix& A_in) {
     for (int i = k + 1; i < N; ++i) {
       if (std::abs(M(i, k)) > std::abs(M(pivot, k))) pivot = i;
     }
-    M.row(k).swap(M.row(pivot));
+    if (pivot != k) M.row(k).swap(M.row(pivot));
     const double scale = 1.0 / M(k, k);
     M.row(k) *= scale;
     for (int i = 0; i < N; ++i) {

@@ -63,8 +63,9 @@ void SetTrigByAngleAddition(const Robot& robot, ArmId id, const Kinematics& star
     const double d = delta[i], d2 = d * d;
     double cos_d, sin_d;
     if (std::abs(d) <= 1e-2) {  // next terms d^9 / 9! and d^10 / 10!: below 1e-22 relative
-      sin_d = d * (1.0 - d2 / 6.0 * (1.0 - d2 / 20.0 * (1.0 - d2 / 42.0)));
-      cos_d = 1.0 - d2 / 2.0 * (1.0 - d2 / 12.0 * (1.0 - d2 / 30.0 * (1.0 - d2 / 56.0)));
+      // Horner's form with the reciprocals folded at compile time: multiplications, no divisions.
+      sin_d = d * (1.0 - d2 * (1.0 / 6.0) * (1.0 - d2 * (1.0 / 20.0) * (1.0 - d2 * (1.0 / 42.0))));
+      cos_d = 1.0 - d2 * 0.5 * (1.0 - d2 * (1.0 / 12.0) * (1.0 - d2 * (1.0 / 30.0) * (1.0 - d2 * (1.0 / 56.0))));
     } else {
       cos_d = std::cos(d);
       sin_d = std::sin(d);
