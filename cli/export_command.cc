@@ -73,6 +73,7 @@ std::string WideCsv(const Ledger& ledger) {
     for (std::size_t k = 0; c.vector && k < c.size; ++k) header.push_back(fmt::format("{}[{}]{}", c.parameter, k, unit));
   }
   header.push_back("u");
+  header.push_back("margins");
   for (const MetricDef& m : NumericMetrics()) header.push_back(m.name + UnitSuffix(m.unit));
   for (const TextMetricDef& m : TextMetrics()) header.push_back(m.name);
   std::set<std::string> distinct;
@@ -92,7 +93,7 @@ std::string WideCsv(const Ledger& ledger) {
       const nlohmann::ordered_json value = inputs[r].contains(c.parameter) ? inputs[r].at(c.parameter) : nlohmann::ordered_json();
       for (std::size_t k = 0; k < c.size; ++k) out += "," + (value.is_array() ? Number(value.at(k)) : Number(value));
     }
-    out += "," + Field(row.u);
+    out += "," + Field(row.u) + "," + Field(row.margins);
     for (const double x : row.metrics) out += "," + Number(x);
     for (const std::string& text : row.texts) out += "," + Field(text);
     out += "\n";

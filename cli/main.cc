@@ -237,6 +237,10 @@ int ReplayCommand(const std::string& dir, long long trial, const std::string& ou
     }
   }
   if (now.outcome != stored->outcome || now.inputs != stored->inputs || now.u != stored->u) ++differences;
+  if (!stored->margins.empty() && now.margins != stored->margins) {
+    std::printf("differs: margins stored %s, replayed %s\n", stored->margins.c_str(), now.margins.c_str());
+    ++differences;
+  }
   std::printf(differences == 0 ? "bit-for-bit identical to the stored row\n" : "%d differences from the stored row\n", differences);
   return differences == 0 ? 0 : 1;
 }

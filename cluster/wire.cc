@@ -39,7 +39,7 @@ struct Reader {
 std::string Encode(const TrialOutput& output) {
   const Ledger::Row& r = output.row;
   std::string out;
-  out.reserve(256 + r.inputs.size() + r.u.size() + output.series.size() + 8 * r.metrics.size());
+  out.reserve(256 + r.inputs.size() + r.u.size() + r.margins.size() + output.series.size() + 8 * r.metrics.size());
   Put<std::int64_t>(&out, r.trial);
   PutString(&out, r.outcome);
   PutString(&out, r.detail);
@@ -49,6 +49,7 @@ std::string Encode(const TrialOutput& output) {
   for (const double x : r.metrics) Put<double>(&out, x);
   Put<std::uint64_t>(&out, r.texts.size());
   for (const std::string& text : r.texts) PutString(&out, text);
+  PutString(&out, r.margins);
   PutString(&out, output.series);
   return out;
 }
@@ -68,6 +69,7 @@ TrialOutput Decode(const std::string& bytes) {
   const std::uint64_t texts = in.Get<std::uint64_t>();
   if (texts > bytes.size()) throw std::runtime_error("MPI message malformed");
   for (std::uint64_t i = 0; i < texts; ++i) r.texts.push_back(in.GetString());
+  r.margins = in.GetString();
   output.series = in.GetString();
   if (in.at != bytes.size()) throw std::runtime_error("MPI message has trailing bytes");
   return output;

@@ -1,6 +1,7 @@
 #include "campaign/campaign.h"
 
 #include <algorithm>
+#include <cmath>
 #include <fmt/ranges.h>
 #include <limits>
 #include <regex>
@@ -23,6 +24,14 @@ bool Requirement::Holds(double x) const {
 }
 
 bool Requirement::HoldsFor(const ScenarioMetrics& m) const { return Holds(NumericMetrics()[column].get(m)); }
+
+double Requirement::Margin(double x) const {
+  if (std::isnan(x)) return -std::numeric_limits<double>::infinity();
+  const bool below = op[0] == '<';
+  if (!(value > 0.0)) return below ? value - x : x - value;
+  const double decades = std::log10(std::max(x, std::numeric_limits<double>::min()) / value);
+  return below ? -decades : decades;
+}
 
 std::string HashText(const std::string& text) {
   std::uint64_t h = 0xcbf29ce484222325ULL;

@@ -24,6 +24,12 @@ struct Requirement {
   bool Holds(double x) const;
   /// Whether a trial's metrics meet it.
   bool HoldsFor(const ScenarioMetrics& m) const;
+  /// The continuous margin g of the metric's value x: met iff g > 0 (at the threshold itself g = 0,
+  /// which "<=" and ">=" count as met). For a threshold c > 0 in decades, so that every decade counts
+  /// alike: log10(c / x) for "<", log10(x / c) for ">", x floored at the smallest normal double (a
+  /// metric of exactly 0 is 308 decades inside "< c"); for c <= 0 in the metric's unit: c - x, x - c.
+  /// NaN (the metric undefined) gives -infinity, the lowest margin, as a trial that did not finish.
+  double Margin(double x) const;
 };
 
 /// Which trials keep their full time series: failures, the worst `worst_count` by `worst_metric`

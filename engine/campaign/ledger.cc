@@ -75,6 +75,7 @@ Ledger::Ledger(const std::string& dir, const Campaign& campaign, bool fresh)
     throw InputError(path_ + ": holds another campaign (hash " + hash + ", this file's is " + campaign.hash +
                      "): the campaign, its scenario or its robot files changed. Rerun with --fresh to start afresh, or use another --out");
   }
+  if (!has_margins_) AddMargins(campaign);
   if (hash.empty()) {
     SQLite::Transaction t(*db_);
     SetManifest("campaign_name", campaign.name);
@@ -121,10 +122,11 @@ bool Ledger::Writable(const std::string& dir) {
   return access(dir.c_str(), W_OK) == 0 && (access(path.c_str(), W_OK) == 0 || access(path.c_str(), F_OK) != 0);
 }
 
-void Ledger::CheckSchema() const {
+void Ledger::CheckSchema() {
   std::set<std::string> columns;
   SQLite::Statement q(*db_, "PRAGMA table_info(trials)");
   while (q.executeStep()) columns.insert(q.getColumn(1).getString());
+  has_margins_ = columns.count("margins") == 1;
   if (columns.count("u") == 0) {
     throw InputError(path_ + ": written by an older dasr, before trials were points u of the input space (no column u); "
                      "its rows would not be this version's: rerun its campaign with --fresh");
@@ -153,13 +155,32 @@ std::string MetricColumnList() {
 
 Ledger::~Ledger() = default;
 
+void Ledger::AddMargins(const Campaign& campaign) {
+  const std::vector<Row> rows = SelectRows("1");
+  SQLite::Transaction t(*db_);
+  db_->exec("ALTER TABLE trials ADD COLUMN margins TEXT NOT NULL DEFAULT ''");
+  SQLite::Statement update(*db_, "UPDATE trials SET margins = ? WHERE trial = ?");
+  for (const Row& r : rows) {
+    TrialOutcome outcome = TrialOutcome::kNumericalFailure;
+    for (TrialOutcome o : {TrialOutcome::kPass, TrialOutcome::kRequirementViolated}) {
+      if (r.outcome == ToString(o)) outcome = o;
+    }
+    update.reset();
+    update.bind(1, MarginsJson(Margins(campaign, outcome, r.metrics)));
+    update.bind(2, static_cast<int64_t>(r.trial));
+    update.exec();
+  }
+  t.commit();
+  has_margins_ = true;
+}
+
 void Ledger::CreateSchema() {
   db_->exec("CREATE TABLE IF NOT EXISTS manifest (key TEXT PRIMARY KEY, value TEXT NOT NULL)");
   std::string columns;
   for (const MetricDef& m : NumericMetrics()) columns += fmt::format(", {} REAL", m.name);
   for (const TextMetricDef& m : TextMetrics()) columns += fmt::format(", {} TEXT", m.name);
   db_->exec("CREATE TABLE IF NOT EXISTS trials (trial INTEGER PRIMARY KEY, outcome TEXT NOT NULL, detail TEXT NOT NULL, "
-            "inputs TEXT NOT NULL, u TEXT NOT NULL" + columns + ")");
+            "inputs TEXT NOT NULL, u TEXT NOT NULL" + columns + ", margins TEXT NOT NULL DEFAULT '')");
   db_->exec("CREATE TABLE IF NOT EXISTS series (trial INTEGER PRIMARY KEY, csv TEXT NOT NULL)");
 }
 
@@ -195,7 +216,7 @@ std::vector<std::int64_t> Ledger::TrialList(const std::string& sql, int limit) c
 std::vector<std::int64_t> Ledger::DoneTrials() const { return TrialList("SELECT trial FROM trials ORDER BY trial"); }
 
 Ledger::Row Ledger::RowOf(const TrialRecord& r) {
-  Row row{r.index, ToString(r.outcome), r.detail, r.inputs_json, UJson(r.u), {}, {}};
+  Row row{r.index, ToString(r.outcome), r.detail, r.inputs_json, UJson(r.u), {}, {}, MarginsJson(r.margins)};
   for (const MetricDef& m : NumericMetrics()) row.metrics.push_back(m.get(r.metrics));
   for (const TextMetricDef& m : TextMetrics()) row.texts.push_back(m.get(r.metrics));
   return row;
@@ -206,7 +227,7 @@ void Ledger::InsertRow(const Row& r) {
     std::string marks;
     for (std::size_t i = 0; i < NumericMetrics().size() + TextMetrics().size(); ++i) marks += ", ?";
     insert_row_ = std::make_unique<SQLite::Statement>(*db_, "INSERT OR REPLACE INTO trials (trial, outcome, detail, inputs, u" +
-                                                                MetricColumnList() + ") VALUES (?, ?, ?, ?, ?" + marks + ")");
+                                                                MetricColumnList() + ", margins) VALUES (?, ?, ?, ?, ?" + marks + ", ?)");
   }
   SQLite::Statement& q = *insert_row_;
   q.reset();
@@ -221,6 +242,7 @@ void Ledger::InsertRow(const Row& r) {
     else q.bind(k++);  // NULL: no such value (no singular interval, or a failed trial)
   }
   for (const std::string& text : r.texts) q.bind(k++, text);
+  q.bind(k++, r.margins);
   q.exec();
 }
 
@@ -258,7 +280,7 @@ std::vector<std::int64_t> Ledger::SeriesTrials() const { return TrialList("SELEC
 std::int64_t Ledger::SeriesCount() const { return db_->execAndGet("SELECT COUNT(*) FROM series").getInt64(); }
 
 std::string Ledger::ExportCsv() const {
-  std::string out = "trial,outcome,detail,inputs,u";
+  std::string out = "trial,outcome,detail,inputs,u,margins";
   for (const MetricDef& m : NumericMetrics()) out += std::string(",") + m.name;
   for (const TextMetricDef& m : TextMetrics()) out += std::string(",") + m.name;
   out += "\n";
@@ -272,7 +294,7 @@ std::string Ledger::ExportCsv() const {
     return o;
   };
   for (const Row& r : Rows()) {
-    out += fmt::format("{},{},{},{},{}", r.trial, r.outcome, quote(r.detail), quote(r.inputs), quote(r.u));
+    out += fmt::format("{},{},{},{},{},{}", r.trial, r.outcome, quote(r.detail), quote(r.inputs), quote(r.u), quote(r.margins));
     for (const double x : r.metrics) out += std::isnan(x) ? "," : fmt::format(",{:.17g}", x);  // NaN: stored as NULL
     for (const std::string& text : r.texts) out += "," + text;
     out += "\n";
@@ -333,19 +355,21 @@ void Ledger::StoreFit(const std::string& channel, int n, double alpha, double al
 }
 
 std::vector<Ledger::Row> Ledger::SelectRows(const std::string& where, std::int64_t trial) const {
-  SQLite::Statement q(*db_, "SELECT trial, outcome, detail, inputs, u" + MetricColumnList() + " FROM trials WHERE " + where +
-                                " ORDER BY trial");
+  SQLite::Statement q(*db_, "SELECT trial, outcome, detail, inputs, u" + MetricColumnList() +
+                                (has_margins_ ? ", margins" : "") + " FROM trials WHERE " + where + " ORDER BY trial");
   if (trial >= 0) q.bind(1, static_cast<int64_t>(trial));
   std::vector<Row> rows;
   const int n = static_cast<int>(NumericMetrics().size());
   while (q.executeStep()) {
     Row r{q.getColumn(0).getInt64(), q.getColumn(1).getString(), q.getColumn(2).getString(), q.getColumn(3).getString(),
-          q.getColumn(4).getString(), {}, {}};
+          q.getColumn(4).getString(), {}, {}, {}};
     for (int i = 0; i < n; ++i) {
       const SQLite::Column c = q.getColumn(5 + i);
       r.metrics.push_back(c.isNull() ? std::numeric_limits<double>::quiet_NaN() : c.getDouble());
     }
-    for (int i = 0; i < static_cast<int>(TextMetrics().size()); ++i) r.texts.push_back(q.getColumn(5 + n + i).getString());
+    const int texts = static_cast<int>(TextMetrics().size());
+    for (int i = 0; i < texts; ++i) r.texts.push_back(q.getColumn(5 + n + i).getString());
+    if (has_margins_) r.margins = q.getColumn(5 + n + texts).getString();
     rows.push_back(std::move(r));
   }
   return rows;

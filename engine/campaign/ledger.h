@@ -71,6 +71,7 @@ class Ledger {
     std::string u;  ///< the trial's point of the input space, a JSON array (replayed bit for bit)
     std::vector<double> metrics;
     std::vector<std::string> texts;
+    std::string margins;  ///< MarginsJson of the trial's requirement margins (empty: an old reader's ledger)
   };
   /// The row a finished trial stores.
   static Row RowOf(const TrialRecord& record);
@@ -99,7 +100,12 @@ class Ledger {
  private:
   void CreateSchema();
   /// Demands every metric column (a ledger of another dasr version is an InputError).
-  void CheckSchema() const;
+  // Checks the trials table's columns; has_margins_ says whether it has the margins column.
+  void CheckSchema();
+  // Adds the margins column to a ledger written before margins were stored, each row's from its
+  // stored outcome and metrics (trial.h, Margins).
+  void AddMargins(const Campaign& campaign);
+  bool has_margins_ = true;
   /// The trial indices `sql` selects; `limit` >= 0 binds its one placeholder (a LIMIT).
   std::vector<std::int64_t> TrialList(const std::string& sql, int limit = -1) const;
   /// The rows `where` selects (an SQL condition on `trial`, or "1"), ordered by trial.

@@ -1,5 +1,7 @@
 #include "campaign/trial.h"
 
+#include <limits>
+#include <nlohmann/json.hpp>
 
 #include "campaign/metrics.h"
 #include "campaign/input_space.h"
@@ -32,6 +34,7 @@ TrialRecord EvaluateTrial(const Campaign& campaign, const Eigen::VectorXd& u, bo
     record.outcome = TrialOutcome::kNumericalFailure;
     record.detail = (built ? "sampled scenario is invalid: " : "sampled robot is not physical: ") + why;
     record.metrics = UnrunMetrics();
+    record.margins = Margins(campaign, record.outcome, {});
     return record;
   }
   RunOptions options;
@@ -52,7 +55,23 @@ TrialRecord EvaluateTrial(const Campaign& campaign, const Eigen::VectorXd& u, bo
     }
     record.outcome = record.detail.empty() ? TrialOutcome::kPass : TrialOutcome::kRequirementViolated;
   }
+  std::vector<double> values;
+  for (const MetricDef& m : NumericMetrics()) values.push_back(m.get(record.metrics));
+  record.margins = Margins(campaign, record.outcome, values);
   return record;
+}
+
+std::vector<double> Margins(const Campaign& campaign, TrialOutcome outcome, const std::vector<double>& metrics) {
+  const bool finished = outcome == TrialOutcome::kPass || outcome == TrialOutcome::kRequirementViolated;
+  std::vector<double> margins;
+  for (const Requirement& r : campaign.requirements) {
+    margins.push_back(finished ? r.Margin(metrics[r.column]) : -std::numeric_limits<double>::infinity());
+  }
+  return margins;
+}
+
+std::string MarginsJson(const std::vector<double>& margins) {
+  return nlohmann::json(margins).dump();  // nlohmann writes a non-finite number as null
 }
 
 TrialRecord RunTrial(const Campaign& campaign, std::int64_t index, bool record_series) {

@@ -20,6 +20,9 @@ struct TrialRecord {
   std::string inputs_json;  ///< the as-applied values, {"parameter": value or [values]}
   Eigen::VectorXd u;        ///< the point of the input space it ran (campaign.inputs), standard normal
   ScenarioMetrics metrics;
+  /// Requirement::Margin of each of campaign.requirements, in order; -infinity for every one where the
+  /// trial did not finish (numerical failure, timed out).
+  std::vector<double> margins;
   std::vector<SeriesRow> series;  ///< when asked for
 };
 
@@ -30,6 +33,16 @@ struct TrialRecord {
 /// the wrong size or with a non-finite entry throws std::invalid_argument. Thread-safe. The
 /// record's index is -1: the caller names it.
 TrialRecord EvaluateTrial(const Campaign& campaign, const Eigen::VectorXd& u, bool record_series);
+
+/// Requirement::Margin of each of campaign.requirements for a trial with `outcome` and numeric metrics
+/// `metrics` (NumericMetrics() order; unread where it did not finish): -infinity for every one where it
+/// did not finish (numerical failure, timed out). What TrialRecord::margins holds, and what a ledger
+/// written before margins were stored gets from its rows.
+std::vector<double> Margins(const Campaign& campaign, TrialOutcome outcome, const std::vector<double>& metrics);
+
+/// A trial's margins as a JSON array in requirement order, each the shortest text that reads back to
+/// the same double; -infinity (did not finish, or the metric undefined) as null.
+std::string MarginsJson(const std::vector<double>& margins);
 
 /// Trial `index` of the campaign: its design's point u, then EvaluateTrial.
 TrialRecord RunTrial(const Campaign& campaign, std::int64_t index, bool record_series);

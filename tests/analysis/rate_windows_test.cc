@@ -150,7 +150,7 @@ TEST(RateWindows, ARateThatFollowsAPulsesTimingIsFlagged) {
   Ledger ledger(dir, c, /*fresh=*/true);
   for (int i = 0; i < c.trials; ++i) {
     Ledger::Row row{i, "pass", "", "", "[]", std::vector<double>(NumericMetrics().size(), NAN),
-                    std::vector<std::string>(TextMetrics().size(), "departure")};
+                    std::vector<std::string>(TextMetrics().size(), "departure"), "[]"};
     row.inputs = "{\"disturbances[0].start_s\": " + std::to_string(5.0 + 0.1 * i) + ", \"disturbances[0].duration_s\": 0.05}";
     row.metrics[MetricIndex("rate_base_position_per_s")] = 1.5 + 0.1 * i;
     row.metrics[MetricIndex("rate_base_position_window_start_s")] = 7.0;

@@ -212,7 +212,7 @@ TEST(Campaign, EveryTableMetricIsALedgerColumnARequirementAndTheSeriesHasItsNewC
   RunInto(c, dir, 2);
   const Ledger ledger(dir);
   const std::string csv = ledger.ExportCsv();
-  std::string header = "trial,outcome,detail,inputs,u";
+  std::string header = "trial,outcome,detail,inputs,u,margins";
   for (const MetricDef& m : NumericMetrics()) header += std::string(",") + m.name;
   for (const TextMetricDef& m : TextMetrics()) header += std::string(",") + m.name;
   EXPECT_EQ(csv.substr(0, csv.find('\n')), header);

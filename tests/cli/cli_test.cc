@@ -94,13 +94,13 @@ TEST(Cli, ScenarioJsonKeysAreTheLedgersMetricColumns) {
   std::stringstream cells(header);
   for (std::string cell; std::getline(cells, cell, ',');) columns.push_back(cell);
   ASSERT_GT(columns.size(), 6u);
-  ASSERT_EQ(std::vector<std::string>(columns.begin(), columns.begin() + 5),
-            (std::vector<std::string>{"trial", "outcome", "detail", "inputs", "u"}));
+  ASSERT_EQ(std::vector<std::string>(columns.begin(), columns.begin() + 6),
+            (std::vector<std::string>{"trial", "outcome", "detail", "inputs", "u", "margins"}));
   const Result run = Dasr("scenario S1 --json");
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const nlohmann::json j = nlohmann::json::parse(run.output);
   std::set<std::string> keys;
-  for (std::size_t i = 5; i < columns.size(); ++i) {
+  for (std::size_t i = 6; i < columns.size(); ++i) {
     std::string key = columns[i];
     for (const char* end : {"_start_s", "_end_s"}) {
       const std::string suffix = end;

@@ -14,7 +14,8 @@ bool SameBits(double a, double b) { return std::memcmp(&a, &b, sizeof(double)) =
 
 TEST(Wire, TrialOutputsRoundTripBitForBit) {
   TrialOutput a;
-  a.row = {42, "requirement_violated", "max_position_error_m < 2e-3", "{\"x\": [1, 2]}", "[0.5,-1.25]", {}, {"balance_arm_singular", "", "floor"}};
+  a.row = {42, "requirement_violated", "max_position_error_m < 2e-3", "{\"x\": [1, 2]}", "[0.5,-1.25]", {}, {"balance_arm_singular", "", "floor"},
+           "[-2.5,null]"};
   a.row.metrics = {0.1, -0.0, std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
                    std::nextafter(1.0, 2.0), 5e-324};
   a.series = std::string("t_s,e\n0,1\n", 10) + std::string(1, '\0') + "tail";  // any bytes
@@ -28,6 +29,7 @@ TEST(Wire, TrialOutputsRoundTripBitForBit) {
   EXPECT_EQ(back[0].row.inputs, a.row.inputs);
   EXPECT_EQ(back[0].row.u, a.row.u);
   EXPECT_EQ(back[0].row.texts, a.row.texts);
+  EXPECT_EQ(back[0].row.margins, a.row.margins);
   EXPECT_EQ(back[0].series, a.series);
   ASSERT_EQ(back[0].row.metrics.size(), a.row.metrics.size());
   for (std::size_t i = 0; i < a.row.metrics.size(); ++i) EXPECT_TRUE(SameBits(back[0].row.metrics[i], a.row.metrics[i])) << i;
