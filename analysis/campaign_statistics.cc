@@ -17,9 +17,18 @@ CampaignStatistics ComputeCampaignStatistics(const Campaign& campaign, const std
   if (s.n == 0) return s;
   s.passed = std::count_if(rows.begin(), rows.end(), [](const Ledger::Row& r) { return r.outcome == "pass"; });
   s.pass = ClopperPearson(s.passed, s.n, confidence);
-  for (const Requirement& req : campaign.requirements) {
+  std::vector<std::vector<double>> margins;
+  for (const Ledger::Row& r : rows) margins.push_back(Ledger::MarginsOf(campaign, r));
+  for (std::size_t k = 0; k < campaign.requirements.size(); ++k) {
+    const Requirement& req = campaign.requirements[k];
     RequirementVerdict v{req.text, 0, s.n, {}, 0.0};
-    for (const Ledger::Row& r : rows) v.met += req.Holds(r.metrics[req.column]) ? 1 : 0;
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      v.met += req.Holds(rows[i].metrics[req.column]) ? 1 : 0;
+      if (margins[i][k] < v.lowest_margin || v.lowest_margin_trial < 0) {
+        v.lowest_margin = margins[i][k];
+        v.lowest_margin_trial = rows[i].trial;
+      }
+    }
     v.rate = ClopperPearson(v.met, s.n, confidence);
     v.lower_bound = LowerBound(v.met, s.n, confidence);
     s.requirements.push_back(v);

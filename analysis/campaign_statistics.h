@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
@@ -18,6 +19,10 @@ struct RequirementVerdict {
   std::int64_t met = 0, n = 0;
   Proportion rate;
   double lower_bound = 0.0;
+  /// The lowest margin over the trials (Requirement::Margin; -infinity where a trial did not finish)
+  /// and the first trial that has it.
+  double lowest_margin = std::numeric_limits<double>::infinity();
+  std::int64_t lowest_margin_trial = -1;
 };
 
 /// One metric's finite values and their summaries.

@@ -43,7 +43,9 @@ std::string CampaignStatsJson(const std::string& dir, double confidence) {
   j["requirements"] = Json::array();
   for (const analysis::RequirementVerdict& v : s.requirements) {
     j["requirements"].push_back({{"requirement", v.text}, {"met", v.met}, {"n", v.n}, {"at_least", v.lower_bound},
-                                 {"rate", ProportionJson(v.rate)}});
+                                 {"rate", ProportionJson(v.rate)},
+                                 {"lowest_margin", v.lowest_margin},  // minus infinity: null
+                                 {"lowest_margin_trial", v.lowest_margin_trial}});
   }
   j["failure_free_trials_for_99_percent"] = analysis::TrialsNeeded(0.99, confidence);
   j["metrics"] = Json::array();
@@ -79,6 +81,10 @@ std::string CampaignStatsText(const std::string& dir, double confidence) {
   }
   out += fmt::format("  (0 failures in N trials proves 'met in >= 99%' at {:.0f}% confidence once N >= {})\n", 100 * confidence,
                      analysis::TrialsNeeded(0.99, confidence));
+  out += "lowest margins (decades against a threshold > 0, else the metric's unit; -inf: did not finish)\n";
+  for (const analysis::RequirementVerdict& v : s.requirements) {
+    out += fmt::format("  {:<40} {:.4g} (trial {})\n", v.text, v.lowest_margin, v.lowest_margin_trial);
+  }
 
   out += fmt::format("\n{:<28} {:>12} {:>12} {:>27} {:>12} {:>27}\n", "metric", "mean", "sd", "mean interval", "median",
                      "95th percentile [bounds]");

@@ -28,7 +28,7 @@ dasr_add_test(sampling_design_test SOURCES campaign/sampling_design_test.cc DEPS
 dasr_add_test(parameters_test SOURCES campaign/parameters_test.cc DEPS dasr::engine)
 dasr_add_test(trial_queue_test SOURCES campaign/trial_queue_test.cc DEPS dasr_test_support dasr::analysis)
 dasr_add_test(campaign_test SOURCES campaign/campaign_test.cc DEPS dasr_test_support dasr::analysis SQLiteCpp)
-dasr_add_test(margin_test SOURCES campaign/margin_test.cc DEPS dasr_test_support SQLiteCpp nlohmann_json::nlohmann_json)
+dasr_add_test(margin_test SOURCES campaign/margin_test.cc DEPS dasr_test_support dasr::analysis SQLiteCpp nlohmann_json::nlohmann_json)
 dasr_add_test(verdict_file_test SOURCES campaign/verdict_file_test.cc DEPS dasr_test_support dasr::analysis)
 dasr_add_test(properties_test SOURCES properties/properties_test.cc DEPS dasr::properties rapidcheck_gtest LABEL properties)
 dasr_add_test(statistics_test SOURCES analysis/statistics_test.cc DEPS dasr::analysis)

@@ -155,18 +155,22 @@ std::string MetricColumnList() {
 
 Ledger::~Ledger() = default;
 
+std::vector<double> Ledger::MarginsOf(const Campaign& campaign, const Row& row) {
+  TrialOutcome outcome = TrialOutcome::kNumericalFailure;  // or timed out: either did not finish
+  for (TrialOutcome o : {TrialOutcome::kPass, TrialOutcome::kRequirementViolated}) {
+    if (row.outcome == ToString(o)) outcome = o;
+  }
+  return Margins(campaign, outcome, row.metrics);
+}
+
 void Ledger::AddMargins(const Campaign& campaign) {
   const std::vector<Row> rows = SelectRows("1");
   SQLite::Transaction t(*db_);
   db_->exec("ALTER TABLE trials ADD COLUMN margins TEXT NOT NULL DEFAULT ''");
   SQLite::Statement update(*db_, "UPDATE trials SET margins = ? WHERE trial = ?");
   for (const Row& r : rows) {
-    TrialOutcome outcome = TrialOutcome::kNumericalFailure;
-    for (TrialOutcome o : {TrialOutcome::kPass, TrialOutcome::kRequirementViolated}) {
-      if (r.outcome == ToString(o)) outcome = o;
-    }
     update.reset();
-    update.bind(1, MarginsJson(Margins(campaign, outcome, r.metrics)));
+    update.bind(1, MarginsJson(MarginsOf(campaign, r)));
     update.bind(2, static_cast<int64_t>(r.trial));
     update.exec();
   }

@@ -75,6 +75,9 @@ class Ledger {
   };
   /// The row a finished trial stores.
   static Row RowOf(const TrialRecord& record);
+  /// The margins of a stored row of `campaign`, from its outcome and metrics (trial.h, Margins): what
+  /// its `margins` column holds, also for a ledger written before that column existed.
+  static std::vector<double> MarginsOf(const Campaign& campaign, const Row& row);
   void InsertRow(const Row& row);
   std::vector<Row> Rows() const;
   /// The stored row of one trial, if it is recorded.

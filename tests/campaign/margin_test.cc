@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <random>
 
+#include "analysis/campaign_statistics.h"
 #include "campaign/campaign.h"
 #include "campaign/ledger.h"
 #include "campaign/run_campaign.h"
@@ -86,11 +87,13 @@ TEST(Margin, EveryRowStoresItsMarginsAndATrialThatDidNotFinishHasTheLowest) {
   const std::vector<Ledger::Row> rows = Ledger(dir).Rows();
   ASSERT_EQ(static_cast<std::int64_t>(rows.size()), c.trials);
   int failed = 0, finished = 0;
+  std::int64_t first_failed = -1;
   for (const Ledger::Row& row : rows) {
     const nlohmann::json margins = nlohmann::json::parse(row.margins);
     ASSERT_EQ(margins.size(), 2u) << row.margins;
     if (row.outcome == "numerical_failure") {
       ++failed;
+      if (first_failed < 0) first_failed = row.trial;
       for (const auto& g : margins) EXPECT_TRUE(g.is_null()) << row.margins;
       continue;
     }
@@ -108,6 +111,13 @@ TEST(Margin, EveryRowStoresItsMarginsAndATrialThatDidNotFinishHasTheLowest) {
   }
   EXPECT_GT(failed, 0);
   EXPECT_GT(finished, 0);
+  // dasr stats' lowest margin: minus infinity at the first trial that did not finish.
+  const analysis::CampaignStatistics s = analysis::ComputeCampaignStatistics(c, rows, 0.9);
+  ASSERT_EQ(s.requirements.size(), 2u);
+  for (const analysis::RequirementVerdict& v : s.requirements) {
+    EXPECT_EQ(v.lowest_margin, -kInf) << v.text;
+    EXPECT_EQ(v.lowest_margin_trial, first_failed) << v.text;
+  }
 }
 
 TEST(Margin, ALedgerWrittenBeforeMarginsWereStoredGetsThemFromItsRowsWhenItIsResumed) {
