@@ -61,6 +61,7 @@ if(DASR_BUILD_TESTS)
   find_package(GTest REQUIRED)
   find_package(rapidcheck REQUIRED)
   find_package(orocos_kdl REQUIRED)
+  find_package(OpenTURNS CONFIG REQUIRED)  # the rare-event estimators' oracle
   add_subdirectory(properties)
   add_subdirectory(tests)
 endif()

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "campaign/input_space.h"
+#include "rare/subset_simulation.h"
 #include "scenario/scenario.h"
 
 namespace dasr {
@@ -67,6 +68,17 @@ struct Criterion {
   double confidence = 0.9;                 ///< 0 < confidence < 1
 };
 
+/// `[estimator]`: what a campaign's trials estimate and how their points are chosen. Monte Carlo
+/// (the default) runs `trials` independent design points; subset simulation (rare/subset_simulation.h)
+/// estimates P[requirement fails] level by level, each evaluated point a row (its level, chain, step
+/// and parent in the ledger's table estimator_points), trial indices by the algorithm's layout.
+struct Estimator {
+  enum class Method { kMonteCarlo, kSubset };
+  Method method = Method::kMonteCarlo;
+  int requirement = -1;  ///< index into Campaign::requirements whose margin the estimate is of
+  SubsetOptions subset;  ///< its seed is the campaign's; level 0 takes the design's points 0..N-1
+};
+
 /// The most trials a campaign may ask for: 2^32, the Sobol' design's limit, and far beyond what any
 /// machine runs. Checked at load, before anything is sized by the trial count.
 inline constexpr std::int64_t kMaxTrials = std::int64_t{1} << 32;
@@ -90,6 +102,7 @@ struct Campaign {
   Retention retention;
   EarlyStop early_stop;
   std::vector<Criterion> verdict;  ///< [verdict] / [[verdict]]: what `dasr run` exits 0 for; empty: none
+  Estimator estimator;  ///< [estimator]; with subset simulation, trials = SubsetMaxEvaluations
 };
 
 /// Parses and binds a campaign file (format: README "Campaign files"); the base scenario path is

@@ -1,0 +1,26 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <functional>
+#include <string>
+
+namespace dasr {
+
+/// A limit state g(u) in d standard normals (failure: g <= 0) with its exact failure probability:
+/// the rare-event estimators' test problems (Au & Beck 2001; Papaioannou et al. 2015).
+struct LimitState {
+  std::string name;
+  int dimension = 0;
+  std::function<double(const Eigen::VectorXd& u)> g;
+  double probability = 0.0;  ///< P[g(u) <= 0], in closed form or by quadrature to ~1e-12 relative
+};
+
+/// g = beta - sum(u) / sqrt(d): p = Phi(-beta).
+LimitState LinearLimitState(int d, double beta);
+/// g = 5 - 0.2 (u1 - u2)^2 - (u1 + u2) / sqrt(2): p = int phi(v) Phi(0.4 v^2 - 5) dv, by quadrature.
+LimitState ParabolicLimitState();
+/// The four-branch series system, g = min(3 + 0.1 (u1 - u2)^2 -/+ (u1 + u2) / sqrt 2,
+/// +/-(u1 - u2) + 7 / sqrt 2): p = 2 Phi(-3.5) + int_{|v| < 3.5} phi(v) 2 Phi(-(3 + 0.2 v^2)) dv.
+LimitState FourBranchLimitState();
+
+}  // namespace dasr
