@@ -21,6 +21,7 @@
 #include "campaign/metrics.h"
 #include "campaign/parameters.h"
 #include "campaign/run_campaign.h"
+#include "campaign/run_subset.h"
 #include "campaign/trial.h"
 #include "cli/dry_run.h"
 #include "cli/export_command.h"
@@ -147,6 +148,21 @@ int WriteReport(const std::string& dir, const std::string& out, double confidenc
   return 0;
 }
 
+// dasr run of a subset campaign: its levels, the rows' totals and the estimate (dasr stats prints it again).
+int RunSubsetCommand(const dasr::Campaign& campaign, const RunArgs& args, dasr::CampaignRunOptions options) {
+  if (!args.shard.empty()) throw dasr::InputError("--shard " + args.shard + ": a subset campaign's levels depend on each other: run it whole");
+  if (!args.junit.empty()) throw dasr::InputError("--junit judges a [verdict], which a subset campaign has none of");
+  options.threads = args.threads;
+  options.fresh = args.fresh;
+  std::printf("campaign %s: subset simulation of scenario %s, at most %lld trials, seed %llu -> %s\n", campaign.name.c_str(),
+              campaign.base.name.c_str(), static_cast<long long>(campaign.trials), static_cast<unsigned long long>(campaign.seed),
+              options.out_dir.c_str());
+  std::fflush(stdout);
+  const dasr::SubsetCampaignSummary summary = dasr::RunSubsetCampaign(campaign, options);
+  std::printf("%s\n%s", summary.run.Brief().c_str(), dasr::SubsetReport(campaign, summary.estimate, options.out_dir).c_str());
+  return summary.estimate.status == "incomplete" ? 1 : 0;
+}
+
 int RunCampaignCommand(const RunArgs& args) {
   if (args.list_parameters) {
     if (IsRoot()) std::fputs(dasr::FormatParameters(dasr::LoadScenario("S1")).c_str(), stdout);
@@ -167,6 +183,12 @@ int RunCampaignCommand(const RunArgs& args) {
       distributed ? dasr::cluster::LoadCampaignEverywhere(args.campaign, *mpi) : dasr::LoadCampaign(args.campaign);
   dasr::CampaignRunOptions options;
   options.out_dir = args.out.empty() ? "runs/" + campaign.name : args.out;
+  if (campaign.estimator.method == dasr::Estimator::Method::kSubset) {
+    if (distributed) {
+      throw dasr::InputError(campaign.source + ": [estimator] method = \"subset\" runs on one process's threads in this version: run it without mpirun");
+    }
+    return RunSubsetCommand(campaign, args, options);
+  }
   options.threads = args.threads;
   options.fresh = args.fresh;
   options.stop_rule = dasr::analysis::MakeEarlyStopRule;

@@ -1,27 +1,37 @@
 #include "cli/stats_command.h"
 
+#include <cmath>
 #include <fmt/format.h>
+#include <optional>
 #include <nlohmann/json.hpp>
 
 #include "analysis/campaign_statistics.h"
 #include "cli/json_interval.h"
 #include "campaign/metrics.h"
+#include "campaign/run_subset.h"
 
 namespace dasr {
 namespace {
 
 // The campaign a ledger holds and the statistics of its rows: what both forms print.
+// For a subset campaign, its estimate too.
 struct Stats {
   Campaign campaign;
   analysis::CampaignStatistics s;
+  std::optional<SubsetSummary> subset;
 };
 
 Stats Compute(const std::string& dir, double confidence) {
   const Ledger ledger(dir);
   Campaign campaign = StoredCampaign(ledger);
   analysis::CampaignStatistics s = analysis::ComputeCampaignStatistics(campaign, ledger.Rows(), confidence);
-  return {std::move(campaign), std::move(s)};
+  std::optional<SubsetSummary> subset;
+  if (campaign.estimator.method == Estimator::Method::kSubset) subset = StoredSubsetEstimate(campaign, ledger);
+  return {std::move(campaign), std::move(s), std::move(subset)};
 }
+
+constexpr const char* kNotASample =
+    "(a subset campaign's rows are points chosen level by level, not a random sample: their pass rates say nothing of the campaign's)\n";
 
 using Json = nlohmann::ordered_json;
 
@@ -29,17 +39,49 @@ Json ProportionJson(const analysis::Proportion& p) { return IntervalJson(p.estim
 
 Json QuantileJson(const analysis::QuantileInterval& q) { return IntervalJson(q.estimate, q.lower, q.upper); }
 
+Json SubsetJson(const Campaign& campaign, const SubsetSummary& e) {
+  const auto number = [](double x) { return std::isfinite(x) ? Json(x) : Json(nullptr); };
+  Json j{{"method", "subset"},
+         {"requirement", campaign.requirements[static_cast<std::size_t>(campaign.estimator.requirement)].text},
+         {"status", e.status},
+         {"probability", number(e.probability)},
+         {"cov", number(e.cov)},
+         {"confidence", campaign.estimator.subset.confidence},
+         {"lower", number(e.lower)},
+         {"upper", number(e.upper)},
+         {"trials", e.evaluations},
+         {"monte_carlo_equivalent_trials", number(e.monte_carlo_equivalent)},
+         {"levels", Json::array()},
+         {"failures", e.failures},
+         {"most_probable_failure_trial", e.most_probable_failure >= 0 ? Json(e.most_probable_failure) : Json(nullptr)},
+         {"most_probable_failure_norm_u", e.most_probable_failure >= 0 ? Json(e.most_probable_failure_norm) : Json(nullptr)}};
+  for (const SubsetLevel& L : e.levels) {
+    j["levels"].push_back({{"threshold", L.threshold}, {"probability", L.probability}, {"gamma", L.gamma}, {"cov", L.cov},
+                           {"acceptance", number(L.acceptance)}, {"trials_so_far", L.evaluations}});
+  }
+  return j;
+}
+
+std::string LowestMargins(const analysis::CampaignStatistics& s) {
+  std::string out = "lowest margins (decades against a threshold > 0, else the metric's unit; -inf: did not finish)\n";
+  for (const analysis::RequirementVerdict& v : s.requirements) {
+    out += fmt::format("  {:<40} {:.4g} (trial {})\n", v.text, v.lowest_margin, v.lowest_margin_trial);
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string CampaignStatsJson(const std::string& dir, double confidence) {
-  const auto [campaign, s] = Compute(dir, confidence);
+  const auto [campaign, s, subset] = Compute(dir, confidence);
   Json j;
   j["campaign"] = campaign.name;
   j["trials"] = campaign.trials;
   j["recorded"] = s.n;
   j["confidence"] = confidence;
   j["passed"] = s.passed;
-  j["pass_rate"] = s.n == 0 ? Json(nullptr) : ProportionJson(s.pass);
+  j["pass_rate"] = s.n == 0 || subset ? Json(nullptr) : ProportionJson(s.pass);
+  if (subset) j["estimate"] = SubsetJson(campaign, *subset);
   j["requirements"] = Json::array();
   for (const analysis::RequirementVerdict& v : s.requirements) {
     j["requirements"].push_back({{"requirement", v.text}, {"met", v.met}, {"n", v.n}, {"at_least", v.lower_bound},
@@ -68,10 +110,13 @@ std::string CampaignStatsJson(const std::string& dir, double confidence) {
 }
 
 std::string CampaignStatsText(const std::string& dir, double confidence) {
-  const auto [campaign, s] = Compute(dir, confidence);
+  const auto [campaign, s, subset] = Compute(dir, confidence);
   std::string out = fmt::format("campaign {}: {} of {} trials recorded; confidence {:.0f}%\n", campaign.name, s.n,
                                 campaign.trials, 100 * confidence);
   if (s.n == 0) return out;
+  if (subset) {
+    return out + SubsetReport(campaign, *subset, dir) + kNotASample + LowestMargins(s);
+  }
   out += fmt::format("pass rate {}/{} = {:.4f}, Clopper-Pearson interval [{:.4f}, {:.4f}]\n", s.passed, s.n, s.pass.estimate,
                      s.pass.lower, s.pass.upper);
   out += "\nrequirements\n";
@@ -81,10 +126,7 @@ std::string CampaignStatsText(const std::string& dir, double confidence) {
   }
   out += fmt::format("  (0 failures in N trials proves 'met in >= 99%' at {:.0f}% confidence once N >= {})\n", 100 * confidence,
                      analysis::TrialsNeeded(0.99, confidence));
-  out += "lowest margins (decades against a threshold > 0, else the metric's unit; -inf: did not finish)\n";
-  for (const analysis::RequirementVerdict& v : s.requirements) {
-    out += fmt::format("  {:<40} {:.4g} (trial {})\n", v.text, v.lowest_margin, v.lowest_margin_trial);
-  }
+  out += LowestMargins(s);
 
   out += fmt::format("\n{:<28} {:>12} {:>12} {:>27} {:>12} {:>27}\n", "metric", "mean", "sd", "mean interval", "median",
                      "95th percentile [bounds]");

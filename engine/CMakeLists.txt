@@ -26,6 +26,7 @@ add_library(dasr_engine STATIC
   campaign/metrics.cc
   campaign/parameters.cc
   campaign/run_campaign.cc
+  campaign/run_subset.cc
   campaign/sampling_design.cc
   campaign/trial.cc
   campaign/trial_queue.cc

@@ -65,16 +65,27 @@ Requirement ParseRequirement(TomlReader& root, const std::string& key, const std
 }
 
 // name, description, trials, seed and the wall-time budget.
+// Whether [estimator] asks for subset simulation (read again, in full, by ReadEstimator).
+bool SubsetEstimator(TomlReader& root) {
+  if (!root.Has("estimator")) return false;
+  TomlReader t = root.Table("estimator");
+  return t.Has("method") && t.Choice("method", {"monte_carlo", "subset"}) == "subset";
+}
+
 void ReadHeader(TomlReader& root, Campaign* c) {
   c->name = root.String("name");
   if (!std::regex_match(c->name, std::regex("^[A-Za-z0-9_.-]+$"))) {
     root.Fail("name", "use letters, digits, '_', '-', '.' only (it names the output folder)");
   }
   if (root.Has("description")) c->description = root.String("description");
-  const long long trials = root.Integer("trials");
-  if (trials <= 0) root.Fail("trials", "must be a positive number of trials");
-  if (trials > kMaxTrials) root.Fail("trials", fmt::format("must be at most {} (2^32, the Sobol' design's limit too)", kMaxTrials));
-  c->trials = trials;
+  if (SubsetEstimator(root)) {
+    if (root.Has("trials")) root.Fail("trials", "subset simulation sets its own trials ([estimator] samples_per_level, p0, max_levels): remove it");
+  } else {
+    const long long trials = root.Integer("trials");
+    if (trials <= 0) root.Fail("trials", "must be a positive number of trials");
+    if (trials > kMaxTrials) root.Fail("trials", fmt::format("must be at most {} (2^32, the Sobol' design's limit too)", kMaxTrials));
+    c->trials = trials;
+  }
   c->seed = static_cast<std::uint64_t>(root.Integer("seed", 0, std::numeric_limits<long long>::max()));
   if (root.Has("max_trial_wall_time_s")) c->max_trial_wall_time_s = root.PositiveNumber("max_trial_wall_time_s");
 }
@@ -139,6 +150,56 @@ double ReadFraction(TomlReader& t, const std::string& key) {
   return x;
 }
 
+// [estimator]: method = "monte_carlo" (the default) or "subset", with the subset options.
+void ReadEstimator(TomlReader& root, Campaign* c) {
+  if (!root.Has("estimator")) return;
+  TomlReader t = root.Table("estimator");
+  if (!t.Has("method") || t.Choice("method", {"monte_carlo", "subset"}) == "monte_carlo") {
+    t.Finish();
+    return;
+  }
+  Estimator& e = c->estimator;
+  e.method = Estimator::Method::kSubset;
+  if (c->requirements.empty()) t.Fail("method", "subset simulation estimates how often a requirement fails: the campaign has no requirements");
+  if (c->inputs.dimension() == 0) t.Fail("method", "subset simulation moves through the input space: the campaign has no dispersions");
+  if (t.Has("requirement")) {
+    const std::string text = t.String("requirement");
+    for (std::size_t i = 0; i < c->requirements.size(); ++i) {
+      if (c->requirements[i].text == text) e.requirement = static_cast<int>(i);
+    }
+    if (e.requirement < 0) t.Fail("requirement", "must be one of the campaign's requirements, written the same way");
+  } else if (c->requirements.size() == 1) {
+    e.requirement = 0;
+  } else {
+    t.Fail("requirement", "name the requirement whose failure probability to estimate (the campaign has several)");
+  }
+  SubsetOptions& o = e.subset;
+  o.seed = c->seed;
+  if (t.Has("p0")) {
+    o.p0 = ReadFraction(t, "p0");
+    if (std::abs(1.0 / o.p0 - std::round(1.0 / o.p0)) > 1e-9 / o.p0) t.Fail("p0", "1 / p0 must be a whole number (0.1, 0.2, 0.25, 0.5)");
+  }
+  if (t.Has("samples_per_level")) {
+    o.samples_per_level = static_cast<int>(t.Integer("samples_per_level", 2, 1 << 24));
+    const double chains = o.p0 * o.samples_per_level;
+    if (std::abs(chains - std::round(chains)) > 1e-9 * chains) {
+      t.Fail("samples_per_level", fmt::format("p0 samples_per_level (p0 = {}) must be a whole number of chains", o.p0));
+    }
+  }
+  if (t.Has("max_levels")) o.max_levels = static_cast<int>(t.Integer("max_levels", 1, 100));
+  if (t.Has("confidence")) o.confidence = ReadFraction(t, "confidence");
+  if (t.Has("sampler")) {
+    o.sampler = t.Choice("sampler", {"conditional", "metropolis"}) == "conditional" ? SubsetOptions::Sampler::kAdaptiveConditional
+                                                                                   : SubsetOptions::Sampler::kModifiedMetropolis;
+  }
+  CheckSubsetOptions(o, c->inputs.dimension());
+  c->trials = SubsetMaxEvaluations(o);
+  if (c->trials > kMaxTrials) t.Fail("max_levels", fmt::format("the levels would take more than {} trials", kMaxTrials));
+  if (root.Has("retention")) root.Fail("retention", "a subset campaign keeps no time series (dasr replay reruns any of its rows): remove it");
+  c->retention.failures = false;
+  t.Finish();
+}
+
 void ReadEarlyStop(TomlReader& root, Campaign* c) {
   if (!root.Has("early_stop")) return;
   TomlReader t = root.Table("early_stop");
@@ -188,6 +249,9 @@ void MakeDesign(TomlReader& root, Campaign* c) {
     if (kind != DesignKind::kRandom && c->early_stop.enabled) {
       t.Fail("design", "[early_stop] decides on a prefix of independent trials: use design = \"random\" with it");
     }
+    if (kind != DesignKind::kRandom && c->estimator.method == Estimator::Method::kSubset) {
+      t.Fail("design", "subset simulation's first level is plain Monte Carlo: use design = \"random\" with it");
+    }
     if (kind != DesignKind::kRandom && !c->verdict.empty()) {
       t.Fail("design", "[verdict] is proved by Clopper-Pearson bounds over independent trials: use design = \"random\" with it");
     }
@@ -213,12 +277,17 @@ Campaign ParseCampaign(const std::string& text, const std::string& source) {
   LoadBaseScenario(root, text, source, &c);
   BindInputs(root, &c);
   ReadRequirements(root, &c);
+  ReadEstimator(root, &c);
   ReadRetention(root, &c.retention);
   if (c.retention.failures || c.retention.worst_count > 0 || c.retention.random_count > 0) {
     DemandSeriesFits(c.base, source + ": [retention] keeps time series (failures = false keeps none)");
   }
   ReadEarlyStop(root, &c);
   ReadVerdict(root, &c);
+  if (c.estimator.method == Estimator::Method::kSubset && (c.early_stop.enabled || !c.verdict.empty())) {
+    root.Fail(c.early_stop.enabled ? "early_stop" : "verdict",
+              "judges independent trials, and a subset campaign's are not: remove it (the estimate has its own interval)");
+  }
   MakeDesign(root, &c);
   root.Finish();
   return c;

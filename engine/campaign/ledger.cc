@@ -186,6 +186,8 @@ void Ledger::CreateSchema() {
   db_->exec("CREATE TABLE IF NOT EXISTS trials (trial INTEGER PRIMARY KEY, outcome TEXT NOT NULL, detail TEXT NOT NULL, "
             "inputs TEXT NOT NULL, u TEXT NOT NULL" + columns + ", margins TEXT NOT NULL DEFAULT '')");
   db_->exec("CREATE TABLE IF NOT EXISTS series (trial INTEGER PRIMARY KEY, csv TEXT NOT NULL)");
+  db_->exec("CREATE TABLE IF NOT EXISTS estimator_points (trial INTEGER PRIMARY KEY, level INTEGER NOT NULL, "
+            "chain INTEGER NOT NULL, step INTEGER NOT NULL, parent INTEGER)");
 }
 
 void Ledger::SetManifest(const std::string& key, const std::string& value) {
@@ -248,6 +250,35 @@ void Ledger::InsertRow(const Row& r) {
   for (const std::string& text : r.texts) q.bind(k++, text);
   q.bind(k++, r.margins);
   q.exec();
+}
+
+void Ledger::InsertSubsetRow(const Row& row, const SubsetPoint& point) {
+  SQLite::Transaction t(*db_);
+  InsertRow(row);
+  SQLite::Statement q(*db_, "INSERT OR REPLACE INTO estimator_points (trial, level, chain, step, parent) VALUES (?, ?, ?, ?, ?)");
+  q.bind(1, static_cast<int64_t>(point.index));
+  q.bind(2, point.level);
+  q.bind(3, point.chain);
+  q.bind(4, point.step);
+  if (point.parent >= 0) q.bind(5, static_cast<int64_t>(point.parent)); else q.bind(5);
+  q.exec();
+  t.commit();
+}
+
+std::vector<SubsetPoint> Ledger::SubsetPoints() const {
+  std::vector<SubsetPoint> points;
+  if (!db_->tableExists("estimator_points")) return points;
+  SQLite::Statement q(*db_, "SELECT trial, level, chain, step, parent FROM estimator_points ORDER BY trial");
+  while (q.executeStep()) {
+    SubsetPoint p;
+    p.index = q.getColumn(0).getInt64();
+    p.level = q.getColumn(1).getInt();
+    p.chain = q.getColumn(2).getInt();
+    p.step = q.getColumn(3).getInt();
+    p.parent = q.getColumn(4).isNull() ? -1 : q.getColumn(4).getInt64();
+    points.push_back(std::move(p));
+  }
+  return points;
 }
 
 void Ledger::InsertSeries(std::int64_t trial, const std::string& csv) {

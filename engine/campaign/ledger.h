@@ -79,6 +79,11 @@ class Ledger {
   /// its `margins` column holds, also for a ledger written before that column existed.
   static std::vector<double> MarginsOf(const Campaign& campaign, const Row& row);
   void InsertRow(const Row& row);
+  /// Commits a row of subset simulation and its place in the algorithm (table estimator_points:
+  /// trial, level, chain, step, parent) in one transaction.
+  void InsertSubsetRow(const Row& row, const SubsetPoint& point);
+  /// The estimator_points rows (index and place; u empty), ordered by trial; none in a Monte Carlo ledger.
+  std::vector<SubsetPoint> SubsetPoints() const;
   std::vector<Row> Rows() const;
   /// The stored row of one trial, if it is recorded.
   std::optional<Row> StoredRow(std::int64_t trial) const;

@@ -183,15 +183,8 @@ TEST(Cli, AKilledCampaignResumesToTheRowsOfAnUninterruptedRun) {
   // The default campaign: 64 S1 trials, about 5 s on 2 threads. Kill it with SIGKILL part-way.
   const std::filesystem::path killed = TempDir("killed"), whole = TempDir("whole");
   const std::string campaign = dasr::testing::KillableCampaign();
-  const pid_t pid = fork();
+  const pid_t pid = dasr::testing::StartDasr({"run", campaign, "--threads", "2", "--out", killed.string()});
   ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    const int devnull = open("/dev/null", O_WRONLY);
-    dup2(devnull, 1);
-    dup2(devnull, 2);
-    execl(DASR_BINARY, DASR_BINARY, "run", campaign.c_str(), "--threads", "2", "--out", killed.c_str(), nullptr);
-    _exit(127);
-  }
   int rows = 0;
   for (int i = 0; i < 600 && rows < 8; ++i) {  // until some rows are committed (at most 60 s)
     usleep(100000);

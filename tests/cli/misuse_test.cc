@@ -58,22 +58,6 @@ std::string EditedScenario(const fs::path& dir, const std::string& from, const s
   return Write(dir / "scenario.toml", text);
 }
 
-// Starts `dasr ARGS...` with its output discarded; returns its pid.
-pid_t Start(const std::vector<std::string>& args) {
-  const pid_t pid = fork();
-  if (pid == 0) {
-    const int devnull = open("/dev/null", O_WRONLY);
-    dup2(devnull, 1);
-    dup2(devnull, 2);
-    std::vector<char*> argv{const_cast<char*>(DASR_BINARY)};
-    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    execv(DASR_BINARY, argv.data());
-    _exit(127);
-  }
-  return pid;
-}
-
 // Waits (at most 60 s) until `done` holds; false if it never did.
 template <typename Condition>
 bool WaitFor(Condition done) {
@@ -113,7 +97,7 @@ bool Kill(pid_t pid) {
 // Starts `dasr run` of the long_running campaign into `out` on one thread and waits for its first
 // committed row; returns its pid (-1, the run killed, if no row came within a minute).
 pid_t StartLongRun(const fs::path& out) {
-  const pid_t pid = Start({"run", TestCampaign("long_running"), "--threads", "1", "--no-report", "--out", out.string()});
+  const pid_t pid = dasr::testing::StartDasr({"run", TestCampaign("long_running"), "--threads", "1", "--no-report", "--out", out.string()});
   if (WaitFor([&] { return Rows(out) > 0; })) return pid;
   Kill(pid);
   return -1;
@@ -203,7 +187,7 @@ TEST(Misuse, ASecondWriterOfAFolderIsRefusedNamingTheFirst) {
   EXPECT_EQ(stats.exit_code, 0) << stats.output;
   ASSERT_TRUE(Kill(first)) << "the campaign ended before the test could see it running";
   // kill -9 leaves no stale lock: the campaign resumes (and stops again when killed).
-  const pid_t resumed = Start({"run", campaign, "--threads", "1", "--no-report", "--out", out.string()});
+  const pid_t resumed = dasr::testing::StartDasr({"run", campaign, "--threads", "1", "--no-report", "--out", out.string()});
   const int at_kill = Rows(out);
   EXPECT_TRUE(WaitFor([&] { return Rows(out) > at_kill; })) << "the resumed run recorded nothing";
   EXPECT_TRUE(Kill(resumed));

@@ -2,7 +2,9 @@
 
 // Running the dasr program (or any command) from a test, as a user would.
 
+#include <fcntl.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
@@ -11,6 +13,7 @@
 #include <functional>
 #include <iterator>
 #include <string>
+#include <vector>
 
 namespace dasr::testing {
 
@@ -33,6 +36,23 @@ inline Result RunCommand(const std::string& command) {
 #ifdef DASR_BINARY
 /// The dasr program under test with `args` (already shell-quoted where needed).
 inline Result Dasr(const std::string& args) { return RunCommand(std::string(DASR_BINARY) + " " + args); }
+
+/// Starts `dasr ARGS...` in the background with its output discarded; returns its pid (-1 if fork
+/// failed), for a test that kills it or waits for it.
+inline pid_t StartDasr(const std::vector<std::string>& args) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int devnull = open("/dev/null", O_WRONLY);
+    dup2(devnull, 1);
+    dup2(devnull, 2);
+    std::vector<char*> argv{const_cast<char*>(DASR_BINARY)};
+    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    execv(DASR_BINARY, argv.data());
+    _exit(127);
+  }
+  return pid;
+}
 #endif
 
 /// An empty path under the temporary directory, named for the test and for the test program's own

@@ -1,0 +1,37 @@
+#pragma once
+
+#include <string>
+
+#include "campaign/campaign.h"
+#include "campaign/ledger.h"
+#include "campaign/run_campaign.h"
+#include "rare/subset_simulation.h"
+
+namespace dasr {
+
+/// A subset campaign's run: the rows' totals and the estimate.
+struct SubsetCampaignSummary {
+  CampaignSummary run;
+  SubsetSummary estimate;
+};
+
+/// Runs the subset simulation of a campaign with `[estimator] method = "subset"` into the ledger of
+/// options.out_dir: each batch of points the algorithm asks for (all of level 0, then one step of
+/// every chain) is evaluated in parallel (oneTBB, EvaluateTrial), each row committed with its place
+/// as it finishes; points already in the ledger are read, not run. Killed at any moment it loses at
+/// most the trials in flight; run again it asks for the same points and ends with the rows of an
+/// uninterrupted run, for any thread count (the algorithm sees only the margins, which depend only
+/// on u). Throws InputError for a shard (the levels depend on each other) or a stored row whose u
+/// is not the point the algorithm asks for (the ledger of another dasr version).
+SubsetCampaignSummary RunSubsetCampaign(const Campaign& campaign, const CampaignRunOptions& options);
+
+/// The estimate from the ledger's rows alone (status "incomplete" where a row is missing: the run
+/// has not finished). Throws InputError as RunSubsetCampaign for a row of another point.
+SubsetSummary StoredSubsetEstimate(const Campaign& campaign, const Ledger& ledger);
+
+/// What the estimate says, in lines for people: the probability, its coefficient of variation and
+/// interval, the trials and the plain-Monte-Carlo trials they replace, each level, the failure
+/// samples and the most probable failure point, with the replay command for `dir`.
+std::string SubsetReport(const Campaign& campaign, const SubsetSummary& estimate, const std::string& dir);
+
+}  // namespace dasr
