@@ -160,6 +160,10 @@ int RunSubsetCommand(const dasr::Campaign& campaign, const RunArgs& args, dasr::
   std::fflush(stdout);
   const dasr::SubsetCampaignSummary summary = dasr::RunSubsetCampaign(campaign, options);
   std::printf("%s\n%s", summary.run.Brief().c_str(), dasr::SubsetReport(campaign, summary.estimate, options.out_dir).c_str());
+  if (args.report) {
+    std::fflush(stdout);
+    WriteReport(options.out_dir, "", 0.9);
+  }
   return summary.estimate.status == "incomplete" ? 1 : 0;
 }
 

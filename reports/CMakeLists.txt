@@ -10,7 +10,8 @@ add_library(dasr_reports STATIC
   report_data.cc
   report_figures.cc
   report_numbers.cc
-  report_pages.cc)
+  report_pages.cc
+  subset_section.cc)
 add_library(dasr::reports ALIAS dasr_reports)
 target_include_directories(dasr_reports PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/dasr>)
 target_link_libraries(dasr_reports PUBLIC dasr::analysis dasr::engine PRIVATE fmt::fmt nlohmann_json::nlohmann_json)

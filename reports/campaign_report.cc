@@ -17,6 +17,7 @@
 #include "reports/gnuplot.h"
 #include "reports/report_content.h"
 #include "reports/report_figures.h"
+#include "campaign/run_subset.h"
 #include "reports/report_numbers.h"
 #include "scenario/series_csv.h"
 
@@ -52,12 +53,33 @@ std::vector<Threshold> ThresholdsOf(const Campaign& campaign, const std::string&
   return out;
 }
 
+// A subset campaign's sentences: the estimate, and what its rows are.
+std::vector<std::string> SubsetFindings(const ReportContent& c) {
+  const SubsetSummary& e = c.subset->estimate;
+  const std::string& req = c.campaign.requirements[static_cast<std::size_t>(c.campaign.estimator.requirement)].text;
+  if (e.status == "incomplete") {
+    return {fmt::format("Subset simulation of \"{}\" has not finished: {} trials recorded; run the campaign again to go on.", req, e.evaluations)};
+  }
+  std::vector<std::string> out = {fmt::format(
+      "P[not ({})] = {:.3g} by subset simulation: {:.0f}% interval [{:.3g}, {:.3g}], coefficient of variation {:.2f}, from {} trials "
+      "(plain Monte Carlo would need {:.3g} for the same coefficient of variation).",
+      req, e.probability, 100 * c.campaign.estimator.subset.confidence, e.lower, e.upper, e.cov, e.evaluations, e.monte_carlo_equivalent)};
+  if (e.status == "max_levels") {
+    out.push_back(fmt::format("It stopped at max_levels = {} before p0 N points of a level failed: the estimate rests on {} failure samples.",
+                              c.campaign.estimator.subset.max_levels, e.failures.size()));
+  }
+  out.push_back("The rows are points chosen level by level, not a random sample: the distributions and correlations below "
+                "describe those points, not the campaign's trials.");
+  return out;
+}
+
 // The sentences at the top of the report.
 std::vector<std::string> Findings(const ReportContent& c) {
   std::vector<std::string> out;
   const analysis::CampaignStatistics& s = c.stats;
   const double conf = 100 * s.confidence;
   if (s.n == 0) return {"No trials are recorded yet."};
+  if (c.subset) return SubsetFindings(c);
   out.push_back(fmt::format("{} of {} trials pass every requirement: pass rate {:.1f}%, {:.0f}% interval [{:.1f}%, {:.1f}%].",
                             s.passed, s.n, 100 * s.pass.estimate, conf, 100 * s.pass.lower, 100 * s.pass.upper));
   const analysis::RequirementVerdict* weakest = nullptr;
@@ -134,6 +156,23 @@ std::vector<std::int64_t> WorstOrder(const Ledger& ledger, const std::vector<std
 }
 
 // `worst`: every trial with a key metric, largest first.
+// One trial's row as the report's tables show it: inputs in engineering units, the `shown` metrics
+// and the command that replays it.
+WorstTrial TrialEntry(const Ledger::Row& row, const std::vector<std::string>& shown, const ReportContent& c) {
+  WorstTrial w;
+  w.trial = row.trial;
+  w.outcome = row.outcome;
+  w.detail = row.detail;
+  const nlohmann::json inputs = nlohmann::json::parse(row.inputs);  // outlives the loop over its items
+  for (const auto& [name, value] : inputs.items()) {
+    w.inputs += (w.inputs.empty() ? "" : "; ") + name + " = " + Compact(value);
+  }
+  for (const std::string& m : shown) w.metrics.emplace_back(m, row.metrics[MetricIndex(m)]);
+  w.replay = ShellQuote(c.options.program) + " replay " + ShellQuote(fs::absolute(c.dir).lexically_normal().string()) + " " +
+             std::to_string(row.trial);
+  return w;
+}
+
 void GatherWorst(const Ledger& ledger, const std::vector<Ledger::Row>& rows, const std::vector<std::int64_t>& worst,
                  ReportContent* c) {
   const std::vector<std::int64_t> order = WorstOrder(ledger, worst, c);
@@ -144,20 +183,26 @@ void GatherWorst(const Ledger& ledger, const std::vector<Ledger::Row>& rows, con
   const std::string dir = fs::absolute(c->dir).lexically_normal().string();
   for (std::int64_t t : order) {
     const auto row = std::find_if(rows.begin(), rows.end(), [&](const Ledger::Row& r) { return r.trial == t; });
-    if (row == rows.end()) continue;
-    WorstTrial w;
-    w.trial = t;
-    w.outcome = row->outcome;
-    w.detail = row->detail;
-    const nlohmann::json inputs = nlohmann::json::parse(row->inputs);  // outlives the loop over its items
-    for (const auto& [name, value] : inputs.items()) {
-      w.inputs += (w.inputs.empty() ? "" : "; ") + name + " = " + Compact(value);
-    }
-    for (const std::string& m : shown) w.metrics.emplace_back(m, row->metrics[MetricIndex(m)]);
-    w.replay = ShellQuote(c->options.program) + " replay " + ShellQuote(dir) + " " + std::to_string(t);
-    c->worst.push_back(std::move(w));
+    if (row != rows.end()) c->worst.push_back(TrialEntry(*row, shown, *c));
   }
   c->export_command = ShellQuote(c->options.program) + " export " + ShellQuote(dir);
+}
+
+// A subset campaign's estimate from its rows, its most probable failure point and failure samples.
+void GatherSubset(const Ledger& ledger, const std::vector<Ledger::Row>& rows, ReportContent* c) {
+  if (c->campaign.estimator.method != Estimator::Method::kSubset) return;
+  SubsetContent s;
+  s.estimate = StoredSubsetEstimate(c->campaign, ledger);
+  const std::vector<std::string> shown = {c->campaign.requirements[static_cast<std::size_t>(c->campaign.estimator.requirement)].metric};
+  const auto entry = [&](std::int64_t t) {
+    const auto row = std::lower_bound(rows.begin(), rows.end(), t, [](const Ledger::Row& r, std::int64_t x) { return r.trial < x; });
+    return row != rows.end() && row->trial == t ? TrialEntry(*row, shown, *c) : WorstTrial{-1, "", "", "", {}, ""};
+  };
+  s.most_probable = s.estimate.most_probable_failure >= 0 ? entry(s.estimate.most_probable_failure) : WorstTrial{-1, "", "", "", {}, ""};
+  for (std::size_t i = 0; i < s.estimate.failures.size() && i < SubsetContent::kFailuresShown; ++i) {
+    s.failures.push_back(entry(s.estimate.failures[i]));
+  }
+  c->subset = std::move(s);
 }
 
 std::string ReadText(const std::string& path) {
@@ -213,6 +258,7 @@ std::vector<std::int64_t> ComputeContent(const Ledger& ledger, const std::vector
   ChooseDrivers(c);
   std::vector<std::int64_t> worst = ledger.Worst(c->key_metric, static_cast<int>(rows.size()));
   GatherWorst(ledger, rows, worst, c);
+  GatherSubset(ledger, rows, c);
   c->findings = Findings(*c);
   return worst;
 }
@@ -472,6 +518,14 @@ ReportSummary WriteCampaignReport(const std::string& dir, const ReportOptions& o
   const fs::path out = ReportFolder(dir, options.out_dir);
   const fs::path partial = MakePartialFolder(out);
   FigureScript figures{(partial / "figures").string(), ""};
+  if (c.subset && c.subset->estimate.status != "incomplete") {
+    figures.Add(&c,
+                {"subset_levels.svg", "Subset simulation: the levels against the trials spent",
+                 "Each point is a level's P[g <= b_l] (the product of the conditional probabilities so far) at the trials spent by "
+                 "its end, labelled with its threshold b_l on the margin; the last, in red, is the estimate with its interval.",
+                 "rare"},
+                SubsetFigure(figures.Svg("subset_levels.svg"), c.subset->estimate, c.campaign.estimator.subset.confidence));
+  }
   AddDistributionFigures(&c, &figures);
   AddEnvelopeFigure(ledger, worst, &c, &figures);
   AddRateFigure(&c, &figures);

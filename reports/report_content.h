@@ -4,6 +4,7 @@
 // (reports/report_pages.cc). Internal to reports/.
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,14 @@ struct RequirementFailures {
   std::vector<std::int64_t> drawn;   ///< the violating trials whose retained trace of `signal` is drawn
 };
 
+/// A subset campaign's estimate, from its rows (campaign/run_subset.h), and the trials it names.
+struct SubsetContent {
+  SubsetSummary estimate;
+  WorstTrial most_probable;        ///< the failed point nearest the origin (trial -1: none failed)
+  std::vector<WorstTrial> failures;  ///< the last level's failure samples, the first kFailuresShown
+  static constexpr std::size_t kFailuresShown = 20;
+};
+
 struct ReportContent {
   ReportOptions options;
   std::string dir;  ///< the campaign folder as given
@@ -65,6 +74,7 @@ struct ReportContent {
   std::vector<FailureGroup> failure_groups;    ///< most trials first
   std::vector<RequirementFailures> violated;   ///< the requirements violated at least once, most violations first
   std::vector<ReportFigure> figures;
+  std::optional<SubsetContent> subset;  ///< a subset campaign's ([estimator] method = "subset")
 };
 
 /// The report's figures as they are added: their entries in the content, one gnuplot script for all.

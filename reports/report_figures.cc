@@ -287,4 +287,33 @@ std::string ScatterFigure(const std::string& svg, const std::vector<ScatterPanel
   return s + fmt::format("set multiplot layout 1,{}\n", panels.size()) + plots + "unset multiplot\n";
 }
 
+std::string SubsetFigure(const std::string& svg, const SubsetSummary& e, double confidence) {
+  std::vector<double> trials, probability, threshold;
+  double p = 1.0;
+  for (const SubsetLevel& L : e.levels) {
+    p *= L.probability;
+    trials.push_back(static_cast<double>(L.evaluations));
+    probability.push_back(p);
+    threshold.push_back(L.threshold);
+  }
+  std::vector<double> extent = probability;
+  extent.push_back(e.lower);
+  extent.push_back(e.upper);
+  std::erase_if(extent, [](double x) { return !(x > 0.0); });
+  if (extent.empty()) extent = {1e-3, 1.0};
+  const auto [lo, hi] = Range(extent, true);
+  std::string s = Header(svg, 900, 420) + Axis('y', true) + Axis('x', false);
+  s += Block("levels", {trials, probability, threshold});
+  s += Block("estimate", {{static_cast<double>(e.evaluations)}, {e.probability}, {e.lower}, {e.upper}});
+  s += fmt::format("set yrange [{:.9g}:{:.9g}]\nset xrange [0:{:.9g}]\nset xlabel 'trials spent'\nset ylabel {}\n", lo, 2.5 * hi,
+                   1.08 * static_cast<double>(e.evaluations), Label("P[margin <= threshold of the level]"));
+  s += fmt::format(
+      "set key top right\n"
+      "plot $levels using 1:2 with linespoints lw 2 pt 7 lc rgb '{}' title {}, "
+      "$levels using 1:2:(sprintf('b = %.3g', $3)) with labels offset 0,1 font ',11' noenhanced notitle, "
+      "$estimate using 1:2:3:4 with yerrorbars lw 2 pt 5 ps 1.2 lc rgb '{}' title {}\n",
+      kBlue, Label("each level: P[g <= b_l]"), kRed, Label(fmt::format("estimate, {:.0f}% interval", 100 * confidence)));
+  return s;
+}
+
 }  // namespace dasr

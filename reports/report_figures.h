@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "analysis/campaign_rates.h"
+#include "rare/subset_simulation.h"
 #include "reports/report_data.h"
 
 namespace dasr {
@@ -59,5 +60,10 @@ struct ScatterPanel {
   double rho = 0.0;
 };
 std::string ScatterFigure(const std::string& svg, const std::vector<ScatterPanel>& panels);
+
+/// Subset simulation's levels: P[g <= b_l], the product of the conditional probabilities up to each
+/// level, against the trials spent by its end (log scale), each level's threshold b_l beside its
+/// point, and the estimate with its interval at the last.
+std::string SubsetFigure(const std::string& svg, const SubsetSummary& estimate, double confidence);
 
 }  // namespace dasr

@@ -11,6 +11,7 @@
 #include "reports/report_content.h"
 #include "reports/report_figures.h"
 #include "reports/report_numbers.h"
+#include "reports/subset_section.h"
 
 namespace dasr {
 namespace {
@@ -211,7 +212,7 @@ std::string ReportHtml(const ReportContent& c, const std::map<std::string, std::
                    HtmlEscape(c.findings.empty() ? "" : c.findings.front()));
   h += "<h2 id=\"findings\">What this campaign shows</h2>\n<ul>\n";
   for (const std::string& f : c.findings) h += "<li>" + HtmlEscape(f) + "</li>\n";
-  h += "</ul>\n<h2 id=\"verdicts\">Requirement verdicts</h2>\n" + Verdicts(c);
+  h += "</ul>\n" + (c.subset ? SubsetSectionHtml(c, Figures(c, svg, "rare")) : "<h2 id=\"verdicts\">Requirement verdicts</h2>\n" + Verdicts(c));
   h += "<h2 id=\"manifest\">What was run</h2>\n" + Manifest(c);
   h += "<h2 id=\"distributions\">Metric distributions</h2>\n" + Figures(c, svg, "metrics");
   h += "<h3>Every metric</h3>\n" + MetricTable(c);
@@ -237,10 +238,14 @@ std::string ReportMarkdown(const ReportContent& c) {
   auto e = MarkdownEscape;
   std::string m = "# Campaign " + e(c.campaign.name) + "\n\n";
   for (const std::string& f : c.findings) m += "- " + e(f) + "\n";
-  m += "\n## Requirement verdicts\n\n| requirement | met | claim at " + conf + " confidence | failure rate [" + conf + " interval] |\n|---|---|---|---|\n";
-  for (const analysis::RequirementVerdict& v : AllVerdicts(s)) {
-    m += fmt::format("| {} | {} / {} | met in >= {} of cases | {} [{}, {}] |\n", e(v.text), v.met, v.n, Percent(v.lower_bound),
-                     Percent(1 - v.rate.estimate), Percent(1 - v.rate.upper), Percent(1 - v.rate.lower));
+  if (c.subset) {
+    m += SubsetSectionMarkdown(c);
+  } else {
+    m += "\n## Requirement verdicts\n\n| requirement | met | claim at " + conf + " confidence | failure rate [" + conf + " interval] |\n|---|---|---|---|\n";
+    for (const analysis::RequirementVerdict& v : AllVerdicts(s)) {
+      m += fmt::format("| {} | {} / {} | met in >= {} of cases | {} [{}, {}] |\n", e(v.text), v.met, v.n, Percent(v.lower_bound),
+                       Percent(1 - v.rate.estimate), Percent(1 - v.rate.upper), Percent(1 - v.rate.lower));
+    }
   }
   m += "\n## What was run\n\n| | |\n|---|---|\n";
   for (const char* key : {"campaign_name", "campaign_source", "seed", "trials", "stopped_at", "program_version", "start_time",

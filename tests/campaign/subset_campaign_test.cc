@@ -164,6 +164,13 @@ TEST(SubsetCampaign, AKilledRunResumesToTheRowsOfAnUninterruptedOne) {
   const Result uninterrupted = Dasr("run " + file + " --threads 1 --out " + whole.string());
   ASSERT_EQ(uninterrupted.exit_code, 0) << uninterrupted.output;
   EXPECT_EQ(Contents(killed.string()), Contents(whole.string()));
+  // The resumed run wrote the report, with its section on the estimate and the levels' figure.
+  const std::string report = ReadAll(killed / "report" / "report.md");
+  EXPECT_NE(report.find("## Failure probability by subset simulation"), std::string::npos) << report;
+  EXPECT_NE(report.find("| most probable failure point sampled |"), std::string::npos) << report;
+  EXPECT_NE(report.find("by subset simulation: 90% interval"), std::string::npos) << report;
+  EXPECT_TRUE(std::filesystem::exists(killed / "report" / "figures" / "subset_levels.svg"));
+  EXPECT_NE(ReadAll(killed / "report" / "report.html").find("<h2 id=\"rare\">"), std::string::npos);
   const Result stats = Dasr("stats " + killed.string());
   EXPECT_EQ(stats.exit_code, 0) << stats.output;
   EXPECT_NE(stats.output.find("subset simulation of P[not (max_base_position_error_m < 9.5e-12)]"), std::string::npos) << stats.output;
