@@ -29,6 +29,7 @@
 #include "cli/list_command.h"
 #include "cli/params_command.h"
 #include "cluster/mpi_campaign.h"
+#include "cluster/mpi_subset.h"
 #include "cli/scenario_json.h"
 #include "cli/stats_command.h"
 #include "cli/verdict.h"
@@ -154,11 +155,17 @@ int RunSubsetCommand(const dasr::Campaign& campaign, const RunArgs& args, dasr::
   if (!args.junit.empty()) throw dasr::InputError("--junit judges a [verdict], which a subset campaign has none of");
   options.threads = args.threads;
   options.fresh = args.fresh;
-  std::printf("campaign %s: subset simulation of scenario %s, at most %lld trials, seed %llu -> %s\n", campaign.name.c_str(),
-              campaign.base.name.c_str(), static_cast<long long>(campaign.trials), static_cast<unsigned long long>(campaign.seed),
-              options.out_dir.c_str());
-  std::fflush(stdout);
-  const dasr::SubsetCampaignSummary summary = dasr::RunSubsetCampaign(campaign, options);
+  options.progress = IsRoot();
+  const bool distributed = mpi != nullptr && mpi->size() > 1;
+  if (IsRoot()) {
+    std::printf("campaign %s: subset simulation of scenario %s, at most %lld trials, seed %llu -> %s%s\n", campaign.name.c_str(),
+                campaign.base.name.c_str(), static_cast<long long>(campaign.trials), static_cast<unsigned long long>(campaign.seed),
+                options.out_dir.c_str(), distributed ? (" on " + std::to_string(mpi->size()) + " MPI ranks").c_str() : "");
+    std::fflush(stdout);
+  }
+  const dasr::SubsetCampaignSummary summary =
+      distributed ? dasr::cluster::RunSubsetCampaignMpi(campaign, options, *mpi) : dasr::RunSubsetCampaign(campaign, options);
+  if (!IsRoot()) return summary.estimate.status == "incomplete" ? 1 : 0;
   std::printf("%s\n%s", summary.run.Brief().c_str(), dasr::SubsetReport(campaign, summary.estimate, options.out_dir).c_str());
   if (args.report) {
     std::fflush(stdout);
@@ -187,12 +194,7 @@ int RunCampaignCommand(const RunArgs& args) {
       distributed ? dasr::cluster::LoadCampaignEverywhere(args.campaign, *mpi) : dasr::LoadCampaign(args.campaign);
   dasr::CampaignRunOptions options;
   options.out_dir = args.out.empty() ? "runs/" + campaign.name : args.out;
-  if (campaign.estimator.method == dasr::Estimator::Method::kSubset) {
-    if (distributed) {
-      throw dasr::InputError(campaign.source + ": [estimator] method = \"subset\" runs on one process's threads in this version: run it without mpirun");
-    }
-    return RunSubsetCommand(campaign, args, options);
-  }
+  if (campaign.estimator.method == dasr::Estimator::Method::kSubset) return RunSubsetCommand(campaign, args, options);
   options.threads = args.threads;
   options.fresh = args.fresh;
   options.stop_rule = dasr::analysis::MakeEarlyStopRule;

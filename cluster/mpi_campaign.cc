@@ -23,6 +23,7 @@
 
 #include "campaign/coordinator.h"
 #include "campaign/trial_pipeline.h"
+#include "cluster/mpi_messages.h"
 #include "cluster/wire.h"
 #include "common/builtin_files.h"
 #include "common/input_error.h"
@@ -56,23 +57,6 @@ bool Probe(int source, int tag, MPI_Status* status) {
   return flag != 0;
 }
 
-std::string ReceiveBytes(const MPI_Status& probed) {
-  int count = 0;
-  MPI_Get_count(&probed, MPI_BYTE, &count);
-  std::string bytes(static_cast<std::size_t>(count), '\0');
-  MPI_Recv(bytes.data(), count, MPI_BYTE, probed.MPI_SOURCE, probed.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-  return bytes;
-}
-
-// `text` as rank 0 has it, on every rank.
-std::string Broadcast(std::string text) {
-  std::uint64_t size = text.size();
-  MPI_Bcast(&size, 1, MPI_UINT64_T, 0, MPI_COMM_WORLD);
-  text.resize(size);
-  MPI_Bcast(text.data(), static_cast<int>(size), MPI_BYTE, 0, MPI_COMM_WORLD);
-  return text;
-}
-
 // `trials` as rank 0 has them, on every rank.
 std::vector<std::int64_t> BroadcastTrials(std::vector<std::int64_t> trials) {
   std::uint64_t size = trials.size();
@@ -80,26 +64,6 @@ std::vector<std::int64_t> BroadcastTrials(std::vector<std::int64_t> trials) {
   trials.resize(size);
   MPI_Bcast(trials.data(), static_cast<int>(size), MPI_INT64_T, 0, MPI_COMM_WORLD);
   return trials;
-}
-
-// Runs `f` on rank 0: "" if it succeeded, else the error as "I<message>" for an InputError (exit
-// code 2) or "E<message>" for any other failure (exit code 1), to broadcast.
-std::string Attempt(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return std::string("I") + e.what();
-  } catch (const std::exception& e) {
-    return std::string("E") + e.what();
-  }
-  return "";
-}
-
-// Throws on every rank what Attempt caught on rank 0.
-void RethrowEverywhere(const std::string& error) {
-  if (error.empty()) return;
-  if (error[0] == 'I') throw InputError(error.substr(1));
-  throw std::runtime_error(error.substr(1));
 }
 
 // The trials of one phase, handed out in index order to whoever asks first (rank 0's own threads

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fmt/format.h>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <optional>
@@ -19,37 +20,6 @@
 namespace dasr {
 namespace {
 
-// The options the campaign's algorithm runs with: its first level is the design's points.
-SubsetOptions OptionsOf(const Campaign& campaign) {
-  SubsetOptions o = campaign.estimator.subset;
-  o.first_level_point = [&campaign](std::int64_t index, Eigen::VectorXd* u) { campaign.design->Point(index, u); };
-  return o;
-}
-
-// The stored margins of the estimated requirement, by trial, with each row's u as stored.
-struct Stored {
-  std::map<std::int64_t, std::pair<double, std::string>> by_trial;
-  // The margin of `point` if its row is stored; InputError if the row holds another point.
-  std::optional<double> Find(const SubsetPoint& point, const std::string& where) const {
-    const auto it = by_trial.find(point.index);
-    if (it == by_trial.end()) return std::nullopt;
-    if (it->second.second != UJson(point.u)) {
-      throw InputError(fmt::format("{}: trial {} holds another point u than subset simulation asks for there: a ledger "
-                                   "of another dasr version; rerun with --fresh",
-                                   where, point.index));
-    }
-    return it->second.first;
-  }
-};
-
-Stored ReadStored(const Campaign& campaign, const Ledger& ledger) {
-  Stored s;
-  for (const Ledger::Row& row : ledger.Rows()) {
-    s.by_trial[row.trial] = {Ledger::MarginsOf(campaign, row)[static_cast<std::size_t>(campaign.estimator.requirement)], row.u};
-  }
-  return s;
-}
-
 void DemandSubset(const Campaign& campaign) {
   if (campaign.estimator.method != Estimator::Method::kSubset) {
     throw std::invalid_argument(campaign.name + ": not a subset campaign ([estimator] method = \"subset\")");
@@ -58,6 +28,82 @@ void DemandSubset(const Campaign& campaign) {
 
 }  // namespace
 
+double SubsetMargin(const Campaign& campaign, Ledger::Row row) {
+  for (double& x : row.metrics) {
+    if (!std::isfinite(x)) x = std::numeric_limits<double>::quiet_NaN();  // stored as NULL
+  }
+  return Ledger::MarginsOf(campaign, row)[static_cast<std::size_t>(campaign.estimator.requirement)];
+}
+
+std::optional<double> StoredMargins::Find(const SubsetPoint& point, const std::string& where) const {
+  const auto it = by_trial.find(point.index);
+  if (it == by_trial.end()) return std::nullopt;
+  if (it->second.second != UJson(point.u)) {
+    throw InputError(fmt::format("{}: trial {} holds another point u than subset simulation asks for there: a ledger "
+                                 "of another dasr version; rerun with --fresh",
+                                 where, point.index));
+  }
+  return it->second.first;
+}
+
+StoredMargins ReadStoredMargins(const Campaign& campaign, const Ledger& ledger) {
+  StoredMargins s;
+  for (const Ledger::Row& row : ledger.Rows()) s.by_trial[row.trial] = {SubsetMargin(campaign, row), row.u};
+  return s;
+}
+
+SubsetSummary RunSubsetWith(const Campaign& campaign, const StoredMargins& stored, const std::string& where, bool progress,
+                            const SubsetEvaluator& compute) {
+  DemandSubset(campaign);
+  SubsetOptions o = campaign.estimator.subset;
+  o.first_level_point = [&campaign](std::int64_t index, Eigen::VectorXd* u) { campaign.design->Point(index, u); };
+  int shown_level = -1;
+  return RunSubsetSimulation(campaign.inputs.dimension(), o, [&](const std::vector<SubsetPoint>& batch) {
+    if (progress && batch.front().level != shown_level) {
+      shown_level = batch.front().level;
+      std::printf("subset level %d: from trial %lld\n", shown_level, static_cast<long long>(batch.front().index));
+      std::fflush(stdout);
+    }
+    std::vector<double> g(batch.size());
+    std::vector<std::size_t> missing;
+    std::vector<SubsetPoint> points;
+    for (std::size_t i = 0; i < batch.size(); ++i) {
+      const std::optional<double> known = stored.Find(batch[i], where);
+      if (known) {
+        g[i] = *known;
+      } else {
+        missing.push_back(i);
+        points.push_back(batch[i]);
+      }
+    }
+    if (!points.empty()) {
+      const std::vector<double> computed = compute(points);
+      if (computed.size() < points.size()) g.resize(missing[computed.size()]);  // stopped short: the margins before the first lacking
+      for (std::size_t k = 0; k < computed.size() && k < missing.size(); ++k) g[missing[k]] = computed[k];
+    }
+    return g;
+  });
+}
+
+CampaignSummary SubsetRunTotals(const Ledger& ledger, const SubsetSummary& estimate, std::int64_t ran, double seconds) {
+  CampaignSummary r;
+  r.trials = estimate.evaluations;
+  r.recorded = static_cast<std::int64_t>(ledger.DoneTrials().size());
+  r.ran = ran;
+  const std::map<std::string, std::int64_t> counts = ledger.OutcomeCounts();
+  const auto count = [&](TrialOutcome o) {
+    const auto it = counts.find(ToString(o));
+    return it == counts.end() ? std::int64_t{0} : it->second;
+  };
+  r.passed = count(TrialOutcome::kPass);
+  r.violated = count(TrialOutcome::kRequirementViolated);
+  r.failed = count(TrialOutcome::kNumericalFailure);
+  r.timed_out = count(TrialOutcome::kTimedOut);
+  r.seconds = seconds;
+  r.database = ledger.path();
+  return r;
+}
+
 SubsetCampaignSummary RunSubsetCampaign(const Campaign& campaign, const CampaignRunOptions& options) {
   DemandSubset(campaign);
   if (options.shard_count > 1) {
@@ -65,69 +111,38 @@ SubsetCampaignSummary RunSubsetCampaign(const Campaign& campaign, const Campaign
   }
   const auto start = std::chrono::steady_clock::now();
   Ledger ledger(options.out_dir, campaign, options.fresh);
-  const Stored stored = ReadStored(campaign, ledger);
   const int threads = ThreadCount(options.threads);
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
   tbb::task_arena arena(threads);
-  const std::size_t requirement = static_cast<std::size_t>(campaign.estimator.requirement);
   std::mutex writing;
+  std::int64_t ran = 0;
   SubsetCampaignSummary out;
-  int shown_level = -1;
-  const SubsetEvaluator evaluate = [&](const std::vector<SubsetPoint>& batch) {
-    if (options.progress && batch.front().level != shown_level) {
-      shown_level = batch.front().level;
-      std::printf("subset level %d: from trial %lld\n", shown_level, static_cast<long long>(batch.front().index));
-      std::fflush(stdout);
-    }
-    std::vector<double> g(batch.size());
-    std::vector<std::size_t> missing;
-    for (std::size_t i = 0; i < batch.size(); ++i) {
-      const std::optional<double> known = stored.Find(batch[i], ledger.path());
-      if (known) g[i] = *known; else missing.push_back(i);
-    }
-    arena.execute([&] {
-      tbb::parallel_for(std::size_t{0}, missing.size(), [&](std::size_t k) {
-        const SubsetPoint& point = batch[missing[k]];
-        TrialRecord record = EvaluateTrial(campaign, point.u, /*record_series=*/false);
-        record.index = point.index;
-        g[missing[k]] = record.margins[requirement];
-        const Ledger::Row row = Ledger::RowOf(record);
-        const std::lock_guard<std::mutex> lock(writing);
-        ledger.InsertSubsetRow(row, point);
-        ++out.run.ran;
-      });
-    });
-    return g;
-  };
-  out.estimate = RunSubsetSimulation(campaign.inputs.dimension(), OptionsOf(campaign), evaluate);
+  out.estimate = RunSubsetWith(campaign, ReadStoredMargins(campaign, ledger), ledger.path(), options.progress,
+                               [&](const std::vector<SubsetPoint>& points) {
+                                 std::vector<double> g(points.size());
+                                 arena.execute([&] {
+                                   tbb::parallel_for(std::size_t{0}, points.size(), [&](std::size_t k) {
+                                     TrialRecord record = EvaluateTrial(campaign, points[k].u, /*record_series=*/false);
+                                     record.index = points[k].index;
+                                     const Ledger::Row row = Ledger::RowOf(record);
+                                     g[k] = SubsetMargin(campaign, row);
+                                     const std::lock_guard<std::mutex> lock(writing);
+                                     ledger.InsertSubsetRow(row, points[k]);
+                                     ++ran;
+                                   });
+                                 });
+                                 return g;
+                               });
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   ledger.RecordRunTime(seconds);
-  CampaignSummary& r = out.run;
-  r.trials = out.estimate.evaluations;
-  r.recorded = static_cast<std::int64_t>(ledger.DoneTrials().size());
-  const std::map<std::string, std::int64_t> counts = ledger.OutcomeCounts();
-  const auto count = [&](TrialOutcome o) { const auto it = counts.find(ToString(o)); return it == counts.end() ? 0 : it->second; };
-  r.passed = count(TrialOutcome::kPass);
-  r.violated = count(TrialOutcome::kRequirementViolated);
-  r.failed = count(TrialOutcome::kNumericalFailure);
-  r.timed_out = count(TrialOutcome::kTimedOut);
-  r.seconds = seconds;
-  r.database = ledger.path();
+  out.run = SubsetRunTotals(ledger, out.estimate, ran, seconds);
   return out;
 }
 
 SubsetSummary StoredSubsetEstimate(const Campaign& campaign, const Ledger& ledger) {
-  DemandSubset(campaign);
-  const Stored stored = ReadStored(campaign, ledger);
-  return RunSubsetSimulation(campaign.inputs.dimension(), OptionsOf(campaign), [&](const std::vector<SubsetPoint>& batch) {
-    std::vector<double> g;
-    for (const SubsetPoint& point : batch) {
-      const std::optional<double> known = stored.Find(point, ledger.path());
-      if (!known) break;
-      g.push_back(*known);
-    }
-    return g;
-  });
+  // No computing: a point the ledger lacks ends the run there ("incomplete").
+  return RunSubsetWith(campaign, ReadStoredMargins(campaign, ledger), ledger.path(), false,
+                       [](const std::vector<SubsetPoint>&) { return std::vector<double>{}; });
 }
 
 std::string SubsetReport(const Campaign& campaign, const SubsetSummary& e, const std::string& dir) {

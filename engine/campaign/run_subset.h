@@ -1,6 +1,10 @@
 #pragma once
 
+#include <cstdint>
+#include <map>
+#include <optional>
 #include <string>
+#include <utility>
 
 #include "campaign/campaign.h"
 #include "campaign/ledger.h"
@@ -24,6 +28,29 @@ struct SubsetCampaignSummary {
 /// on u). Throws InputError for a shard (the levels depend on each other) or a stored row whose u
 /// is not the point the algorithm asks for (the ledger of another dasr version).
 SubsetCampaignSummary RunSubsetCampaign(const Campaign& campaign, const CampaignRunOptions& options);
+
+/// The margin of the estimated requirement in `row` as the ledger stores it (a non-finite metric as
+/// NULL, read back as NaN), so that a row just computed and the same row read back give one margin.
+double SubsetMargin(const Campaign& campaign, Ledger::Row row);
+
+/// What a ledger holds of a subset campaign: each stored row's margin (SubsetMargin) and u, by trial.
+struct StoredMargins {
+  std::map<std::int64_t, std::pair<double, std::string>> by_trial;
+  /// The margin of `point` if its row is stored; InputError naming `where` if the row holds another
+  /// point (the ledger of another dasr version).
+  std::optional<double> Find(const SubsetPoint& point, const std::string& where) const;
+};
+StoredMargins ReadStoredMargins(const Campaign& campaign, const Ledger& ledger);
+
+/// The campaign's subset simulation on what is stored: `compute` gets each batch's points that
+/// `stored` lacks (in the batch's order) and returns their margins (SubsetMargin of their rows),
+/// committing the rows as it sees fit. With `progress`, a line per level on stdout. What the local
+/// runner and the MPI one (cluster/mpi_subset.h) share.
+SubsetSummary RunSubsetWith(const Campaign& campaign, const StoredMargins& stored, const std::string& where, bool progress,
+                            const SubsetEvaluator& compute);
+
+/// The totals of a subset run's ledger: rows by outcome, the trials the estimate took, and this run's.
+CampaignSummary SubsetRunTotals(const Ledger& ledger, const SubsetSummary& estimate, std::int64_t ran, double seconds);
 
 /// The estimate from the ledger's rows alone (status "incomplete" where a row is missing: the run
 /// has not finished). Throws InputError as RunSubsetCampaign for a row of another point.

@@ -163,5 +163,29 @@ TEST(Mpi, AJobWhoseRankIsKilledResumesToTheRowsOfAnUninterruptedRun) {
               static_cast<long long>(64 - rows_after_kill));
 }
 
+// Subset simulation (issue 17) on three ranks: the points are dealt round-robin, rank 0 commits every
+// row, and the rows and their places in the algorithm are those of one thread.
+TEST(Mpi, SubsetSimulationOnThreeRanksGivesTheRowsOfOneThread) {
+  const fs::path mpi = testing::TempDir("mpi_subset"), one = testing::TempDir("mpi_subset_reference");
+  const Result run = MpiDasr("run " + TestCampaign("subset_small") + " --threads 1 --no-report --out " + mpi.string());
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("on 3 MPI ranks"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("trials computed per MPI rank: "), std::string::npos) << run.output;
+  ASSERT_EQ(Dasr("run " + TestCampaign("subset_small") + " --threads 1 --no-report --out " + one.string()).exit_code, 0);
+  EXPECT_EQ(Export(mpi), Export(one));
+  const Ledger a(mpi.string()), b(one.string());
+  const std::vector<SubsetPoint> pa = a.SubsetPoints(), pb = b.SubsetPoints();
+  ASSERT_EQ(pa.size(), pb.size());
+  ASSERT_FALSE(pa.empty());
+  for (std::size_t i = 0; i < pa.size(); ++i) {
+    EXPECT_EQ(pa[i].index, pb[i].index);
+    EXPECT_EQ(pa[i].level, pb[i].level);
+    EXPECT_EQ(pa[i].chain, pb[i].chain);
+    EXPECT_EQ(pa[i].step, pb[i].step);
+    EXPECT_EQ(pa[i].parent, pb[i].parent);
+  }
+  std::printf("measured: %s", run.output.substr(run.output.find("trials computed per MPI rank")).c_str());
+}
+
 }  // namespace
 }  // namespace dasr
