@@ -8,6 +8,7 @@ add_library(dasr_analysis STATIC
   linear_fit.cc
   rate_fit.cc
   sequential.cc
+  sobol_indices.cc
   statistics.cc
   verdict.cc)
 add_library(dasr::analysis ALIAS dasr_analysis)

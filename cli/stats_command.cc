@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/campaign_statistics.h"
+#include "analysis/sobol_indices.h"
 #include "cli/json_interval.h"
 #include "campaign/metrics.h"
 #include "campaign/run_subset.h"
@@ -19,15 +20,18 @@ struct Stats {
   Campaign campaign;
   analysis::CampaignStatistics s;
   std::optional<SubsetSummary> subset;
+  std::vector<analysis::SobolIndices> sobol;  ///< a design = "saltelli" campaign's, once every row is in
 };
 
 Stats Compute(const std::string& dir, double confidence) {
   const Ledger ledger(dir);
   Campaign campaign = StoredCampaign(ledger);
-  analysis::CampaignStatistics s = analysis::ComputeCampaignStatistics(campaign, ledger.Rows(), confidence);
+  const std::vector<Ledger::Row> rows = ledger.Rows();
+  analysis::CampaignStatistics s = analysis::ComputeCampaignStatistics(campaign, rows, confidence);
   std::optional<SubsetSummary> subset;
   if (campaign.estimator.method == Estimator::Method::kSubset) subset = StoredSubsetEstimate(campaign, ledger);
-  return {std::move(campaign), std::move(s), std::move(subset)};
+  std::vector<analysis::SobolIndices> sobol = analysis::CampaignSobolIndices(campaign, rows, confidence);
+  return {std::move(campaign), std::move(s), std::move(subset), std::move(sobol)};
 }
 
 constexpr const char* kNotASample =
@@ -70,10 +74,43 @@ std::string LowestMargins(const analysis::CampaignStatistics& s) {
   return out;
 }
 
+Json SobolJson(const std::vector<analysis::SobolIndices>& all) {
+  const auto number = [](double x) { return std::isfinite(x) ? Json(x) : Json(nullptr); };
+  Json j = Json::array();
+  for (const analysis::SobolIndices& s : all) {
+    Json inputs = Json::array();
+    for (const analysis::SobolIndex& x : s.inputs) {
+      inputs.push_back({{"input", x.input},
+                        {"first", number(x.first)}, {"first_lower", number(x.first_lower)}, {"first_upper", number(x.first_upper)},
+                        {"total", number(x.total)}, {"total_lower", number(x.total_lower)}, {"total_upper", number(x.total_upper)}});
+    }
+    j.push_back({{"margin_of", s.output}, {"rows_per_matrix", s.rows}, {"variance", s.variance},
+                 {"undefined", s.undefined.empty() ? Json(nullptr) : Json(s.undefined)}, {"inputs", inputs}});
+  }
+  return j;
+}
+
+std::string SobolText(const std::vector<analysis::SobolIndices>& all, double confidence) {
+  std::string out = fmt::format("\nSobol' indices of each input on each requirement's margin (first order: Saltelli 2010; total: Jansen; "
+                                "{:.0f}% bootstrap intervals)\n", 100 * confidence);
+  for (const analysis::SobolIndices& s : all) {
+    out += fmt::format("  {} (N = {} rows per matrix)\n", s.output, s.rows);
+    if (!s.undefined.empty()) {
+      out += "    undefined: " + s.undefined + "\n";
+      continue;
+    }
+    for (const analysis::SobolIndex& x : s.inputs) {
+      out += fmt::format("    {:<40} first {:6.3f} [{:6.3f}, {:6.3f}]  total {:6.3f} [{:6.3f}, {:6.3f}]\n", x.input, x.first, x.first_lower,
+                         x.first_upper, x.total, x.total_lower, x.total_upper);
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string CampaignStatsJson(const std::string& dir, double confidence) {
-  const auto [campaign, s, subset] = Compute(dir, confidence);
+  const auto [campaign, s, subset, sobol] = Compute(dir, confidence);
   Json j;
   j["campaign"] = campaign.name;
   j["trials"] = campaign.trials;
@@ -100,6 +137,7 @@ std::string CampaignStatsJson(const std::string& dir, double confidence) {
                             {"median", QuantileJson(m.median)},
                             {"p95", QuantileJson(m.p95)}});
   }
+  if (!sobol.empty()) j["sobol_indices"] = SobolJson(sobol);
   j["correlations"] = Json::array();
   j["failure_drivers"] = Json::array();
   for (const analysis::InputLink& l : s.links) {
@@ -110,7 +148,7 @@ std::string CampaignStatsJson(const std::string& dir, double confidence) {
 }
 
 std::string CampaignStatsText(const std::string& dir, double confidence) {
-  const auto [campaign, s, subset] = Compute(dir, confidence);
+  const auto [campaign, s, subset, sobol] = Compute(dir, confidence);
   std::string out = fmt::format("campaign {}: {} of {} trials recorded; confidence {:.0f}%\n", campaign.name, s.n,
                                 campaign.trials, 100 * confidence);
   if (s.n == 0) return out;
@@ -145,6 +183,7 @@ std::string CampaignStatsText(const std::string& dir, double confidence) {
     if (l.target == "failure") failure_drivers += fmt::format("{}{} ({:+.3f})", failure_drivers.empty() ? "" : ", ", l.input, l.rho);
   }
   out += "  with failure: " + (failure_drivers.empty() ? std::string("no failures or no variation") : failure_drivers) + "\n";
+  if (!sobol.empty()) out += SobolText(sobol, confidence);
   return out;
 }
 

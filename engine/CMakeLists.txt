@@ -12,7 +12,8 @@ set(DASR_BUILTIN_FILES
   campaigns/singular_crossings.toml
   campaigns/actuator_lag.toml
   campaigns/sensor_noise.toml
-  campaigns/ci_quick.toml)
+  campaigns/ci_quick.toml
+  campaigns/rare_base_hold.toml)
 dasr_embed_files(${CMAKE_CURRENT_BINARY_DIR}/builtin_files_data.cc ${PROJECT_SOURCE_DIR} ${DASR_BUILTIN_FILES})
 
 add_library(dasr_engine STATIC

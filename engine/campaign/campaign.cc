@@ -245,7 +245,7 @@ void MakeDesign(TomlReader& root, Campaign* c) {
   DesignKind kind = DesignKind::kRandom;
   if (root.Has("sampling")) {
     TomlReader t = root.Table("sampling");
-    if (t.Has("design")) kind = DesignFromName(t.Choice("design", {"random", "sobol", "lhs"}));
+    if (t.Has("design")) kind = DesignFromName(t.Choice("design", {"random", "sobol", "lhs", "saltelli"}));
     if (kind != DesignKind::kRandom && c->early_stop.enabled) {
       t.Fail("design", "[early_stop] decides on a prefix of independent trials: use design = \"random\" with it");
     }

@@ -23,7 +23,8 @@ DesignKind DesignFromName(const std::string& name) {
   if (name == "random") return DesignKind::kRandom;
   if (name == "sobol") return DesignKind::kSobol;
   if (name == "lhs") return DesignKind::kLatinHypercube;
-  throw std::invalid_argument("sampling.design: unknown design \"" + name + "\" (expected \"random\", \"sobol\" or \"lhs\")");
+  if (name == "saltelli") return DesignKind::kSaltelli;
+  throw std::invalid_argument("sampling.design: unknown design \"" + name + "\" (expected \"random\", \"sobol\", \"lhs\" or \"saltelli\")");
 }
 
 const char* ToString(DesignKind kind) {
@@ -31,6 +32,7 @@ const char* ToString(DesignKind kind) {
     case DesignKind::kRandom: return "random";
     case DesignKind::kSobol: return "sobol";
     case DesignKind::kLatinHypercube: return "lhs";
+    case DesignKind::kSaltelli: return "saltelli";
   }
   return "?";
 }
@@ -64,6 +66,19 @@ SamplingDesign::SamplingDesign(DesignKind kind, std::uint64_t seed, std::vector<
     }
     scramble_.reserve(dimension_);
     for (int j = 0; j < dimension_; ++j) scramble_.emplace_back(seed_, "sampling.sobol", j);
+  } else if (kind_ == DesignKind::kSaltelli) {
+    const std::int64_t matrices = static_cast<std::int64_t>(blocks_.size()) + 2;
+    if (trials_ % matrices != 0) {
+      throw std::invalid_argument("sampling.design = \"saltelli\": trials = " + std::to_string(trials_) + " must be a multiple of m + 2 = " +
+                                  std::to_string(matrices) + " (N rows of A, B and one matrix per input)");
+    }
+    if (2 * static_cast<std::int64_t>(dimension_) > kMaxSobolDimension) {
+      throw std::invalid_argument("sampling.design = \"saltelli\": " + std::to_string(dimension_) + " dimensions, at most " +
+                                  std::to_string(kMaxSobolDimension / 2));
+    }
+    std::vector<InputBlock> both = blocks_;
+    for (const InputBlock& b : blocks_) both.push_back({b.name + ".B", b.size});
+    saltelli_ = std::make_shared<const SamplingDesign>(DesignKind::kSobol, seed_, std::move(both), trials_ / matrices);
   } else if (kind_ == DesignKind::kLatinHypercube) {
     if (trials_ > (std::int64_t{1} << 62))
       throw std::invalid_argument("sampling.design = \"lhs\": " + std::to_string(trials_) + " trials, at most 2^62");
@@ -130,6 +145,19 @@ void SamplingDesign::UniformPoint(std::int64_t trial, Eigen::VectorXd* x) const 
     case DesignKind::kSobol: {
       const std::uint64_t gray = i ^ (i >> 1);
       for (int j = 0; j < dimension_; ++j) (*x)[j] = SobolCoordinate(j, gray);
+      break;
+    }
+    case DesignKind::kSaltelli: {
+      const std::int64_t rows = saltelli_->trials(), matrix = trial / rows;
+      Eigen::VectorXd both;
+      saltelli_->UniformPoint(trial % rows, &both);
+      *x = matrix == 1 ? both.tail(dimension_) : both.head(dimension_);
+      if (matrix >= 2) {  // A with input (matrix - 2) from B
+        int offset = 0;
+        for (std::int64_t j = 0; j < matrix - 2; ++j) offset += blocks_[static_cast<std::size_t>(j)].size;
+        const int size = blocks_[static_cast<std::size_t>(matrix - 2)].size;
+        x->segment(offset, size) = both.segment(dimension_ + offset, size);
+      }
       break;
     }
     case DesignKind::kLatinHypercube: {

@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -11,9 +12,9 @@
 namespace dasr {
 
 /// Which points a campaign's trials take in the input space (`[sampling] design = ...`).
-enum class DesignKind { kRandom, kSobol, kLatinHypercube };
+enum class DesignKind { kRandom, kSobol, kLatinHypercube, kSaltelli };
 
-/// "random", "sobol" or "lhs"; throws std::invalid_argument naming the value otherwise.
+/// "random", "sobol", "lhs" or "saltelli"; throws std::invalid_argument naming the value otherwise.
 DesignKind DesignFromName(const std::string& name);
 /// The campaign-file name of `kind` ("random", "sobol", "lhs").
 const char* ToString(DesignKind kind);
@@ -38,6 +39,11 @@ struct InputBlock {
 ///    equal strata, pi_j a keyed permutation of [0, trials) (a 4-round Feistel network with
 ///    cycle-walking, keys from CounterRng(seed, "sampling.lhs", j)), jittered by
 ///    CounterRng(seed, "sampling.lhs.jitter", i).Uniform(j). At most 2^62 trials.
+///  - kSaltelli: the pick-freeze design of Saltelli (2002, 2010) for Sobol' indices of the m inputs
+///    (blocks): trials = N (m + 2), trial i is row k = i mod N of matrix i / N: 0 = A, 1 = B, 2 + j =
+///    A with input j's block taken from B (A_B^(j)); A and B are the two halves of the scrambled
+///    Sobol' design above in 2d dimensions (blocks, then the blocks again as "<name>.B"), N points.
+///    At most kMaxSobolDimension / 2 dimensions.
 /// Uniform points lie in the open cube (0, 1)^d, so u = Phi^-1(x) is always finite.
 class SamplingDesign {
  public:
@@ -58,6 +64,8 @@ class SamplingDesign {
   void Point(std::int64_t trial, Eigen::VectorXd* u) const;
   /// The same point in (0, 1)^d before Phi^-1: u = Phi^-1(x) component-wise.
   void UniformPoint(std::int64_t trial, Eigen::VectorXd* x) const;
+  /// kSaltelli: N, the rows of each matrix (trials / (m + 2)); 0 for the other designs.
+  std::int64_t saltelli_rows() const { return saltelli_ ? saltelli_->trials() : 0; }
 
  private:
   double SobolCoordinate(int j, std::uint64_t gray_index) const;
@@ -72,6 +80,7 @@ class SamplingDesign {
   std::vector<CounterRng> scramble_;             // per dimension: Owen's node bits (Sobol')
   std::vector<std::array<std::uint64_t, 4>> lhs_keys_;  // per dimension: Feistel round keys
   int lhs_half_bits_ = 1;                                // the Feistel domain is 2^(2 half_bits)
+  std::shared_ptr<const SamplingDesign> saltelli_;       // kSaltelli: the Sobol' design of A and B, side by side
 };
 
 }  // namespace dasr
