@@ -41,6 +41,7 @@ add_library(dasr_engine STATIC
   path/line_slerp_path.cc
   path/pose.cc
   path/singular_crossing.cc
+  rare/importance_sampling.cc
   rare/subset_simulation.cc
   planner/planner.cc
   planner/sdls.cc

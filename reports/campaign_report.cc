@@ -259,6 +259,7 @@ std::vector<std::int64_t> ComputeContent(const Ledger& ledger, const std::vector
   std::vector<std::int64_t> worst = ledger.Worst(c->key_metric, static_cast<int>(rows.size()));
   GatherWorst(ledger, rows, worst, c);
   GatherSubset(ledger, rows, c);
+  c->sobol = analysis::CampaignSobolIndices(c->campaign, rows, c->options.confidence);
   c->findings = Findings(*c);
   return worst;
 }

@@ -12,6 +12,7 @@
 #include "campaign/ledger.h"
 #include "analysis/campaign_rates.h"
 #include "analysis/campaign_statistics.h"
+#include "analysis/sobol_indices.h"
 #include "reports/campaign_report.h"
 #include "reports/report_data.h"
 #include "scenario/series_csv.h"
@@ -75,6 +76,7 @@ struct ReportContent {
   std::vector<RequirementFailures> violated;   ///< the requirements violated at least once, most violations first
   std::vector<ReportFigure> figures;
   std::optional<SubsetContent> subset;  ///< a subset campaign's ([estimator] method = "subset")
+  std::vector<analysis::SobolIndices> sobol;  ///< a design = "saltelli" campaign's, on each requirement's margin
 };
 
 /// The report's figures as they are added: their entries in the content, one gnuplot script for all.

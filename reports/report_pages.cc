@@ -182,6 +182,37 @@ std::string DriverTable(const ReportContent& c) {
   return s + "</table>\n";
 }
 
+// The Sobol' indices as rows of cells: requirement, input, first order [interval], total [interval].
+std::vector<std::vector<std::string>> SobolRows(const ReportContent& c) {
+  std::vector<std::vector<std::string>> rows;
+  for (const analysis::SobolIndices& s : c.sobol) {
+    if (!s.undefined.empty()) {
+      rows.push_back({s.output, "(undefined: " + s.undefined + ")", "", ""});
+      continue;
+    }
+    for (const analysis::SobolIndex& x : s.inputs) {
+      rows.push_back({s.output, x.input, fmt::format("{:.3f} [{:.3f}, {:.3f}]", x.first, x.first_lower, x.first_upper),
+                      fmt::format("{:.3f} [{:.3f}, {:.3f}]", x.total, x.total_lower, x.total_upper)});
+    }
+  }
+  return rows;
+}
+
+const std::vector<std::string> kSobolHeader = {"margin of", "input", "first-order index (Saltelli)", "total index (Jansen)"};
+
+std::string SobolTable(const ReportContent& c) {
+  if (c.sobol.empty()) return "";
+  std::string s = fmt::format("<h3>Sobol' indices</h3>\n<p>How much of each requirement's margin's variance each input explains alone "
+                              "(first order) and with its interactions (total), from the pick-freeze design of {} rows per matrix; "
+                              "{:.0f}% bootstrap intervals.</p>\n<table>\n",
+                              c.sobol.front().rows, 100 * c.options.confidence);
+  std::vector<std::string> head;
+  for (const std::string& h : kSobolHeader) head.push_back(HtmlEscape(h));
+  s += Row(head, true);
+  for (const auto& r : SobolRows(c)) s += Row({HtmlEscape(r[0]), "<code>" + HtmlEscape(r[1]) + "</code>", r[2], r[3]});
+  return s + "</table>\n";
+}
+
 std::string WorstTable(const ReportContent& c) {
   if (c.worst.empty()) return "<p>No trials recorded.</p>\n";
   std::vector<std::string> head = {"trial", "outcome"};
@@ -222,7 +253,7 @@ std::string ReportHtml(const ReportContent& c, const std::map<std::string, std::
   const std::string env = Figures(c, svg, "envelopes");
   h += env.empty() ? "<p>No time series were retained (see [retention] in the campaign file).</p>\n" : env;
   h += "<h2 id=\"rates\">Convergence rate against gain</h2>\n" + (OneGainText(c).empty() ? "" : "<p>" + HtmlEscape(OneGainText(c)) + "</p>\n") + Figures(c, svg, "rates") + RateTable(c);
-  h += "<h2 id=\"drivers\">What drives " + HtmlEscape(c.drivers_target) + "</h2>\n" + DriverTable(c) + Figures(c, svg, "drivers");
+  h += "<h2 id=\"drivers\">What drives " + HtmlEscape(c.drivers_target) + "</h2>\n" + DriverTable(c) + SobolTable(c) + Figures(c, svg, "drivers");
   h += FailureSectionHtml(c, Figures(c, svg, "failures"));
   h += "<h2 id=\"worst\">Worst trials</h2>\n<p>" +
        WorstTrialsIntro(c, [](const std::string& x) { return "<code>" + HtmlEscape(x) + "</code>"; }, HtmlEscape) + "</p>\n" +
@@ -266,6 +297,12 @@ std::string ReportMarkdown(const ReportContent& c) {
   }
   m += "\n## What drives " + e(c.drivers_target) + "\n\n| input | with | Spearman rho |\n|---|---|---|\n";
   for (const analysis::InputLink& l : c.drivers) m += fmt::format("| {} | {} | {:+.3f} |\n", e(l.input), e(l.target), l.rho);
+  if (!c.sobol.empty()) {
+    m += "\n### Sobol' indices\n\n|";
+    for (const std::string& h : kSobolHeader) m += " " + e(h) + " |";
+    m += "\n|---|---|---|---|\n";
+    for (const auto& r : SobolRows(c)) m += "| " + e(r[0]) + " | " + e(r[1]) + " | " + r[2] + " | " + r[3] + " |\n";
+  }
   m += FailureSectionMarkdown(c);
   m += "\n## Worst trials\n\n" + WorstTrialsIntro(c, MarkdownCode, MarkdownEscape) + "\n\n| trial | outcome | ";
   const std::vector<std::pair<std::string, double>> shown = c.worst.empty() ? decltype(shown){} : c.worst.front().metrics;

@@ -39,6 +39,7 @@ dasr_add_test(subset_simulation_test SOURCES rare/subset_simulation_test.cc DEPS
 dasr_add_test(subset_oracle_test SOURCES rare/subset_oracle_test.cc DEPS dasr::engine dasr_limit_states OT NO_LEAK_CHECK)
 dasr_add_test(subset_campaign_test SOURCES campaign/subset_campaign_test.cc DEPS dasr::engine SQLiteCpp PROGRAM)
 dasr_add_test(sobol_indices_test SOURCES analysis/sobol_indices_test.cc DEPS dasr::analysis dasr_test_support OT NO_LEAK_CHECK PROGRAM)
+dasr_add_test(importance_sampling_test SOURCES rare/importance_sampling_test.cc DEPS dasr::engine dasr_limit_states)
 dasr_add_test(sequential_test SOURCES analysis/sequential_test.cc DEPS dasr::analysis)
 dasr_add_test(linear_fit_test SOURCES analysis/linear_fit_test.cc DEPS dasr::analysis)
 dasr_add_test(rate_fit_test SOURCES analysis/rate_fit_test.cc DEPS dasr::analysis dasr::engine)

@@ -180,11 +180,16 @@ SubsetSummary RunSubsetSimulation(int dimension, const SubsetOptions& o, const S
       out.lower = product * std::exp(-z * s);
       out.upper = product * std::exp(z * s);
       out.monte_carlo_equivalent = (1.0 - product) / (product * variance);
+      std::vector<const State*> failed_states;
       for (const State& st : states) {
-        if (st.g <= 0.0) out.failures.push_back(st.index);
+        if (st.g <= 0.0) failed_states.push_back(&st);
       }
-      std::sort(out.failures.begin(), out.failures.end());
-      out.failures.erase(std::unique(out.failures.begin(), out.failures.end()), out.failures.end());
+      std::sort(failed_states.begin(), failed_states.end(), [](const State* a, const State* b) { return a->index < b->index; });
+      for (const State* st : failed_states) {
+        if (!out.failures.empty() && out.failures.back() == st->index) continue;  // a state repeated by a rejected move
+        out.failures.push_back(st->index);
+        out.failure_points.push_back(st->u);
+      }
       return out;
     }
 

@@ -69,8 +69,9 @@ struct SubsetSummary {
   /// The plain-Monte-Carlo trials that give the same coefficient of variation: (1 - p) / (p cov^2).
   double monte_carlo_equivalent = 0.0;
   std::vector<SubsetLevel> levels;
-  /// The last level's distinct failed points (g <= 0), by index.
+  /// The last level's distinct failed points (g <= 0), by index, and their points u.
   std::vector<std::int64_t> failures;
+  std::vector<Eigen::VectorXd> failure_points;
   /// The failed point nearest the origin (the most probable failure point sampled), -1 if none.
   std::int64_t most_probable_failure = -1;
   double most_probable_failure_norm = 0.0;  ///< its |u|

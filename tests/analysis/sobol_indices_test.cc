@@ -7,6 +7,7 @@
 #include <openturns/OT.hxx>
 
 #include <cmath>
+#include <filesystem>
 #include <numbers>
 
 #include "campaign/campaign.h"
@@ -128,6 +129,11 @@ TEST(SobolIndices, OfACampaignNameTheGainThatDrivesTheErrorAtTheEnd) {
   EXPECT_NE(text.output.find("Sobol' indices of each input on each requirement's margin"), std::string::npos) << text.output;
   EXPECT_NE(text.output.find("    planner.k_e_per_s                        first "), std::string::npos) << text.output;
   EXPECT_NE(testing::Dasr("stats " + options.out_dir + " --json").output.find("\"sobol_indices\""), std::string::npos);
+  // And the report, in its section on what drives the margins.
+  ASSERT_EQ(testing::Dasr("report " + options.out_dir).exit_code, 0);
+  const std::string report = testing::ReadAll(std::filesystem::path(options.out_dir) / "report" / "report.md");
+  EXPECT_NE(report.find("### Sobol' indices"), std::string::npos) << report;
+  EXPECT_NE(report.find("| final\\_position\\_error\\_m \\< 1e-6 | planner.k\\_e\\_per\\_s | 0.9"), std::string::npos) << report;
 }
 
 }  // namespace
