@@ -166,7 +166,7 @@ int RunSubsetCommand(const dasr::Campaign& campaign, const RunArgs& args, dasr::
   const dasr::SubsetCampaignSummary summary =
       distributed ? dasr::cluster::RunSubsetCampaignMpi(campaign, options, *mpi) : dasr::RunSubsetCampaign(campaign, options);
   if (!IsRoot()) return summary.estimate.status == "incomplete" ? 1 : 0;
-  std::printf("%s\n%s", summary.run.Brief().c_str(), dasr::SubsetReport(campaign, summary.estimate, options.out_dir).c_str());
+  std::printf("%s\n%s", summary.run.Brief().c_str(), dasr::SubsetReport(campaign, summary.estimate, options.out_dir, summary.importance).c_str());
   if (args.report) {
     std::fflush(stdout);
     WriteReport(options.out_dir, "", 0.9);
@@ -194,7 +194,7 @@ int RunCampaignCommand(const RunArgs& args) {
       distributed ? dasr::cluster::LoadCampaignEverywhere(args.campaign, *mpi) : dasr::LoadCampaign(args.campaign);
   dasr::CampaignRunOptions options;
   options.out_dir = args.out.empty() ? "runs/" + campaign.name : args.out;
-  if (campaign.estimator.method == dasr::Estimator::Method::kSubset) return RunSubsetCommand(campaign, args, options);
+  if (campaign.estimator.Rare()) return RunSubsetCommand(campaign, args, options);
   options.threads = args.threads;
   options.fresh = args.fresh;
   options.stop_rule = dasr::analysis::MakeEarlyStopRule;

@@ -20,6 +20,7 @@ struct Stats {
   Campaign campaign;
   analysis::CampaignStatistics s;
   std::optional<SubsetSummary> subset;
+  std::optional<ImportanceSummary> importance;  ///< method = "importance": the estimate after the subset simulation
   std::vector<analysis::SobolIndices> sobol;  ///< a design = "saltelli" campaign's, once every row is in
 };
 
@@ -29,9 +30,13 @@ Stats Compute(const std::string& dir, double confidence) {
   const std::vector<Ledger::Row> rows = ledger.Rows();
   analysis::CampaignStatistics s = analysis::ComputeCampaignStatistics(campaign, rows, confidence);
   std::optional<SubsetSummary> subset;
-  if (campaign.estimator.method == Estimator::Method::kSubset) subset = StoredSubsetEstimate(campaign, ledger);
+  std::optional<ImportanceSummary> importance;
+  if (campaign.estimator.Rare()) {
+    subset = StoredSubsetEstimate(campaign, ledger);
+    importance = StoredImportanceEstimate(campaign, ledger, *subset);
+  }
   std::vector<analysis::SobolIndices> sobol = analysis::CampaignSobolIndices(campaign, rows, confidence);
-  return {std::move(campaign), std::move(s), std::move(subset), std::move(sobol)};
+  return {std::move(campaign), std::move(s), std::move(subset), std::move(importance), std::move(sobol)};
 }
 
 constexpr const char* kNotASample =
@@ -74,6 +79,18 @@ std::string LowestMargins(const analysis::CampaignStatistics& s) {
   return out;
 }
 
+Json ImportanceJson(const ImportanceSummary& i) {
+  const auto number = [](double x) { return std::isfinite(x) ? Json(x) : Json(nullptr); };
+  Json centres = Json::array();
+  for (std::size_t c = 0; c < i.density.centres.size(); ++c) {
+    centres.push_back({{"weight", i.density.weights[c]}, {"u", std::vector<double>(i.density.centres[c].data(), i.density.centres[c].data() + i.density.centres[c].size())}});
+  }
+  return {{"status", i.status}, {"probability", number(i.probability)}, {"cov", number(i.cov)}, {"lower", number(i.lower)},
+          {"upper", number(i.upper)}, {"trials", i.evaluations}, {"failures", i.failures},
+          {"effective_sample_size", number(i.effective_sample_size)}, {"monte_carlo_equivalent_trials", number(i.monte_carlo_equivalent)},
+          {"components", centres}};
+}
+
 Json SobolJson(const std::vector<analysis::SobolIndices>& all) {
   const auto number = [](double x) { return std::isfinite(x) ? Json(x) : Json(nullptr); };
   Json j = Json::array();
@@ -110,7 +127,7 @@ std::string SobolText(const std::vector<analysis::SobolIndices>& all, double con
 }  // namespace
 
 std::string CampaignStatsJson(const std::string& dir, double confidence) {
-  const auto [campaign, s, subset, sobol] = Compute(dir, confidence);
+  const auto [campaign, s, subset, importance, sobol] = Compute(dir, confidence);
   Json j;
   j["campaign"] = campaign.name;
   j["trials"] = campaign.trials;
@@ -119,6 +136,7 @@ std::string CampaignStatsJson(const std::string& dir, double confidence) {
   j["passed"] = s.passed;
   j["pass_rate"] = s.n == 0 || subset ? Json(nullptr) : ProportionJson(s.pass);
   if (subset) j["estimate"] = SubsetJson(campaign, *subset);
+  if (importance) j["importance"] = ImportanceJson(*importance);
   j["requirements"] = Json::array();
   for (const analysis::RequirementVerdict& v : s.requirements) {
     j["requirements"].push_back({{"requirement", v.text}, {"met", v.met}, {"n", v.n}, {"at_least", v.lower_bound},
@@ -148,12 +166,12 @@ std::string CampaignStatsJson(const std::string& dir, double confidence) {
 }
 
 std::string CampaignStatsText(const std::string& dir, double confidence) {
-  const auto [campaign, s, subset, sobol] = Compute(dir, confidence);
+  const auto [campaign, s, subset, importance, sobol] = Compute(dir, confidence);
   std::string out = fmt::format("campaign {}: {} of {} trials recorded; confidence {:.0f}%\n", campaign.name, s.n,
                                 campaign.trials, 100 * confidence);
   if (s.n == 0) return out;
   if (subset) {
-    return out + SubsetReport(campaign, *subset, dir) + kNotASample + LowestMargins(s);
+    return out + SubsetReport(campaign, *subset, dir, importance) + kNotASample + LowestMargins(s);
   }
   out += fmt::format("pass rate {}/{} = {:.4f}, Clopper-Pearson interval [{:.4f}, {:.4f}]\n", s.passed, s.n, s.pass.estimate,
                      s.pass.lower, s.pass.upper);

@@ -89,8 +89,7 @@ SubsetCampaignSummary RunSubsetCampaignMpi(const Campaign& campaign, const Campa
   std::int64_t ran = 0;
   std::mutex writing;
   try {
-    out.estimate = RunSubsetWith(campaign, stored, root ? ledger->path() : options.out_dir, options.progress && root,
-                                 [&](const std::vector<SubsetPoint>& points) {
+    const SubsetEvaluator compute = [&](const std::vector<SubsetPoint>& points) {
       const std::size_t ranks = static_cast<std::size_t>(mpi.size()), rank = static_cast<std::size_t>(mpi.rank());
       std::vector<std::size_t> mine;
       for (std::size_t k = rank; k < points.size(); k += ranks) mine.push_back(k);
@@ -130,7 +129,10 @@ SubsetCampaignSummary RunSubsetCampaignMpi(const Campaign& campaign, const Campa
       }
       MPI_Bcast(g.data(), static_cast<int>(g.size()), MPI_DOUBLE, 0, MPI_COMM_WORLD);
       return g;
-    });
+    };
+    const std::string where = root ? ledger->path() : options.out_dir;
+    out.estimate = RunSubsetWith(campaign, stored, where, options.progress && root, compute);
+    out.importance = RunImportanceWith(campaign, stored, where, options.progress && root, out.estimate, compute);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "dasr: failed on rank %d: %s\n", mpi.rank(), e.what());
     mpi.Abort(1);

@@ -64,6 +64,12 @@ std::vector<std::string> SubsetFindings(const ReportContent& c) {
       "P[not ({})] = {:.3g} by subset simulation: {:.0f}% interval [{:.3g}, {:.3g}], coefficient of variation {:.2f}, from {} trials "
       "(plain Monte Carlo would need {:.3g} for the same coefficient of variation).",
       req, e.probability, 100 * c.campaign.estimator.subset.confidence, e.lower, e.upper, e.cov, e.evaluations, e.monte_carlo_equivalent)};
+  if (c.subset->importance && c.subset->importance->status == "done") {
+    const ImportanceSummary& i = *c.subset->importance;
+    out.push_back(fmt::format("Importance sampling around its failure points then gave P = {:.3g}: {:.0f}% interval [{:.3g}, {:.3g}], "
+                              "coefficient of variation {:.2f}, from {} more trials.",
+                              i.probability, 100 * c.campaign.estimator.subset.confidence, i.lower, i.upper, i.cov, i.evaluations));
+  }
   if (e.status == "max_levels") {
     out.push_back(fmt::format("It stopped at max_levels = {} before p0 N points of a level failed: the estimate rests on {} failure samples.",
                               c.campaign.estimator.subset.max_levels, e.failures.size()));
@@ -190,9 +196,10 @@ void GatherWorst(const Ledger& ledger, const std::vector<Ledger::Row>& rows, con
 
 // A subset campaign's estimate from its rows, its most probable failure point and failure samples.
 void GatherSubset(const Ledger& ledger, const std::vector<Ledger::Row>& rows, ReportContent* c) {
-  if (c->campaign.estimator.method != Estimator::Method::kSubset) return;
+  if (!c->campaign.estimator.Rare()) return;
   SubsetContent s;
   s.estimate = StoredSubsetEstimate(c->campaign, ledger);
+  s.importance = StoredImportanceEstimate(c->campaign, ledger, s.estimate);
   const std::vector<std::string> shown = {c->campaign.requirements[static_cast<std::size_t>(c->campaign.estimator.requirement)].metric};
   const auto entry = [&](std::int64_t t) {
     const auto row = std::lower_bound(rows.begin(), rows.end(), t, [](const Ledger::Row& r, std::int64_t x) { return r.trial < x; });

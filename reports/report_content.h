@@ -52,6 +52,7 @@ struct RequirementFailures {
 /// A subset campaign's estimate, from its rows (campaign/run_subset.h), and the trials it names.
 struct SubsetContent {
   SubsetSummary estimate;
+  std::optional<ImportanceSummary> importance;  ///< method = "importance": the estimate after it
   WorstTrial most_probable;        ///< the failed point nearest the origin (trial -1: none failed)
   std::vector<WorstTrial> failures;  ///< the last level's failure samples, the first kFailuresShown
   static constexpr std::size_t kFailuresShown = 20;

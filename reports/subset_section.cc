@@ -36,6 +36,18 @@ Tables Gather(const ReportContent& c) {
       {"samples per level N, p0, sampler",
        fmt::format("{}, {}, {}", o.samples_per_level, o.p0,
                    o.sampler == SubsetOptions::Sampler::kAdaptiveConditional ? "adaptive conditional" : "modified Metropolis")}};
+  if (s.importance) {
+    const ImportanceSummary& i = *s.importance;
+    t.estimate.push_back({"importance sampling: status", i.status});
+    if (i.status == "done") {
+      t.estimate.push_back({"importance sampling: p", FormatNumber(i.probability)});
+      t.estimate.push_back({fmt::format("importance sampling: {:.0f}% interval (central limit)", 100 * o.confidence),
+                            "[" + FormatNumber(i.lower) + ", " + FormatNumber(i.upper) + "]"});
+      t.estimate.push_back({"importance sampling: coefficient of variation", fmt::format("{:.3f}", i.cov)});
+      t.estimate.push_back({"importance sampling: trials, failed, effective sample size",
+                            fmt::format("{}, {}, {:.0f}", i.evaluations, i.failures, i.effective_sample_size)});
+    }
+  }
   double p = 1.0;
   for (std::size_t l = 0; l < e.levels.size(); ++l) {
     const SubsetLevel& L = e.levels[l];

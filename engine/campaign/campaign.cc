@@ -69,7 +69,7 @@ Requirement ParseRequirement(TomlReader& root, const std::string& key, const std
 bool SubsetEstimator(TomlReader& root) {
   if (!root.Has("estimator")) return false;
   TomlReader t = root.Table("estimator");
-  return t.Has("method") && t.Choice("method", {"monte_carlo", "subset"}) == "subset";
+  return t.Has("method") && t.Choice("method", {"monte_carlo", "subset", "importance"}) != "monte_carlo";
 }
 
 void ReadHeader(TomlReader& root, Campaign* c) {
@@ -154,12 +154,13 @@ double ReadFraction(TomlReader& t, const std::string& key) {
 void ReadEstimator(TomlReader& root, Campaign* c) {
   if (!root.Has("estimator")) return;
   TomlReader t = root.Table("estimator");
-  if (!t.Has("method") || t.Choice("method", {"monte_carlo", "subset"}) == "monte_carlo") {
+  const std::string method = t.Has("method") ? t.Choice("method", {"monte_carlo", "subset", "importance"}) : "monte_carlo";
+  if (method == "monte_carlo") {
     t.Finish();
     return;
   }
   Estimator& e = c->estimator;
-  e.method = Estimator::Method::kSubset;
+  e.method = method == "subset" ? Estimator::Method::kSubset : Estimator::Method::kImportance;
   if (c->requirements.empty()) t.Fail("method", "subset simulation estimates how often a requirement fails: the campaign has no requirements");
   if (c->inputs.dimension() == 0) t.Fail("method", "subset simulation moves through the input space: the campaign has no dispersions");
   if (t.Has("requirement")) {
@@ -194,6 +195,23 @@ void ReadEstimator(TomlReader& root, Campaign* c) {
   }
   CheckSubsetOptions(o, c->inputs.dimension());
   c->trials = SubsetMaxEvaluations(o);
+  for (const char* key : {"importance_samples", "components", "defensive"}) {
+    if (t.Has(key) && e.method != Estimator::Method::kImportance) t.Fail(key, "is a key of method = \"importance\"");
+  }
+  if (e.method == Estimator::Method::kImportance) {
+    ImportanceOptions& i = e.importance;
+    i.samples = 3000;
+    if (t.Has("importance_samples")) i.samples = t.Integer("importance_samples", 2, kMaxTrials, "trials' bound");
+    if (t.Has("components")) e.components = static_cast<int>(t.Integer("components", 1, 64));
+    if (t.Has("defensive")) {
+      i.defensive = t.NonNegativeNumber("defensive");
+      if (i.defensive >= 1.0) t.Fail("defensive", "must be below 1 (the standard normal's weight in the mixture)");
+    }
+    i.confidence = o.confidence;
+    i.seed = c->seed;
+    i.first_index = c->trials;
+    c->trials += i.samples;
+  }
   if (c->trials > kMaxTrials) t.Fail("max_levels", fmt::format("the levels would take more than {} trials", kMaxTrials));
   if (root.Has("retention")) root.Fail("retention", "a subset campaign keeps no time series (dasr replay reruns any of its rows): remove it");
   c->retention.failures = false;
@@ -249,7 +267,7 @@ void MakeDesign(TomlReader& root, Campaign* c) {
     if (kind != DesignKind::kRandom && c->early_stop.enabled) {
       t.Fail("design", "[early_stop] decides on a prefix of independent trials: use design = \"random\" with it");
     }
-    if (kind != DesignKind::kRandom && c->estimator.method == Estimator::Method::kSubset) {
+    if (kind != DesignKind::kRandom && c->estimator.Rare()) {
       t.Fail("design", "subset simulation's first level is plain Monte Carlo: use design = \"random\" with it");
     }
     if (kind != DesignKind::kRandom && !c->verdict.empty()) {
@@ -284,7 +302,7 @@ Campaign ParseCampaign(const std::string& text, const std::string& source) {
   }
   ReadEarlyStop(root, &c);
   ReadVerdict(root, &c);
-  if (c.estimator.method == Estimator::Method::kSubset && (c.early_stop.enabled || !c.verdict.empty())) {
+  if (c.estimator.Rare() && (c.early_stop.enabled || !c.verdict.empty())) {
     root.Fail(c.early_stop.enabled ? "early_stop" : "verdict",
               "judges independent trials, and a subset campaign's are not: remove it (the estimate has its own interval)");
   }

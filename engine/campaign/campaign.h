@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "campaign/input_space.h"
+#include "rare/importance_sampling.h"
 #include "rare/subset_simulation.h"
 #include "scenario/scenario.h"
 
@@ -72,11 +73,18 @@ struct Criterion {
 /// (the default) runs `trials` independent design points; subset simulation (rare/subset_simulation.h)
 /// estimates P[requirement fails] level by level, each evaluated point a row (its level, chain, step
 /// and parent in the ledger's table estimator_points), trial indices by the algorithm's layout.
+/// Importance sampling (rare/importance_sampling.h) follows a subset simulation: its failure points
+/// fit the mixture, and M more points (trials SubsetMaxEvaluations onwards, level -1 in
+/// estimator_points) estimate p again.
 struct Estimator {
-  enum class Method { kMonteCarlo, kSubset };
+  enum class Method { kMonteCarlo, kSubset, kImportance };
   Method method = Method::kMonteCarlo;
   int requirement = -1;  ///< index into Campaign::requirements whose margin the estimate is of
   SubsetOptions subset;  ///< its seed is the campaign's; level 0 takes the design's points 0..N-1
+  ImportanceOptions importance;  ///< kImportance: samples, defensive; first_index and seed set at load
+  int components = 1;            ///< kImportance: the mixture's components
+  /// Whether trials are chosen by a rare-event method (subset simulation first), not a design.
+  bool Rare() const { return method != Method::kMonteCarlo; }
 };
 
 /// The most trials a campaign may ask for: 2^32, the Sobol' design's limit, and far beyond what any

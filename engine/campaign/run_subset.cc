@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 #include <limits>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <optional>
 
@@ -21,8 +22,8 @@ namespace dasr {
 namespace {
 
 void DemandSubset(const Campaign& campaign) {
-  if (campaign.estimator.method != Estimator::Method::kSubset) {
-    throw std::invalid_argument(campaign.name + ": not a subset campaign ([estimator] method = \"subset\")");
+  if (!campaign.estimator.Rare()) {
+    throw std::invalid_argument(campaign.name + ": not a subset campaign ([estimator] method = \"subset\" or \"importance\")");
   }
 }
 
@@ -52,16 +53,18 @@ StoredMargins ReadStoredMargins(const Campaign& campaign, const Ledger& ledger) 
   return s;
 }
 
-SubsetSummary RunSubsetWith(const Campaign& campaign, const StoredMargins& stored, const std::string& where, bool progress,
-                            const SubsetEvaluator& compute) {
-  DemandSubset(campaign);
-  SubsetOptions o = campaign.estimator.subset;
-  o.first_level_point = [&campaign](std::int64_t index, Eigen::VectorXd* u) { campaign.design->Point(index, u); };
-  int shown_level = -1;
-  return RunSubsetSimulation(campaign.inputs.dimension(), o, [&](const std::vector<SubsetPoint>& batch) {
-    if (progress && batch.front().level != shown_level) {
-      shown_level = batch.front().level;
-      std::printf("subset level %d: from trial %lld\n", shown_level, static_cast<long long>(batch.front().index));
+namespace {
+
+// The margins of a batch: read from `stored` where it holds the point, asked of `compute` for the
+// others (in the batch's order); stopping short where `compute` does. With `progress`, a line on
+// stdout when a new level (or the importance samples) begins.
+SubsetEvaluator StoredOrComputed(const StoredMargins& stored, const std::string& where, bool progress, const SubsetEvaluator& compute) {
+  auto shown = std::make_shared<int>(-2);  // the level last announced
+  return [&stored, where, progress, &compute, shown](const std::vector<SubsetPoint>& batch) {
+    if (progress && batch.front().level != *shown) {
+      *shown = batch.front().level;
+      if (*shown >= 0) std::printf("subset level %d: from trial %lld\n", *shown, static_cast<long long>(batch.front().index));
+      else std::printf("importance samples: from trial %lld\n", static_cast<long long>(batch.front().index));
       std::fflush(stdout);
     }
     std::vector<double> g(batch.size());
@@ -82,7 +85,33 @@ SubsetSummary RunSubsetWith(const Campaign& campaign, const StoredMargins& store
       for (std::size_t k = 0; k < computed.size() && k < missing.size(); ++k) g[missing[k]] = computed[k];
     }
     return g;
-  });
+  };
+}
+
+// An evaluator that computes nothing: a point the ledger lacks ends the run there ("incomplete").
+std::vector<double> NothingComputed(const std::vector<SubsetPoint>&) { return {}; }
+
+}  // namespace
+
+SubsetSummary RunSubsetWith(const Campaign& campaign, const StoredMargins& stored, const std::string& where, bool progress,
+                            const SubsetEvaluator& compute) {
+  DemandSubset(campaign);
+  SubsetOptions o = campaign.estimator.subset;
+  o.first_level_point = [&campaign](std::int64_t index, Eigen::VectorXd* u) { campaign.design->Point(index, u); };
+  return RunSubsetSimulation(campaign.inputs.dimension(), o, StoredOrComputed(stored, where, progress, compute));
+}
+
+std::optional<ImportanceSummary> RunImportanceWith(const Campaign& campaign, const StoredMargins& stored, const std::string& where,
+                                                   bool progress, const SubsetSummary& subset, const SubsetEvaluator& compute) {
+  if (campaign.estimator.method != Estimator::Method::kImportance || subset.status == "incomplete" || subset.failure_points.empty()) {
+    return std::nullopt;
+  }
+  return RunImportanceSampling(campaign.inputs.dimension(), FitImportanceDensity(subset.failure_points, campaign.estimator.components),
+                               campaign.estimator.importance, StoredOrComputed(stored, where, progress, compute));
+}
+
+std::optional<ImportanceSummary> StoredImportanceEstimate(const Campaign& campaign, const Ledger& ledger, const SubsetSummary& subset) {
+  return RunImportanceWith(campaign, ReadStoredMargins(campaign, ledger), ledger.path(), false, subset, NothingComputed);
 }
 
 CampaignSummary SubsetRunTotals(const Ledger& ledger, const SubsetSummary& estimate, std::int64_t ran, double seconds) {
@@ -117,22 +146,24 @@ SubsetCampaignSummary RunSubsetCampaign(const Campaign& campaign, const Campaign
   std::mutex writing;
   std::int64_t ran = 0;
   SubsetCampaignSummary out;
-  out.estimate = RunSubsetWith(campaign, ReadStoredMargins(campaign, ledger), ledger.path(), options.progress,
-                               [&](const std::vector<SubsetPoint>& points) {
-                                 std::vector<double> g(points.size());
-                                 arena.execute([&] {
-                                   tbb::parallel_for(std::size_t{0}, points.size(), [&](std::size_t k) {
-                                     TrialRecord record = EvaluateTrial(campaign, points[k].u, /*record_series=*/false);
-                                     record.index = points[k].index;
-                                     const Ledger::Row row = Ledger::RowOf(record);
-                                     g[k] = SubsetMargin(campaign, row);
-                                     const std::lock_guard<std::mutex> lock(writing);
-                                     ledger.InsertSubsetRow(row, points[k]);
-                                     ++ran;
-                                   });
-                                 });
-                                 return g;
-                               });
+  const SubsetEvaluator compute = [&](const std::vector<SubsetPoint>& points) {
+    std::vector<double> g(points.size());
+    arena.execute([&] {
+      tbb::parallel_for(std::size_t{0}, points.size(), [&](std::size_t k) {
+        TrialRecord record = EvaluateTrial(campaign, points[k].u, /*record_series=*/false);
+        record.index = points[k].index;
+        const Ledger::Row row = Ledger::RowOf(record);
+        g[k] = SubsetMargin(campaign, row);
+        const std::lock_guard<std::mutex> lock(writing);
+        ledger.InsertSubsetRow(row, points[k]);
+        ++ran;
+      });
+    });
+    return g;
+  };
+  const StoredMargins stored = ReadStoredMargins(campaign, ledger);
+  out.estimate = RunSubsetWith(campaign, stored, ledger.path(), options.progress, compute);
+  out.importance = RunImportanceWith(campaign, stored, ledger.path(), options.progress, out.estimate, compute);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   ledger.RecordRunTime(seconds);
   out.run = SubsetRunTotals(ledger, out.estimate, ran, seconds);
@@ -140,12 +171,27 @@ SubsetCampaignSummary RunSubsetCampaign(const Campaign& campaign, const Campaign
 }
 
 SubsetSummary StoredSubsetEstimate(const Campaign& campaign, const Ledger& ledger) {
-  // No computing: a point the ledger lacks ends the run there ("incomplete").
-  return RunSubsetWith(campaign, ReadStoredMargins(campaign, ledger), ledger.path(), false,
-                       [](const std::vector<SubsetPoint>&) { return std::vector<double>{}; });
+  return RunSubsetWith(campaign, ReadStoredMargins(campaign, ledger), ledger.path(), false, NothingComputed);
 }
 
-std::string SubsetReport(const Campaign& campaign, const SubsetSummary& e, const std::string& dir) {
+namespace {
+
+std::string ImportanceReport(const Campaign& campaign, const ImportanceSummary& i) {
+  const ImportanceOptions& o = campaign.estimator.importance;
+  std::string text = fmt::format("importance sampling from {} mixture components fitted to those failure points ({} samples{}): status {}\n",
+                                 i.density.centres.size() - (o.defensive > 0 ? 1 : 0), o.samples,
+                                 o.defensive > 0 ? fmt::format(", defensive weight {}", o.defensive) : "", i.status);
+  if (i.status != "done") return text;
+  return text + fmt::format("  p = {:.4g}, coefficient of variation {:.3f}, {:.0f}% interval [{:.4g}, {:.4g}] (central limit); {} of {} "
+                            "samples failed, effective sample size {:.0f}; plain Monte Carlo would need {:.4g}\n",
+                            i.probability, i.cov, 100 * o.confidence, i.lower, i.upper, i.failures, i.evaluations,
+                            i.effective_sample_size, i.monte_carlo_equivalent);
+}
+
+}  // namespace
+
+std::string SubsetReport(const Campaign& campaign, const SubsetSummary& e, const std::string& dir,
+                         const std::optional<ImportanceSummary>& importance) {
   const Requirement& req = campaign.requirements[static_cast<std::size_t>(campaign.estimator.requirement)];
   const SubsetOptions& o = campaign.estimator.subset;
   std::string text = fmt::format("subset simulation of P[not ({})]: N = {} per level, p0 = {}, {} sampler; status {}\n", req.text,
@@ -172,6 +218,7 @@ std::string SubsetReport(const Campaign& campaign, const SubsetSummary& e, const
     text += fmt::format("  most probable failure point sampled: trial {} (|u| = {:.3f}); dasr replay {} {}\n", e.most_probable_failure,
                         e.most_probable_failure_norm, dir, e.most_probable_failure);
   }
+  if (importance) text += ImportanceReport(campaign, *importance);
   return text;
 }
 

@@ -17,6 +17,7 @@ namespace dasr {
 struct SubsetCampaignSummary {
   CampaignSummary run;
   SubsetSummary estimate;
+  std::optional<ImportanceSummary> importance;  ///< method = "importance": the estimate that follows
 };
 
 /// Runs the subset simulation of a campaign with `[estimator] method = "subset"` into the ledger of
@@ -49,6 +50,14 @@ StoredMargins ReadStoredMargins(const Campaign& campaign, const Ledger& ledger);
 SubsetSummary RunSubsetWith(const Campaign& campaign, const StoredMargins& stored, const std::string& where, bool progress,
                             const SubsetEvaluator& compute);
 
+/// method = "importance": the mixture fitted to `subset`'s failure points (components), then
+/// importance sampling on what is stored, as RunSubsetWith. std::nullopt for method = "subset", and
+/// when the subset simulation has not finished or found no failure point.
+std::optional<ImportanceSummary> RunImportanceWith(const Campaign& campaign, const StoredMargins& stored, const std::string& where,
+                                                   bool progress, const SubsetSummary& subset, const SubsetEvaluator& compute);
+/// The importance-sampling estimate from the ledger's rows alone (status "incomplete" where a row is missing).
+std::optional<ImportanceSummary> StoredImportanceEstimate(const Campaign& campaign, const Ledger& ledger, const SubsetSummary& subset);
+
 /// The totals of a subset run's ledger: rows by outcome, the trials the estimate took, and this run's.
 CampaignSummary SubsetRunTotals(const Ledger& ledger, const SubsetSummary& estimate, std::int64_t ran, double seconds);
 
@@ -59,6 +68,7 @@ SubsetSummary StoredSubsetEstimate(const Campaign& campaign, const Ledger& ledge
 /// What the estimate says, in lines for people: the probability, its coefficient of variation and
 /// interval, the trials and the plain-Monte-Carlo trials they replace, each level, the failure
 /// samples and the most probable failure point, with the replay command for `dir`.
-std::string SubsetReport(const Campaign& campaign, const SubsetSummary& estimate, const std::string& dir);
+std::string SubsetReport(const Campaign& campaign, const SubsetSummary& estimate, const std::string& dir,
+                         const std::optional<ImportanceSummary>& importance = std::nullopt);
 
 }  // namespace dasr

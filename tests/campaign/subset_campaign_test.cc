@@ -73,6 +73,7 @@ TEST(SubsetCampaign, ReadsItsKeysAndNamesTheKeyOfEveryMistake) {
       {"verdict", "[estimator]", "[verdict]\nat_least = 0.9\n\n[estimator]", {"verdict", "independent trials"}},
       {"sobol", "[estimator]", "[sampling]\ndesign = \"sobol\"\n\n[estimator]", {"sampling.design", "first level is plain Monte Carlo"}},
       {"unknown key", "max_levels = 4", "max_levels = 4\nlevels = 3", {"estimator.levels"}},
+      {"importance key", "max_levels = 4", "max_levels = 4\ncomponents = 3", {"estimator.components", "method = \"importance\""}},
   };
   for (const testing::MalformedCase& m : cases) {
     testing::ExpectInputError([&] { ParseCampaign(testing::EditOnce(ReadAll(kSource), m), kSource); }, m.name, kSource, m.expected);
@@ -184,7 +185,53 @@ TEST(SubsetCampaign, AKilledRunResumesToTheRowsOfAnUninterruptedOne) {
   std::filesystem::remove(file);
 }
 
-TEST(SubsetCampaign, RefusesShardsAndMpi) {
+TEST(SubsetCampaign, ImportanceSamplingFollowsAndItsRowsResumeAndDoNotDependOnThreads) {
+  const std::string source = testing::TestCampaign("importance_small");
+  const Campaign c = LoadCampaign(source);
+  EXPECT_EQ(c.estimator.method, Estimator::Method::kImportance);
+  EXPECT_EQ(c.trials, 370 + 300);
+  EXPECT_EQ(c.estimator.importance.first_index, 370);
+  const std::string one = TempDir("importance_one").string(), two = TempDir("importance_two").string(),
+                    cut = TempDir("importance_cut").string();
+  const SubsetCampaignSummary a = RunInto(c, one, 1);
+  ASSERT_TRUE(a.importance.has_value());
+  ASSERT_EQ(a.importance->status, "done");
+  std::printf("measured: subset p = %.4g (cov %.3f), then importance sampling p = %.4g (cov %.3f, [%.4g, %.4g])\n",
+              a.estimate.probability, a.estimate.cov, a.importance->probability, a.importance->cov, a.importance->lower,
+              a.importance->upper);
+  EXPECT_EQ(a.run.recorded, a.estimate.evaluations + 300);
+  RunInto(c, two, 2);
+  EXPECT_EQ(Contents(one), Contents(two));
+  {
+    const Ledger ledger(one);
+    std::int64_t samples = 0;
+    for (const SubsetPoint& p : ledger.SubsetPoints()) {
+      if (p.level == -1) {
+        ++samples;
+        EXPECT_GE(p.index, 370);
+      }
+    }
+    EXPECT_EQ(samples, 300);
+    const std::optional<ImportanceSummary> stored = StoredImportanceEstimate(c, ledger, StoredSubsetEstimate(c, ledger));
+    ASSERT_TRUE(stored.has_value());
+    EXPECT_EQ(stored->probability, a.importance->probability);
+  }
+  // Rows lost from the importance samples and from a level: the resumed run ends with the same rows.
+  std::filesystem::create_directories(cut);
+  std::filesystem::copy_file(std::filesystem::path(one) / Ledger::kFileName, std::filesystem::path(cut) / Ledger::kFileName);
+  {
+    SQLite::Database db((std::filesystem::path(cut) / Ledger::kFileName).string(), SQLite::OPEN_READWRITE);
+    for (const char* table : {"trials", "estimator_points"}) db.exec(std::string("DELETE FROM ") + table + " WHERE trial % 5 = 1 AND trial > 150");
+  }
+  const SubsetCampaignSummary resumed = RunInto(c, cut, 2);
+  EXPECT_EQ(Contents(cut), Contents(one));
+  EXPECT_EQ(resumed.importance->probability, a.importance->probability);
+  const Result stats = Dasr("stats " + one);
+  EXPECT_NE(stats.output.find("importance sampling from 1 mixture components"), std::string::npos) << stats.output;
+  EXPECT_NE(Dasr("stats " + one + " --json").output.find("\"importance\": {"), std::string::npos);
+}
+
+TEST(SubsetCampaign, RefusesShards) {
   const Result shard = Dasr("run " + kSource + " --shard 0/2 --out " + TempDir("subset_shard").string());
   EXPECT_EQ(shard.exit_code, 2) << shard.output;
   EXPECT_NE(shard.output.find("levels depend on each other"), std::string::npos) << shard.output;

@@ -163,16 +163,18 @@ TEST(Mpi, AJobWhoseRankIsKilledResumesToTheRowsOfAnUninterruptedRun) {
               static_cast<long long>(64 - rows_after_kill));
 }
 
-// Subset simulation (issue 17) on three ranks: the points are dealt round-robin, rank 0 commits every
+// Subset simulation and importance sampling (issue 17) on three ranks: the points are dealt round-robin, rank 0 commits every
 // row, and the rows and their places in the algorithm are those of one thread.
 TEST(Mpi, SubsetSimulationOnThreeRanksGivesTheRowsOfOneThread) {
+  // importance_small: subset simulation's levels, then importance sampling's points.
   const fs::path mpi = testing::TempDir("mpi_subset"), one = testing::TempDir("mpi_subset_reference");
-  const Result run = MpiDasr("run " + TestCampaign("subset_small") + " --threads 1 --no-report --out " + mpi.string());
+  const Result run = MpiDasr("run " + TestCampaign("importance_small") + " --threads 1 --no-report --out " + mpi.string());
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_NE(run.output.find("on 3 MPI ranks"), std::string::npos) << run.output;
   EXPECT_NE(run.output.find("trials computed per MPI rank: "), std::string::npos) << run.output;
-  ASSERT_EQ(Dasr("run " + TestCampaign("subset_small") + " --threads 1 --no-report --out " + one.string()).exit_code, 0);
+  ASSERT_EQ(Dasr("run " + TestCampaign("importance_small") + " --threads 1 --no-report --out " + one.string()).exit_code, 0);
   EXPECT_EQ(Export(mpi), Export(one));
+  EXPECT_NE(run.output.find("importance sampling from 1 mixture components"), std::string::npos) << run.output;
   const Ledger a(mpi.string()), b(one.string());
   const std::vector<SubsetPoint> pa = a.SubsetPoints(), pb = b.SubsetPoints();
   ASSERT_EQ(pa.size(), pb.size());
