@@ -34,7 +34,7 @@ dasr_add_test(properties_test SOURCES properties/properties_test.cc DEPS dasr::p
 dasr_add_test(statistics_test SOURCES analysis/statistics_test.cc DEPS dasr::analysis)
 add_library(dasr_limit_states STATIC rare/analytic_limit_states.cc)
 target_include_directories(dasr_limit_states PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(dasr_limit_states PUBLIC Eigen3::Eigen PRIVATE fmt::fmt)
+target_link_libraries(dasr_limit_states PUBLIC dasr::engine PRIVATE fmt::fmt)
 dasr_add_test(subset_simulation_test SOURCES rare/subset_simulation_test.cc DEPS dasr::engine dasr_limit_states fmt::fmt)
 dasr_add_test(subset_oracle_test SOURCES rare/subset_oracle_test.cc DEPS dasr::engine dasr_limit_states OT NO_LEAK_CHECK)
 dasr_add_test(subset_campaign_test SOURCES campaign/subset_campaign_test.cc DEPS dasr::engine SQLiteCpp PROGRAM)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fmt/format.h>
 #include <numbers>
 
@@ -20,6 +21,42 @@ double Simpson(const std::function<double(double)>& f, double a, double b, int m
 }
 
 }  // namespace
+
+SubsetEvaluator Evaluator(const LimitState& problem) {
+  return [&problem](const std::vector<SubsetPoint>& batch) {
+    std::vector<double> g;
+    for (const SubsetPoint& p : batch) g.push_back(problem.g(p.u));
+    return g;
+  };
+}
+
+void RepeatedRuns::Add(double estimate, double cov, double lower, double upper, std::int64_t evaluations) {
+  estimates_.push_back(estimate);
+  covs_.push_back(cov);
+  lowers_.push_back(lower);
+  uppers_.push_back(upper);
+  evaluations_.push_back(evaluations);
+}
+
+Repeated RepeatedRuns::Summary(const LimitState& problem, const std::string& label) const {
+  Repeated r;
+  const double runs = static_cast<double>(estimates_.size());
+  double sum = 0.0, sum2 = 0.0;
+  for (std::size_t i = 0; i < estimates_.size(); ++i) {
+    sum += estimates_[i];
+    sum2 += estimates_[i] * estimates_[i];
+    r.stated_cov += covs_[i] / runs;
+    r.coverage += (lowers_[i] <= problem.probability && problem.probability <= uppers_[i]) ? 1.0 / runs : 0.0;
+    r.mean_evaluations += static_cast<double>(evaluations_[i]) / runs;
+    r.max_evaluations = std::max(r.max_evaluations, evaluations_[i]);
+  }
+  r.mean = sum / runs;
+  r.observed_cov = std::sqrt(std::max(0.0, sum2 / runs - r.mean * r.mean) * runs / (runs - 1)) / r.mean;
+  std::printf("%-12s d=%-3d p=%.4g %s: mean/p=%.3f  cov observed %.3f stated %.3f  90%% coverage %.2f  evaluations mean %.0f max %lld\n",
+              problem.name.c_str(), problem.dimension, problem.probability, label.c_str(), r.mean / problem.probability, r.observed_cov,
+              r.stated_cov, r.coverage, r.mean_evaluations, static_cast<long long>(r.max_evaluations));
+  return r;
+}
 
 LimitState LinearLimitState(int d, double beta) {
   return {fmt::format("linear d={}", d), d, [d, beta](const Eigen::VectorXd& u) { return beta - u.sum() / std::sqrt(double(d)); },

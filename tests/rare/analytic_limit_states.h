@@ -1,8 +1,12 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <functional>
 #include <string>
+#include <vector>
+
+#include "rare/subset_simulation.h"
 
 namespace dasr {
 
@@ -13,6 +17,27 @@ struct LimitState {
   int dimension = 0;
   std::function<double(const Eigen::VectorXd& u)> g;
   double probability = 0.0;  ///< P[g(u) <= 0], in closed form or by quadrature to ~1e-12 relative
+};
+
+/// The estimator's evaluator for `problem`: g of each point of the batch.
+SubsetEvaluator Evaluator(const LimitState& problem);
+
+/// What repeated runs of an estimator on one problem show.
+struct Repeated {
+  double mean = 0.0, observed_cov = 0.0, stated_cov = 0.0, coverage = 0.0, mean_evaluations = 0.0;
+  std::int64_t max_evaluations = 0;
+};
+
+/// Collects runs (each its estimate, stated coefficient of variation, interval and evaluations).
+class RepeatedRuns {
+ public:
+  void Add(double estimate, double cov, double lower, double upper, std::int64_t evaluations);
+  /// The summary against the truth, printed as one line headed `label`.
+  Repeated Summary(const LimitState& problem, const std::string& label) const;
+
+ private:
+  std::vector<double> estimates_, covs_, lowers_, uppers_;
+  std::vector<std::int64_t> evaluations_;
 };
 
 /// g = beta - sum(u) / sqrt(d): p = Phi(-beta).

@@ -15,23 +15,10 @@
 namespace dasr {
 namespace {
 
-SubsetEvaluator Evaluator(const LimitState& problem) {
-  return [&problem](const std::vector<SubsetPoint>& batch) {
-    std::vector<double> g;
-    for (const SubsetPoint& p : batch) g.push_back(problem.g(p.u));
-    return g;
-  };
-}
-
-struct Repeated {
-  double mean = 0.0, observed_cov = 0.0, stated_cov = 0.0, coverage = 0.0, mean_evaluations = 0.0;
-  std::int64_t max_evaluations = 0;
-};
-
-// Subset simulation with N per level, then M importance samples from `components` components.
+// Subset simulation with N per level, then M importance samples from `components` components;
+// 100 runs with seeds 1..100.
 Repeated Repeat(const LimitState& problem, int n, std::int64_t m, int components, int runs = 100) {
-  Repeated r;
-  double sum = 0.0, sum2 = 0.0;
+  RepeatedRuns all;
   for (int run = 1; run <= runs; ++run) {
     SubsetOptions subset;
     subset.samples_per_level = n;
@@ -44,22 +31,9 @@ Repeated Repeat(const LimitState& problem, int n, std::int64_t m, int components
     const ImportanceSummary is =
         RunImportanceSampling(problem.dimension, FitImportanceDensity(s.failure_points, components), options, Evaluator(problem));
     EXPECT_EQ(is.status, "done") << problem.name << " seed " << run;
-    sum += is.probability;
-    sum2 += is.probability * is.probability;
-    r.stated_cov += is.cov / runs;
-    r.coverage += (is.lower <= problem.probability && problem.probability <= is.upper) ? 1.0 / runs : 0.0;
-    const std::int64_t spent = s.evaluations + is.evaluations;
-    r.mean_evaluations += static_cast<double>(spent) / runs;
-    r.max_evaluations = std::max(r.max_evaluations, spent);
+    all.Add(is.probability, is.cov, is.lower, is.upper, s.evaluations + is.evaluations);
   }
-  r.mean = sum / runs;
-  r.observed_cov = std::sqrt(std::max(0.0, sum2 / runs - r.mean * r.mean) * runs / (runs - 1)) / r.mean;
-  std::printf("%-12s d=%-3d p=%.4g  N=%d M=%lld k=%d: mean/p=%.3f  cov observed %.3f stated %.3f  90%% coverage %.2f  "
-              "evaluations mean %.0f max %lld\n",
-              problem.name.c_str(), problem.dimension, problem.probability, n, static_cast<long long>(m), components,
-              r.mean / problem.probability, r.observed_cov, r.stated_cov, r.coverage, r.mean_evaluations,
-              static_cast<long long>(r.max_evaluations));
-  return r;
+  return all.Summary(problem, "N=" + std::to_string(n) + " M=" + std::to_string(m) + " k=" + std::to_string(components));
 }
 
 // The mean within 10% of the truth and the stated coefficient of variation within 30% of the observed

@@ -63,11 +63,7 @@ Runs DasrRuns(const LimitState& problem, int n, int runs) {
     SubsetOptions options;
     options.samples_per_level = n;
     options.seed = static_cast<std::uint64_t>(run);
-    const SubsetSummary s = RunSubsetSimulation(problem.dimension, options, [&](const std::vector<SubsetPoint>& batch) {
-      std::vector<double> g;
-      for (const SubsetPoint& point : batch) g.push_back(problem.g(point.u));
-      return g;
-    });
+    const SubsetSummary s = RunSubsetSimulation(problem.dimension, options, Evaluator(problem));
     p.push_back(s.probability);
     cov.push_back(s.cov);
     evaluations.push_back(static_cast<double>(s.evaluations));

@@ -18,40 +18,26 @@
 namespace dasr {
 namespace {
 
-SubsetEvaluator Evaluator(const LimitState& problem) {
-  return [&problem](const std::vector<SubsetPoint>& batch) {
-    std::vector<double> g;
-    for (const SubsetPoint& p : batch) g.push_back(problem.g(p.u));
+// g of `problem`, keeping every point asked for and its margin.
+SubsetEvaluator Recording(const LimitState& problem, std::vector<SubsetPoint>* asked, std::vector<double>* margins) {
+  return [&problem, asked, margins](const std::vector<SubsetPoint>& batch) {
+    const std::vector<double> g = Evaluator(problem)(batch);
+    asked->insert(asked->end(), batch.begin(), batch.end());
+    margins->insert(margins->end(), g.begin(), g.end());
     return g;
   };
 }
 
-// What 100 runs with seeds 1..100 show.
-struct Repeated {
-  double mean = 0.0, observed_cov = 0.0, stated_cov = 0.0, coverage = 0.0, mean_evaluations = 0.0;
-  std::int64_t max_evaluations = 0;
-};
-
+// 100 runs with seeds 1..100.
 Repeated Repeat(const LimitState& problem, SubsetOptions options, int runs = 100) {
-  Repeated r;
-  double sum = 0.0, sum2 = 0.0;
+  RepeatedRuns all;
   for (int run = 1; run <= runs; ++run) {
     options.seed = static_cast<std::uint64_t>(run);
     const SubsetSummary s = RunSubsetSimulation(problem.dimension, options, Evaluator(problem));
     EXPECT_EQ(s.status, "converged") << problem.name << " seed " << run;
-    sum += s.probability;
-    sum2 += s.probability * s.probability;
-    r.stated_cov += s.cov / runs;
-    r.coverage += (s.lower <= problem.probability && problem.probability <= s.upper) ? 1.0 / runs : 0.0;
-    r.mean_evaluations += static_cast<double>(s.evaluations) / runs;
-    r.max_evaluations = std::max(r.max_evaluations, s.evaluations);
+    all.Add(s.probability, s.cov, s.lower, s.upper, s.evaluations);
   }
-  r.mean = sum / runs;
-  r.observed_cov = std::sqrt(std::max(0.0, sum2 / runs - r.mean * r.mean) * runs / (runs - 1)) / r.mean;
-  std::printf("%-22s d=%-3d p=%.4g  mean/p=%.3f  cov observed %.3f stated %.3f  90%% coverage %.2f  evaluations mean %.0f max %lld\n",
-              problem.name.c_str(), problem.dimension, problem.probability, r.mean / problem.probability, r.observed_cov,
-              r.stated_cov, r.coverage, r.mean_evaluations, static_cast<long long>(r.max_evaluations));
-  return r;
+  return all.Summary(problem, "subset N=" + std::to_string(options.samples_per_level));
 }
 
 // The mean within 10% of the truth and the stated coefficient of variation within 30% of the observed
@@ -116,10 +102,8 @@ TEST(SubsetSimulation, PointsFollowTheStatedLayoutAndRepeatBitForBit) {
   options.samples_per_level = 200;
   options.seed = 11;
   std::vector<SubsetPoint> asked;
-  const SubsetSummary s = RunSubsetSimulation(problem.dimension, options, [&](const std::vector<SubsetPoint>& batch) {
-    asked.insert(asked.end(), batch.begin(), batch.end());
-    return Evaluator(problem)(batch);
-  });
+  std::vector<double> margins;
+  const SubsetSummary s = RunSubsetSimulation(problem.dimension, options, Recording(problem, &asked, &margins));
   ASSERT_EQ(s.status, "converged");
   ASSERT_GE(s.levels.size(), 2u);
   std::set<std::int64_t> seen;
@@ -176,12 +160,7 @@ TEST(SubsetSimulation, FailuresAreTheLastLevelsFailedPointsAndTheNearestIsSample
   options.seed = 3;
   std::vector<SubsetPoint> asked;
   std::vector<double> margins;
-  const SubsetSummary s = RunSubsetSimulation(problem.dimension, options, [&](const std::vector<SubsetPoint>& batch) {
-    std::vector<double> g = Evaluator(problem)(batch);
-    asked.insert(asked.end(), batch.begin(), batch.end());
-    margins.insert(margins.end(), g.begin(), g.end());
-    return g;
-  });
+  const SubsetSummary s = RunSubsetSimulation(problem.dimension, options, Recording(problem, &asked, &margins));
   ASSERT_EQ(s.status, "converged");
   ASSERT_FALSE(s.failures.empty());
   double nearest = 1e300;
