@@ -8,6 +8,8 @@
 #include <signal.h>
 #include <sys/wait.h>
 
+#include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 
@@ -142,8 +144,6 @@ TEST(SubsetCampaign, AKilledRunResumesToTheRowsOfAnUninterruptedOne) {
   std::filesystem::create_directories(killed);
   const std::string file = (killed.parent_path() / (killed.filename().string() + ".toml")).string();
   std::ofstream(file) << CampaignText(samples);
-  const pid_t pid = testing::StartDasr({"run", file, "--threads", "2", "--out", killed.string()});
-  ASSERT_GE(pid, 0);
   const auto rows = [&] {
     try {
       SQLite::Database db((killed / Ledger::kFileName).string(), SQLite::OPEN_READONLY);
@@ -153,13 +153,20 @@ TEST(SubsetCampaign, AKilledRunResumesToTheRowsOfAnUninterruptedOne) {
       return 0;
     }
   };
-  for (int i = 0; i < 3000 && rows() < samples + samples / 5; ++i) usleep(20000);  // into level 1
-  kill(pid, SIGKILL);
-  int status = 0;
-  waitpid(pid, &status, 0);
-  ASSERT_TRUE(WIFSIGNALED(status)) << "the run finished before it could be killed";
-  const int at_kill = rows();
-  std::printf("measured: killed with %d rows committed\n", at_kill);
+  // Killed three times: inside level 0, inside level 1's chains, and at a moment drawn at random
+  // (seeded by the clock, printed) further on; each time rerun from where it was.
+  std::srand(static_cast<unsigned>(std::time(nullptr)));
+  const int random_moment = samples + samples * 9 / 10 + std::rand() % (samples * 6 / 10);  // of the 2.8 N in all
+  for (const int moment : {samples / 2, samples + samples / 5, random_moment}) {
+    const pid_t pid = testing::StartDasr({"run", file, "--threads", "2", "--no-report", "--out", killed.string()});
+    ASSERT_GE(pid, 0);
+    for (int i = 0; i < 3000 && rows() < moment; ++i) usleep(20000);
+    kill(pid, SIGKILL);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    ASSERT_TRUE(WIFSIGNALED(status)) << "the run finished before it could be killed at " << moment << " rows";
+    std::printf("measured: killed at %d rows (aimed at %d)\n", rows(), moment);
+  }
   const Result resumed = Dasr("run " + file + " --threads 2 --out " + killed.string());
   ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
   const Result uninterrupted = Dasr("run " + file + " --threads 1 --out " + whole.string());
