@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
+#include <map>
 #include <set>
 
 #include "campaign/metrics.h"
@@ -83,9 +84,10 @@ std::string WideCsv(const Ledger& ledger) {
                        " (a vector and one of its entries): use the narrow export");
     }
   }
+  const std::map<std::int64_t, SubsetPoint> places = ledger.SubsetPlaces();
   std::string out;
   for (std::size_t i = 0; i < header.size(); ++i) out += (i == 0 ? "" : ",") + Field(header[i]);
-  out += "\n";
+  out += Ledger::PlaceHeader(places) + "\n";
   for (std::size_t r = 0; r < rows.size(); ++r) {
     const Ledger::Row& row = rows[r];
     out += fmt::format("{},{},{}", row.trial, Field(row.outcome), Field(row.detail));
@@ -96,7 +98,7 @@ std::string WideCsv(const Ledger& ledger) {
     out += "," + Field(row.u) + "," + Field(row.margins);
     for (const double x : row.metrics) out += "," + Number(x);
     for (const std::string& text : row.texts) out += "," + Field(text);
-    out += "\n";
+    out += Ledger::PlaceCells(places, row.trial) + "\n";
   }
   return out;
 }

@@ -33,7 +33,8 @@ std::string FormatShippedList() {
   std::string out = "campaigns (dasr run NAME; dasr run NAME --dry-run shows its inputs; with no NAME: default)\n";
   for (const embedded::EmbeddedFile& file : ShippedIn("campaigns")) {
     const Campaign c = LoadCampaign(SourceOf(file));
-    out += fmt::format(kLine, Stem(file), fmt::format("{} trials of {}: {}", c.trials, c.base.name, c.description));
+    const std::string trials = c.estimator.Rare() ? fmt::format("at most {} trials", c.trials) : fmt::format("{} trials", c.trials);
+    out += fmt::format(kLine, Stem(file), fmt::format("{} of {}: {}", trials, c.base.name, c.description));
   }
   out += "scenarios (dasr scenario NAME; dasr params NAME lists its nominal values)\n";
   for (const embedded::EmbeddedFile& file : ShippedIn("campaigns/scenarios")) {

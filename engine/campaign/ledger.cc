@@ -281,6 +281,24 @@ std::vector<SubsetPoint> Ledger::SubsetPoints() const {
   return points;
 }
 
+std::map<std::int64_t, SubsetPoint> Ledger::SubsetPlaces() const {
+  std::map<std::int64_t, SubsetPoint> places;
+  for (SubsetPoint& p : SubsetPoints()) places[p.index] = std::move(p);
+  return places;
+}
+
+std::string Ledger::PlaceHeader(const std::map<std::int64_t, SubsetPoint>& places) {
+  return places.empty() ? "" : ",level,chain,step,parent";
+}
+
+std::string Ledger::PlaceCells(const std::map<std::int64_t, SubsetPoint>& places, std::int64_t trial) {
+  if (places.empty()) return "";
+  const auto at = places.find(trial);
+  if (at == places.end()) return ",,,,";
+  const SubsetPoint& p = at->second;
+  return fmt::format(",{},{},{},{}", p.level, p.chain, p.step, p.parent >= 0 ? std::to_string(p.parent) : std::string());
+}
+
 void Ledger::InsertSeries(std::int64_t trial, const std::string& csv) {
   SQLite::Statement q(*db_, "INSERT OR REPLACE INTO series (trial, csv) VALUES (?, ?)");
   q.bind(1, static_cast<int64_t>(trial));
@@ -315,10 +333,11 @@ std::vector<std::int64_t> Ledger::SeriesTrials() const { return TrialList("SELEC
 std::int64_t Ledger::SeriesCount() const { return db_->execAndGet("SELECT COUNT(*) FROM series").getInt64(); }
 
 std::string Ledger::ExportCsv() const {
+  const std::map<std::int64_t, SubsetPoint> places = SubsetPlaces();
   std::string out = "trial,outcome,detail,inputs,u,margins";
   for (const MetricDef& m : NumericMetrics()) out += std::string(",") + m.name;
   for (const TextMetricDef& m : TextMetrics()) out += std::string(",") + m.name;
-  out += "\n";
+  out += PlaceHeader(places) + "\n";
   auto quote = [](const std::string& s) {
     std::string o = "\"";
     for (char c : s) {
@@ -332,7 +351,7 @@ std::string Ledger::ExportCsv() const {
     out += fmt::format("{},{},{},{},{},{}", r.trial, r.outcome, quote(r.detail), quote(r.inputs), quote(r.u), quote(r.margins));
     for (const double x : r.metrics) out += std::isnan(x) ? "," : fmt::format(",{:.17g}", x);  // NaN: stored as NULL
     for (const std::string& text : r.texts) out += "," + text;
-    out += "\n";
+    out += PlaceCells(places, r.trial) + "\n";
   }
   return out;
 }

@@ -57,7 +57,8 @@ class Ledger {
   /// How many rows have each outcome.
   std::map<std::string, std::int64_t> OutcomeCounts() const;
   std::int64_t SeriesCount() const;
-  /// The trial table as CSV (header row; metrics with 17 significant digits), ordered by trial.
+  /// The trial table as CSV (header row; metrics with 17 significant digits), ordered by trial; for a
+  /// rare-event campaign, each row's level, chain, step and parent (estimator_points) at the end.
   std::string ExportCsv() const;
   void SetManifest(const std::string& key, const std::string& value);
   /// Adds wall time of a run to the manifest's `run_seconds` (summed over runs, killed ones too: the
@@ -84,6 +85,12 @@ class Ledger {
   void InsertSubsetRow(const Row& row, const SubsetPoint& point);
   /// The estimator_points rows (index and place; u empty), ordered by trial; none in a Monte Carlo ledger.
   std::vector<SubsetPoint> SubsetPoints() const;
+  /// The same by trial, and how both exports write them: the header's last columns and each row's
+  /// cells (each with its leading comma; empty cells for a trial without a place, and "" for a
+  /// ledger without places).
+  std::map<std::int64_t, SubsetPoint> SubsetPlaces() const;
+  static std::string PlaceHeader(const std::map<std::int64_t, SubsetPoint>& places);
+  static std::string PlaceCells(const std::map<std::int64_t, SubsetPoint>& places, std::int64_t trial);
   std::vector<Row> Rows() const;
   /// The stored row of one trial, if it is recorded.
   std::optional<Row> StoredRow(std::int64_t trial) const;

@@ -103,6 +103,8 @@ TEST(SubsetCampaign, EveryPointIsARowAndThreadsAndLostRowsChangeNothing) {
     const SubsetSummary stored = StoredSubsetEstimate(c, ledger);
     EXPECT_EQ(stored.probability, a.estimate.probability);
     EXPECT_EQ(stored.failures, a.estimate.failures);
+    const std::string csv = ledger.ExportCsv();
+    EXPECT_NE(csv.substr(0, csv.find('\n')).find(",level,chain,step,parent"), std::string::npos);  // dasr export carries the places
     const std::vector<SubsetPoint> places = ledger.SubsetPoints();
     ASSERT_EQ(static_cast<std::int64_t>(places.size()), a.run.recorded);
     for (const SubsetPoint& p : places) {
