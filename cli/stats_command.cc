@@ -48,25 +48,25 @@ Json ProportionJson(const analysis::Proportion& p) { return IntervalJson(p.estim
 
 Json QuantileJson(const analysis::QuantileInterval& q) { return IntervalJson(q.estimate, q.lower, q.upper); }
 
+// In these objects, as in IntervalJson, nlohmann writes a non-finite number as null.
 Json SubsetJson(const Campaign& campaign, const SubsetSummary& e) {
-  const auto number = [](double x) { return std::isfinite(x) ? Json(x) : Json(nullptr); };
   Json j{{"method", "subset"},
          {"requirement", campaign.requirements[static_cast<std::size_t>(campaign.estimator.requirement)].text},
          {"status", e.status},
-         {"probability", number(e.probability)},
-         {"cov", number(e.cov)},
+         {"probability", e.probability},
+         {"cov", e.cov},
          {"confidence", campaign.estimator.subset.confidence},
-         {"lower", number(e.lower)},
-         {"upper", number(e.upper)},
+         {"lower", e.lower},
+         {"upper", e.upper},
          {"trials", e.evaluations},
-         {"monte_carlo_equivalent_trials", number(e.monte_carlo_equivalent)},
+         {"monte_carlo_equivalent_trials", e.monte_carlo_equivalent},
          {"levels", Json::array()},
          {"failures", e.failures},
          {"most_probable_failure_trial", e.most_probable_failure >= 0 ? Json(e.most_probable_failure) : Json(nullptr)},
          {"most_probable_failure_norm_u", e.most_probable_failure >= 0 ? Json(e.most_probable_failure_norm) : Json(nullptr)}};
   for (const SubsetLevel& L : e.levels) {
     j["levels"].push_back({{"threshold", L.threshold}, {"probability", L.probability}, {"gamma", L.gamma}, {"cov", L.cov},
-                           {"acceptance", number(L.acceptance)}, {"trials_so_far", L.evaluations}});
+                           {"acceptance", L.acceptance}, {"trials_so_far", L.evaluations}});
   }
   return j;
 }
@@ -80,26 +80,24 @@ std::string LowestMargins(const analysis::CampaignStatistics& s) {
 }
 
 Json ImportanceJson(const ImportanceSummary& i) {
-  const auto number = [](double x) { return std::isfinite(x) ? Json(x) : Json(nullptr); };
   Json centres = Json::array();
   for (std::size_t c = 0; c < i.density.centres.size(); ++c) {
     centres.push_back({{"weight", i.density.weights[c]}, {"u", std::vector<double>(i.density.centres[c].data(), i.density.centres[c].data() + i.density.centres[c].size())}});
   }
-  return {{"status", i.status}, {"probability", number(i.probability)}, {"cov", number(i.cov)}, {"lower", number(i.lower)},
-          {"upper", number(i.upper)}, {"trials", i.evaluations}, {"failures", i.failures},
-          {"effective_sample_size", number(i.effective_sample_size)}, {"monte_carlo_equivalent_trials", number(i.monte_carlo_equivalent)},
+  return {{"status", i.status}, {"probability", i.probability}, {"cov", i.cov}, {"lower", i.lower},
+          {"upper", i.upper}, {"trials", i.evaluations}, {"failures", i.failures},
+          {"effective_sample_size", i.effective_sample_size}, {"monte_carlo_equivalent_trials", i.monte_carlo_equivalent},
           {"components", centres}};
 }
 
 Json SobolJson(const std::vector<analysis::SobolIndices>& all) {
-  const auto number = [](double x) { return std::isfinite(x) ? Json(x) : Json(nullptr); };
   Json j = Json::array();
   for (const analysis::SobolIndices& s : all) {
     Json inputs = Json::array();
     for (const analysis::SobolIndex& x : s.inputs) {
       inputs.push_back({{"input", x.input},
-                        {"first", number(x.first)}, {"first_lower", number(x.first_lower)}, {"first_upper", number(x.first_upper)},
-                        {"total", number(x.total)}, {"total_lower", number(x.total_lower)}, {"total_upper", number(x.total_upper)}});
+                        {"first", x.first}, {"first_lower", x.first_lower}, {"first_upper", x.first_upper},
+                        {"total", x.total}, {"total_lower", x.total_lower}, {"total_upper", x.total_upper}});
     }
     j.push_back({{"margin_of", s.output}, {"rows_per_matrix", s.rows}, {"variance", s.variance},
                  {"undefined", s.undefined.empty() ? Json(nullptr) : Json(s.undefined)}, {"inputs", inputs}});

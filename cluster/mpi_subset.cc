@@ -98,10 +98,7 @@ SubsetCampaignSummary RunSubsetCampaignMpi(const Campaign& campaign, const Campa
       arena.execute([&] {
         tbb::parallel_for(std::size_t{0}, mine.size(), [&](std::size_t j) {
           const SubsetPoint& point = points[mine[j]];
-          TrialRecord record = EvaluateTrial(campaign, point.u, /*record_series=*/false);
-          record.index = point.index;
-          rows[j].row = Ledger::RowOf(record);
-          g[mine[j]] = SubsetMargin(campaign, rows[j].row);
+          rows[j].row = ComputeSubsetRow(campaign, point, &g[mine[j]]);
           if (root) {
             const std::lock_guard<std::mutex> lock(writing);
             ledger->InsertSubsetRow(rows[j].row, point);

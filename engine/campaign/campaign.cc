@@ -143,6 +143,15 @@ void ReadRetention(TomlReader& root, Retention* r) {
   t.Finish();
 }
 
+// The index in the campaign's requirements of the one `t`'s key "requirement" names (written the same way).
+int RequirementNamed(TomlReader& t, const Campaign& c) {
+  const std::string text = t.String("requirement");
+  for (std::size_t i = 0; i < c.requirements.size(); ++i) {
+    if (c.requirements[i].text == text) return static_cast<int>(i);
+  }
+  t.Fail("requirement", "must be one of the campaign's requirements, written the same way");
+}
+
 // A fraction strictly between 0 and 1 (a confidence, a proportion to prove).
 double ReadFraction(TomlReader& t, const std::string& key) {
   const double x = t.PositiveNumber(key);
@@ -164,11 +173,7 @@ void ReadEstimator(TomlReader& root, Campaign* c) {
   if (c->requirements.empty()) t.Fail("method", "subset simulation estimates how often a requirement fails: the campaign has no requirements");
   if (c->inputs.dimension() == 0) t.Fail("method", "subset simulation moves through the input space: the campaign has no dispersions");
   if (t.Has("requirement")) {
-    const std::string text = t.String("requirement");
-    for (std::size_t i = 0; i < c->requirements.size(); ++i) {
-      if (c->requirements[i].text == text) e.requirement = static_cast<int>(i);
-    }
-    if (e.requirement < 0) t.Fail("requirement", "must be one of the campaign's requirements, written the same way");
+    e.requirement = RequirementNamed(t, *c);
   } else if (c->requirements.size() == 1) {
     e.requirement = 0;
   } else {
@@ -226,11 +231,7 @@ void ReadEarlyStop(TomlReader& root, Campaign* c) {
   if (t.Has("confidence")) e.confidence = ReadFraction(t, "confidence");
   if (t.Has("pass_rate_interval_width")) e.pass_rate_width = t.PositiveNumber("pass_rate_interval_width");
   if (t.Has("requirement")) {
-    const std::string text = t.String("requirement");
-    for (std::size_t i = 0; i < c->requirements.size(); ++i) {
-      if (c->requirements[i].text == text) e.requirement = static_cast<int>(i);
-    }
-    if (e.requirement < 0) t.Fail("requirement", "must be one of the campaign's requirements, written the same way");
+    e.requirement = RequirementNamed(t, *c);
     e.at_least = ReadFraction(t, "at_least");
   }
   if (e.pass_rate_width == 0.0 && e.requirement < 0) t.Fail("pass_rate_interval_width", "give it, or a requirement to prove");

@@ -173,12 +173,7 @@ void CampaignCoordinator::RecordSeries(std::int64_t trial, const std::string& cs
 
 CampaignSummary CampaignCoordinator::Finish() {
   progress_->Update(in_shard_, failures_, /*final=*/true);
-  std::map<std::string, std::int64_t> counts = ledger_.OutcomeCounts();
-  summary_.passed = counts[ToString(TrialOutcome::kPass)];
-  summary_.violated = counts[ToString(TrialOutcome::kRequirementViolated)];
-  summary_.failed = counts[ToString(TrialOutcome::kNumericalFailure)];
-  summary_.timed_out = counts[ToString(TrialOutcome::kTimedOut)];
-  summary_.recorded = summary_.passed + summary_.violated + summary_.failed + summary_.timed_out;
+  CountOutcomes(ledger_, &summary_);
   summary_.series_kept = ledger_.SeriesCount();
   NoteRunTime(/*final=*/true);
   summary_.seconds = std::chrono::duration<double>(noted_ - start_).count();

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <fmt/format.h>
 #include <limits>
+#include <map>
 #include <set>
 #include <thread>
 
@@ -46,6 +47,15 @@ std::string CampaignSummary::Brief() const {
                      "failure, {} timed out; {} time series kept ({} by a rerun); {}",
                      recorded, trials, ran, seconds, passed, violated, failed, timed_out, series_kept, series_rerun, database) +
          ranks;
+}
+
+void CountOutcomes(const Ledger& ledger, CampaignSummary* summary) {
+  std::map<std::string, std::int64_t> counts = ledger.OutcomeCounts();
+  summary->passed = counts[ToString(TrialOutcome::kPass)];
+  summary->violated = counts[ToString(TrialOutcome::kRequirementViolated)];
+  summary->failed = counts[ToString(TrialOutcome::kNumericalFailure)];
+  summary->timed_out = counts[ToString(TrialOutcome::kTimedOut)];
+  summary->recorded = summary->passed + summary->violated + summary->failed + summary->timed_out;
 }
 
 int ThreadCount(int requested) {

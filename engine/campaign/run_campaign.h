@@ -9,6 +9,8 @@
 
 namespace dasr {
 
+class Ledger;
+
 struct CampaignRunOptions {
   int threads = 0;           ///< 0: every core
   std::string out_dir;       ///< where campaign.sqlite lives
@@ -36,6 +38,9 @@ struct CampaignSummary {
   std::vector<std::int64_t> per_rank;  ///< under MPI: the trials each rank computed this run
   std::string Brief() const;
 };
+
+/// Fills the summary's counts over every row of `ledger`: passed, violated, failed, timed_out and recorded.
+void CountOutcomes(const Ledger& ledger, CampaignSummary* summary);
 
 /// The trials the retention rule draws at random from the first `effective` (those that count:
 /// all, or up to an early stop): a pure function of the campaign's seed, an unbiased sample.

@@ -36,6 +36,14 @@ double SubsetMargin(const Campaign& campaign, Ledger::Row row) {
   return Ledger::MarginsOf(campaign, row)[static_cast<std::size_t>(campaign.estimator.requirement)];
 }
 
+Ledger::Row ComputeSubsetRow(const Campaign& campaign, const SubsetPoint& point, double* margin) {
+  TrialRecord record = EvaluateTrial(campaign, point.u, /*record_series=*/false);
+  record.index = point.index;
+  Ledger::Row row = Ledger::RowOf(record);
+  *margin = SubsetMargin(campaign, row);
+  return row;
+}
+
 std::optional<double> StoredMargins::Find(const SubsetPoint& point, const std::string& where) const {
   const auto it = by_trial.find(point.index);
   if (it == by_trial.end()) return std::nullopt;
@@ -117,17 +125,8 @@ std::optional<ImportanceSummary> StoredImportanceEstimate(const Campaign& campai
 CampaignSummary SubsetRunTotals(const Ledger& ledger, const SubsetSummary& estimate, std::int64_t ran, double seconds) {
   CampaignSummary r;
   r.trials = estimate.evaluations;
-  r.recorded = static_cast<std::int64_t>(ledger.DoneTrials().size());
   r.ran = ran;
-  const std::map<std::string, std::int64_t> counts = ledger.OutcomeCounts();
-  const auto count = [&](TrialOutcome o) {
-    const auto it = counts.find(ToString(o));
-    return it == counts.end() ? std::int64_t{0} : it->second;
-  };
-  r.passed = count(TrialOutcome::kPass);
-  r.violated = count(TrialOutcome::kRequirementViolated);
-  r.failed = count(TrialOutcome::kNumericalFailure);
-  r.timed_out = count(TrialOutcome::kTimedOut);
+  CountOutcomes(ledger, &r);
   r.seconds = seconds;
   r.database = ledger.path();
   return r;
@@ -150,10 +149,7 @@ SubsetCampaignSummary RunSubsetCampaign(const Campaign& campaign, const Campaign
     std::vector<double> g(points.size());
     arena.execute([&] {
       tbb::parallel_for(std::size_t{0}, points.size(), [&](std::size_t k) {
-        TrialRecord record = EvaluateTrial(campaign, points[k].u, /*record_series=*/false);
-        record.index = points[k].index;
-        const Ledger::Row row = Ledger::RowOf(record);
-        g[k] = SubsetMargin(campaign, row);
+        const Ledger::Row row = ComputeSubsetRow(campaign, points[k], &g[k]);
         const std::lock_guard<std::mutex> lock(writing);
         ledger.InsertSubsetRow(row, points[k]);
         ++ran;

@@ -34,6 +34,10 @@ SubsetCampaignSummary RunSubsetCampaign(const Campaign& campaign, const Campaign
 /// NULL, read back as NaN), so that a row just computed and the same row read back give one margin.
 double SubsetMargin(const Campaign& campaign, Ledger::Row row);
 
+/// Runs the trial at `point` (EvaluateTrial, named by point.index): its row, and its margin (SubsetMargin)
+/// in *margin. What the local and the MPI runners compute for each point the ledger lacks.
+Ledger::Row ComputeSubsetRow(const Campaign& campaign, const SubsetPoint& point, double* margin);
+
 /// What a ledger holds of a subset campaign: each stored row's margin (SubsetMargin) and u, by trial.
 struct StoredMargins {
   std::map<std::int64_t, std::pair<double, std::string>> by_trial;

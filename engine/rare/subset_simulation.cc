@@ -203,7 +203,6 @@ SubsetSummary RunSubsetSimulation(int dimension, const SubsetOptions& o, const S
     for (int step = 1; step < length; ++step) {
       const Eigen::VectorXd sigma = (lambda * spread).cwiseMin(1.0);
       std::vector<SubsetPoint> batch;
-      std::vector<int> chain_of;
       for (int c = 0; c < chains; ++c) {
         const State& at = next[static_cast<std::size_t>(c * length + step - 1)];
         SubsetPoint p;
@@ -218,14 +217,13 @@ SubsetSummary RunSubsetSimulation(int dimension, const SubsetOptions& o, const S
         next[static_cast<std::size_t>(c * length + step)] = at;  // the state stays unless the move is accepted
         if (p.u == at.u) continue;  // every component kept: nothing new to evaluate
         batch.push_back(std::move(p));
-        chain_of.push_back(c);
       }
       if (!run(batch)) return out;
       std::int64_t step_accepted = 0;
       for (std::size_t i = 0; i < batch.size(); ++i) {
         if (g[i] <= L.threshold) {
           ++step_accepted;
-          next[static_cast<std::size_t>(chain_of[i] * length + step)] = {batch[i].index, g[i], batch[i].u};
+          next[static_cast<std::size_t>(batch[i].chain * length + step)] = {batch[i].index, g[i], batch[i].u};
         }
       }
       moves += static_cast<std::int64_t>(batch.size());
