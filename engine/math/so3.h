@@ -27,21 +27,23 @@ inline Eigen::Matrix3d RotationAboutAxis(const Eigen::Vector3d& axis, double ang
 /// matrix c 1 + s [u]x + (1 - c) u u^T.
 Eigen::Matrix3d RotationAboutAxis(const Eigen::Vector3d& axis, double c, double s);
 
-/// R Rot(axis, angle) for the unit vector `axis`, from c = cos(angle) and s = sin(angle): for a
+/// *out = R Rot(axis, angle) for the unit vector `axis`, from c = cos(angle) and s = sin(angle): for a
 /// coordinate axis (the paper robot's joints) only the two columns across it turn, R e_i stays; any
-/// other axis goes through Rodrigues' matrix.
-inline Eigen::Matrix3d TurnAboutOwnAxis(const Eigen::Matrix3d& R, const Eigen::Vector3d& axis, double c, double s) {
+/// other axis goes through Rodrigues' matrix. `out` must not be `R`. Written in place, column by
+/// column: a Matrix3d returned by value and copied on is stored and reloaded in pieces of different
+/// widths, which stalls store forwarding (a third of the kinematics sweep's time, measured).
+inline void TurnAboutOwnAxis(const Eigen::Matrix3d& R, const Eigen::Vector3d& axis, double c, double s,
+                             Eigen::Matrix3d* out) {
   for (int i = 0; i < 3; ++i) {
     const int j = (i + 1) % 3, k = (i + 2) % 3;
     if (axis[i] == 1.0 && axis[j] == 0.0 && axis[k] == 0.0) {
-      Eigen::Matrix3d out;
-      out.col(i) = R.col(i);
-      out.col(j) = c * R.col(j) + s * R.col(k);
-      out.col(k) = c * R.col(k) - s * R.col(j);
-      return out;
+      out->col(i) = R.col(i);
+      out->col(j) = c * R.col(j) + s * R.col(k);
+      out->col(k) = c * R.col(k) - s * R.col(j);
+      return;
     }
   }
-  return R * RotationAboutAxis(axis, c, s);
+  out->noalias() = R * RotationAboutAxis(axis, c, s);
 }
 
 /// R = Rz(phi3) Ry(phi2) Rx(phi1) for phi = [phi1, phi2, phi3] in rad (REFERENCE.md, ERRATA G2).

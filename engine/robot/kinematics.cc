@@ -27,17 +27,19 @@ namespace {
 // The joint angles' cos and sin are kin->cos_q, sin_q.
 Eigen::Vector3d ArmPoses(const Robot& robot, ArmId id, bool in_B, Kinematics* kin) {
   const ArmParams& arm = robot.arm(id);
-  Eigen::Matrix3d R_NL = in_B ? robot.R_BM(id) : Eigen::Matrix3d(kin->R_NB * robot.R_BM(id));
-  Eigen::Vector3d p_NJ = kin->p_NC0 + R_NL * arm.b0;
+  const Eigen::Matrix3d R_NM = in_B ? robot.R_BM(id) : Eigen::Matrix3d(kin->R_NB * robot.R_BM(id));
+  const Eigen::Matrix3d* R_parent = &R_NM;  // each link's frame is written once, in place, and read from there
+  Eigen::Vector3d p_NJ = kin->p_NC0 + R_NM * arm.b0;
   for (int i = 0; i < static_cast<int>(arm.links.size()); ++i) {
     const LinkParams& link = arm.links[i];
     const int body = robot.body_index(id, i);
-    kin->z_N[body] = R_NL * link.axis;
+    Eigen::Matrix3d& R_NL = kin->R_NL[body];
+    kin->z_N[body] = *R_parent * link.axis;
     kin->p_NJ[body] = p_NJ;
-    R_NL = TurnAboutOwnAxis(R_NL, link.axis, kin->cos_q[body], kin->sin_q[body]);
-    kin->R_NL[body] = R_NL;
+    TurnAboutOwnAxis(*R_parent, link.axis, kin->cos_q[body], kin->sin_q[body], &R_NL);
     kin->p_NCm[body] = p_NJ + R_NL * link.a;
     p_NJ = kin->p_NCm[body] + R_NL * link.b;
+    R_parent = &R_NL;
   }
   return p_NJ;
 }

@@ -224,7 +224,9 @@ TEST(Kinematics, TurningAFrameAboutItsOwnAxisMatchesTheAngleAxisRotation) {
     for (int i = 0; i < 10; ++i) {
       const double a = angle(rng);
       const Eigen::Matrix3d expected = R * Eigen::AngleAxisd(a, axis).toRotationMatrix();
-      EXPECT_LT((TurnAboutOwnAxis(R, axis, std::cos(a), std::sin(a)) - expected).norm(), 2e-15) << axis.transpose() << " " << a;
+      Eigen::Matrix3d turned;
+      TurnAboutOwnAxis(R, axis, std::cos(a), std::sin(a), &turned);
+      EXPECT_LT((turned - expected).norm(), 2e-15) << axis.transpose() << " " << a;
     }
   }
 }
