@@ -22,6 +22,7 @@ void AddArm(const Robot& robot, ArmId id, const Kinematics& kin, const RobotVelo
   // Velocity of J1, a point fixed in the base.
   Eigen::Vector3d p_prev = kin.p_NC0;
   Eigen::Vector3d v_prev = v0;
+  double largest_here = *largest;  // a local: through the pointer, each maximum waits for the last store
   for (int i = 0; i < static_cast<int>(arm.links.size()); ++i) {
     const int body = robot.body_index(id, i);
     const Eigen::Vector3d v_NJ = v_prev + w.cross(kin.p_NJ[body] - p_prev);
@@ -31,10 +32,11 @@ void AddArm(const Robot& robot, ArmId id, const Kinematics& kin, const RobotVelo
     const double m = robot.body_mass(body);
     F->head<3>() += m * v_NC;
     F->tail<3>() += kin.R_NL[body] * (robot.body_inertia(body) * (kin.R_NL[body].transpose() * w)) + m * c.cross(v_NC);
-    *largest = std::max(*largest, m * v_NC.norm());
+    largest_here = std::max(largest_here, m * v_NC.norm());
     p_prev = kin.p_NJ[body];
     v_prev = v_NJ;
   }
+  *largest = largest_here;
 }
 
 }  // namespace
@@ -62,12 +64,13 @@ namespace {
 // V0 from the base's share `G` of the momentum (F minus the joints' and wheels' share) about N's
 // origin, in N: H0 V0 = G with P = M v0 + w0 x h and L = K w0 + h x v0 + C0 x P (kinematics.cc);
 // eliminating v0 = P / M - w0 x d (d = h / M) leaves I_Scm w0 = L_C0 - d x P, L_C0 = L - C0 x P.
-Vector6d SolveBaseTwist(const Kinematics& kin, const Eigen::Vector3d& P, const Eigen::Vector3d& L_C0) {
+// The base twist is returned as its two halves, not a Vector6d assembled from them: the callers read
+// the halves, and a vector stored in pieces of 16 and 8 bytes and reloaded across them stalls.
+void SolveBaseTwist(const Kinematics& kin, const Eigen::Vector3d& P, const Eigen::Vector3d& L_C0, Eigen::Vector3d* v0,
+                    Eigen::Vector3d* w0) {
   const Eigen::Vector3d& d = kin.p_C0Scm_N;
-  const Eigen::Vector3d w0 = kin.I_Scm_N_inverse * (L_C0 - d.cross(P));
-  Vector6d V0;
-  V0 << P / kin.mass - w0.cross(d), w0;
-  return V0;
+  *w0 = kin.I_Scm_N_inverse * (L_C0 - d.cross(P));
+  *v0 = P / kin.mass - w0->cross(d);
 }
 
 }  // namespace
@@ -86,7 +89,11 @@ Vector6d JointAndWheelMomentum(const Kinematics& kin, const RobotVelocity& veloc
 Vector6d BaseVelocity(const Kinematics& kin, const Vector6d& F, const RobotVelocity& velocity) {
   const Vector6d G = F - JointAndWheelMomentum(kin, velocity);
   const Eigen::Vector3d P = G.head<3>();
-  return SolveBaseTwist(kin, P, G.tail<3>() - kin.p_NC0.cross(P));
+  Eigen::Vector3d v0, w0;
+  SolveBaseTwist(kin, P, G.tail<3>() - kin.p_NC0.cross(P), &v0, &w0);
+  Vector6d V0;
+  V0 << v0, w0;
+  return V0;
 }
 
 Vector6d BaseVelocityAtBasePose(const Kinematics& kin_B, const Vector6d& joints_B, const Eigen::Matrix3d& R_NB,
@@ -94,9 +101,10 @@ Vector6d BaseVelocityAtBasePose(const Kinematics& kin_B, const Vector6d& joints_
   assert(kin_B.p_NC0.isZero() && kin_B.R_NB.isIdentity());
   const Eigen::Vector3d P_B = R_NB.transpose() * F.head<3>() - joints_B.head<3>();
   const Eigen::Vector3d L_B = R_NB.transpose() * (F.tail<3>() - p_NC0.cross(F.head<3>())) - joints_B.tail<3>();
-  const Vector6d V0_B = SolveBaseTwist(kin_B, P_B, L_B);
+  Eigen::Vector3d v0_B, w0_B;
+  SolveBaseTwist(kin_B, P_B, L_B, &v0_B, &w0_B);
   Vector6d V0;
-  V0 << R_NB * V0_B.head<3>(), R_NB * V0_B.tail<3>();
+  V0 << R_NB * v0_B, R_NB * w0_B;
   return V0;
 }
 
