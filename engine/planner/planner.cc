@@ -136,7 +136,7 @@ const PlannerCommand& Planner::Plan(const PlannerInput& in, PlannerWorkspace* ws
   const SmallMatrix JTwb = kin.Hb.topRows<3>();
   cmd.balance = ApplyDampedInverse(JTwb, rhs_b, paper, &theta_dot_b, &ws->balance_inverse);
   cmd.theta_dot_b = theta_dot_b;
-  if (!cmd.balance.sigma_min_exact && JTwb.cols() == 3) {
+  if (!cmd.balance.sigma_min_exact && JTwb.cols() == 3 && cmd.balance.sigma_min < ws->exact_balance_sigma_below) {
     // The Gauss-Jordan shortcut gave the bound 1/|J^-1|_F (> xi, so nothing was damped); report the true value.
     // The rates are unchanged: the bound and the true value are on the same side of xi.
     cmd.balance.sigma_min = SmallestSingularValue3(Eigen::Matrix3d(JTwb));

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -63,8 +64,9 @@ struct PlannerCommand {
   /// sigma_min of J_m and whether it was damped. sigma_min is exact where an SVD ran (always below xi)
   /// and otherwise the lower bound 1/|J_m^-1|_F, above xi (sigma_min_exact false; SDLS: always exact).
   DampedInverseInfo mission;
-  /// sigma_min of J_Tw^b [kg m], always exact: the SVD's below xi, SmallestSingularValue3 where the
-  /// Gauss-Jordan inverse served.
+  /// sigma_min of J_Tw^b [kg m]: exact (the SVD's below xi, SmallestSingularValue3 where the
+  /// Gauss-Jordan inverse served), except where PlannerWorkspace::exact_balance_sigma_below says the
+  /// lower bound will do.
   DampedInverseInfo balance;
 };
 
@@ -80,6 +82,12 @@ struct PlannerWorkspace {
   /// The warm starts of the damped inverses of J_m and J_Tw^b from one period to the next; cold in a
   /// new workspace.
   DampedInverseState mission_inverse, balance_inverse;
+  /// Where the Gauss-Jordan inverse served J_Tw^b, its exact sigma_min is computed only if the lower
+  /// bound 1 / |J^-1|_F is below this [kg m]; otherwise `command.balance` keeps the bound
+  /// (sigma_min_exact false). The rates are the same either way. The default, infinity, always gives
+  /// the exact value. A caller that needs only the smallest value met sets its minimum so far: a
+  /// period whose bound is not below it cannot lower it.
+  double exact_balance_sigma_below = std::numeric_limits<double>::infinity();
 };
 
 /// Immutable; Plan() is thread-safe with one workspace per thread and does not allocate.

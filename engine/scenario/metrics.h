@@ -25,7 +25,7 @@ struct MetricSamples {
   bool singular = false;           ///< sigma_min(J_m) < xi at the period start
   double singular_period_s = 0.0;  ///< the period [s] when singular, else 0
   double sigma_min_Jm = 0.0;       ///< exact below xi, the lower bound 1/|J_m^-1|_F above (planner's damped inverse)
-  double sigma_min_JTwb = 0.0;     ///< exact smallest singular value of J_Tw^b [kg m]
+  double sigma_min_JTwb = 0.0;     ///< smallest singular value of J_Tw^b [kg m]: exact, or a lower bound not below min_sigma_JTwb so far
   // kMeasured
   double ee_position_error_m = 0.0, ee_attitude_error_deg = 0.0;
   double base_position_error_m = 0.0, base_attitude_error_deg = 0.0;

@@ -114,6 +114,10 @@ bool ScenarioRun::PlanPeriod(long long k) {
   input_.p_NE = measured_.p_NE;
   input_.q_NE = measured_.q_NE;
   input_.desired_ee = path_.At(t);
+  // The metric is the smallest sigma_min(J_Tw^b) met, so its exact value is needed only where the
+  // planner's lower bound could lower it; the series records every period's exact value.
+  ws_.exact_balance_sigma_below = options_.record_series ? std::numeric_limits<double>::infinity()
+                                                         : result_.metrics.min_sigma_JTwb;
   const PlannerCommand& cmd = planner_.Plan(input_, &ws_);
   cmd_ = &cmd;
   commanded_.theta_dot_a = cmd.theta_dot_a;

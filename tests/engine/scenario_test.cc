@@ -9,8 +9,10 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 
 #include "campaign/metrics.h"
+#include "planner/planner.h"
 #include "robot/kinematics.h"
 #include "scenario/scenario_file.h"
 #include "scenario/series_csv.h"
@@ -177,6 +179,50 @@ TEST(S1, MinSigmaJTwbIsTheTrueSmallestSingularValueWhereItIsAttained) {
               kTolSigmaRelative * series.front().sigma_min_JTwb);
   // J_m: the run goes below xi, so its smallest value is exact (an SVD's).
   EXPECT_LT(result.metrics.min_sigma_Jm, scenario.planner.xi);
+}
+
+// Without a series the planner computes sigma_min(J_Tw^b) exactly only where its lower bound could
+// lower the minimum so far (PlannerWorkspace::exact_balance_sigma_below); with one, every period.
+// Every metric must come out the same, bit for bit, and the shortcut must have been taken.
+TEST(Metrics, AreTheSameWithAndWithoutTheSeries) {
+  for (const char* name : {"S1", "S2"}) {
+    const Scenario scenario = LoadScenario(name);
+    const ScenarioResult with = RunWithSeries(scenario);
+    const ScenarioResult without = RunScenario(scenario, RunOptions{});
+    ASSERT_TRUE(without.series.empty());
+    for (const MetricDef& m : NumericMetrics()) {
+      const double a = m.get(with.metrics), b = m.get(without.metrics);
+      EXPECT_EQ(std::memcmp(&a, &b, sizeof a), 0) << name << " " << m.name << ": " << a << " against " << b;
+    }
+    for (const TextMetricDef& m : TextMetrics()) EXPECT_EQ(m.get(with.metrics), m.get(without.metrics)) << name << " " << m.name;
+  }
+}
+
+TEST(Planner, GivesTheBalanceArmsLowerBoundWhereItCannotLowerTheMinimum) {
+  const Scenario scenario = LoadScenario("S1");
+  const Planner planner(*scenario.robot, scenario.planner);
+  PlannerWorkspace exact(*scenario.robot), bound(*scenario.robot);
+  bound.exact_balance_sigma_below = 0.0;
+  PlannerInput input;
+  input.measured = &scenario.initial;
+  Kinematics kin(*scenario.robot);
+  ComputeKinematics(*scenario.robot, scenario.initial, &kin);
+  input.p_NE = kin.p_NE;
+  input.q_NE = Eigen::Quaterniond(kin.R_NE);
+  input.desired_base.p_NX = scenario.initial.p_NC0;
+  input.desired_base.q_NX = scenario.initial.q_NB;
+  input.desired_ee.p_NX = kin.p_NE + Eigen::Vector3d(0.01, 0.0, 0.0);
+  input.desired_ee.q_NX = Eigen::Quaterniond(kin.R_NE);
+  planner.Observe(scenario.initial, &exact);
+  planner.Observe(scenario.initial, &bound);
+  const PlannerCommand a = planner.Plan(input, &exact);
+  const PlannerCommand b = planner.Plan(input, &bound);
+  EXPECT_TRUE(a.balance.sigma_min_exact);
+  EXPECT_FALSE(b.balance.sigma_min_exact);
+  EXPECT_LT(b.balance.sigma_min, a.balance.sigma_min);  // 1 / |J^-1|_F is below sigma_min for a 3x3 of rank 3
+  EXPECT_GT(b.balance.sigma_min, scenario.planner.xi);
+  EXPECT_EQ(a.theta_dot_b, b.theta_dot_b);
+  EXPECT_EQ(a.wheel_speeds, b.wheel_speeds);
 }
 
 TEST(Series, HasTheBalanceArmRatesWheelsAndMomentumColumnsSizedByTheRobot) {
