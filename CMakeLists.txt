@@ -30,6 +30,7 @@ find_package(nlohmann_json 3.11 REQUIRED)
 find_package(SQLiteCpp REQUIRED)
 find_package(Ceres REQUIRED)
 find_package(MPI REQUIRED COMPONENTS CXX)
+find_package(Pagmo CONFIG REQUIRED)  # the falsification optimisers (CMA-ES, differential evolution)
 
 # Warnings for dasr's own code only: third-party headers come in through imported targets, whose
 # include directories are -isystem.

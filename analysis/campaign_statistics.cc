@@ -23,7 +23,7 @@ CampaignStatistics ComputeCampaignStatistics(const Campaign& campaign, const std
     const Requirement& req = campaign.requirements[k];
     RequirementVerdict v{req.text, 0, s.n, {}, 0.0};
     for (std::size_t i = 0; i < rows.size(); ++i) {
-      v.met += req.Holds(rows[i].metrics[req.column]) ? 1 : 0;
+      v.met += req.Met(rows[i].metrics, margins[i][k]) ? 1 : 0;
       if (margins[i][k] < v.lowest_margin || v.lowest_margin_trial < 0) {
         v.lowest_margin = margins[i][k];
         v.lowest_margin_trial = rows[i].trial;

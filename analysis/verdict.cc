@@ -49,10 +49,12 @@ std::string CriterionVerdict::Brief() const {
                             Percent(upper, at_least), more_needed, whole_trial ? "passing trials" : "trials that meet it");
 }
 
-bool Meets(const Criterion& criterion, const Ledger::Row& row) {
+bool Meets(const Campaign& campaign, const Criterion& criterion, const Ledger::Row& row) {
   if (!criterion.requirement) return row.outcome == ToString(TrialOutcome::kPass);
   const bool finished = row.outcome == ToString(TrialOutcome::kPass) || row.outcome == ToString(TrialOutcome::kRequirementViolated);
-  return finished && criterion.requirement->Holds(row.metrics[criterion.requirement->column]);
+  if (!finished) return false;
+  if (criterion.requirement->OverTime()) return Ledger::MarginsOf(campaign, row)[static_cast<std::size_t>(criterion.index)] > 0.0;
+  return criterion.requirement->Holds(row.metrics[static_cast<std::size_t>(criterion.requirement->column)]);
 }
 
 std::vector<CriterionVerdict> JudgeVerdict(const Campaign& campaign, const std::vector<Ledger::Row>& rows) {
@@ -65,7 +67,7 @@ std::vector<CriterionVerdict> JudgeVerdict(const Campaign& campaign, const std::
     v.at_least = criterion.at_least;
     v.confidence = criterion.confidence;
     v.n = static_cast<std::int64_t>(rows.size());
-    v.met = std::count_if(rows.begin(), rows.end(), [&](const Ledger::Row& r) { return Meets(criterion, r); });
+    v.met = std::count_if(rows.begin(), rows.end(), [&](const Ledger::Row& r) { return Meets(campaign, criterion, r); });
     // After an early stop, n itself was chosen by looking at the trials: only anytime-valid bounds
     // keep their confidence there.
     v.anytime = campaign.early_stop.enabled;

@@ -28,9 +28,9 @@ struct CriterionVerdict {
   std::string Brief() const;
 };
 
-/// Whether trial `row` meets `criterion`: finished (pass or requirement_violated) and its
-/// requirement held, or, for "all", passed.
-bool Meets(const Criterion& criterion, const Ledger::Row& row);
+/// Whether trial `row` of `campaign` meets `criterion`: finished (pass or requirement_violated) and its
+/// requirement held (over time: its stored margin > 0), or, for "all", passed.
+bool Meets(const Campaign& campaign, const Criterion& criterion, const Ledger::Row& row);
 
 /// Judges every criterion of `campaign.verdict` over `rows` (its ledger's rows: the campaign's
 /// trials, up to an early stop): proved when the lower bound >= at_least, refuted when the upper

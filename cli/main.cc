@@ -25,10 +25,12 @@
 #include "campaign/trial.h"
 #include "cli/dry_run.h"
 #include "cli/export_command.h"
+#include "cli/falsify_command.h"
 #include "cli/fit_command.h"
 #include "cli/list_command.h"
 #include "cli/params_command.h"
 #include "cluster/mpi_campaign.h"
+#include "cluster/mpi_falsify.h"
 #include "cluster/mpi_subset.h"
 #include "cli/scenario_json.h"
 #include "cli/stats_command.h"
@@ -229,15 +231,28 @@ int RunCampaignCommand(const RunArgs& args) {
   return code;
 }
 
+// dasr falsify, in one process or collectively over MPI ranks.
+int FalsifyCampaign(dasr::FalsifyArgs args) {
+  args.program = ProgramPath();
+  const bool distributed = mpi != nullptr && mpi->size() > 1;
+  const dasr::Campaign campaign =
+      distributed ? dasr::cluster::LoadCampaignEverywhere(args.campaign, *mpi) : dasr::LoadCampaign(args.campaign);
+  const dasr::FalsifyRunner runner = [distributed](const dasr::Campaign& searched, const dasr::FalsifyRun& run) {
+    return distributed ? dasr::cluster::RunFalsifyCampaignMpi(searched, run, *mpi) : dasr::RunFalsifyCampaign(searched, run);
+  };
+  const int code = dasr::FalsifyCommand(args, campaign, IsRoot(), runner);
+  return code;
+}
+
 int ReplayCommand(const std::string& dir, long long trial, const std::string& output) {
   const dasr::Ledger ledger(dir);
   const dasr::Campaign campaign = dasr::StoredCampaign(ledger);
-  if (trial < 0 || trial >= campaign.trials) {
+  const std::optional<dasr::Ledger::Row> stored = ledger.StoredRow(trial);
+  if (!stored && (trial < 0 || trial >= campaign.trials)) {
     throw dasr::InputError("TRIAL " + std::to_string(trial) + ": the campaign has trials 0 to " + std::to_string(campaign.trials - 1));
   }
   // A recorded trial reruns from its stored point u of the input space, whichever sampler chose it.
   dasr::DemandSeriesFits(campaign.base, "dasr replay");
-  const std::optional<dasr::Ledger::Row> stored = ledger.StoredRow(trial);
   dasr::TrialRecord record;
   if (stored) {
     record = dasr::EvaluateTrial(campaign, dasr::ParseU(stored->u), /*record_series=*/true);
@@ -359,6 +374,22 @@ int main(int argc, char** argv) {
   replay->add_option("DIR", ledger_dir, "the campaign's output folder")->required();
   replay->add_option("TRIAL", replay_trial, "trial index")->required();
   replay->add_option("--output", replay_output, "CSV file (default: DIR/replay_trial_<TRIAL>.csv)");
+  dasr::FalsifyArgs falsify_args;
+  CLI::App* falsify = app.add_subcommand("falsify", "Search a campaign's input space for the input that breaks a requirement");
+  falsify->add_option("CAMPAIGN", falsify_args.campaign, "campaign file (TOML) or shipped name")->required();
+  falsify->add_option("--requirement", falsify_args.requirement, "the requirement to break, as the campaign writes it "
+                                                                  "(default: [falsify] requirement, or the only one)");
+  falsify->add_option("--budget", falsify_args.budget, "the most evaluations (default: [falsify] budget, or 1000)")->check(CLI::PositiveNumber);
+  falsify->add_option("--method", falsify_args.method, "cmaes (default), de or random")->check(CLI::IsMember({"cmaes", "de", "random"}));
+  falsify->add_option("--seed", falsify_args.seed, "the search's seed (default: [falsify] seed, or the campaign's)")->check(CLI::NonNegativeNumber);
+  falsify->add_option("--population", falsify_args.population, "evaluations per generation (default: 4 + 3 ln d, at least 8)")
+      ->check(CLI::Range(5, 1 << 20));
+  falsify->add_option("--sigma-bound", falsify_args.sigma_bound, "k: an unbounded input within k standard deviations (default 3)")
+      ->check(CLI::PositiveNumber);
+  falsify->add_flag("--no-stop-at-violation", falsify_args.keep_going, "spend the whole budget, past the first violation");
+  falsify->add_option("--threads", falsify_args.threads, "worker threads (default: every core)")->check(ThreadsValidator());
+  falsify->add_option("--out", falsify_args.out, "output folder (default: runs/<campaign name>-falsify)");
+  falsify->add_flag("--fresh", falsify_args.fresh, "delete an existing database of this folder first");
   std::string robot_path;
   CLI::App* robot = app.add_subcommand("robot", "Load and validate a robot file and print its summary");
   robot->add_option("FILE", robot_path, "robot file (TOML); default: the built-in paper robot");
@@ -397,6 +428,7 @@ int main(int argc, char** argv) {
     if (run->parsed()) return RunCampaignCommand(run_args);
     if (check->parsed() && check_args.out.empty() && IsRoot()) check_args.out = dasr::NewCheckFolder();
     if (check->parsed()) return RunCampaignCommand(check_args);
+    if (falsify->parsed()) return FalsifyCampaign(falsify_args);
     if (!IsRoot()) return 0;  // every other command is one process's work: rank 0 does it
     if (export_cmd->parsed()) return dasr::ExportCommand(ledger_dir, export_output, export_wide);
     if (merge->parsed()) return MergeCommand(merge_out, merge_shards);

@@ -27,6 +27,7 @@ add_library(dasr_engine STATIC
   campaign/metrics.cc
   campaign/parameters.cc
   campaign/run_campaign.cc
+  campaign/run_falsify.cc
   campaign/run_subset.cc
   campaign/sampling_design.cc
   campaign/trial.cc
@@ -58,6 +59,9 @@ add_library(dasr_engine STATIC
   scenario/scenario_file.cc
   scenario/decay_window.cc
   scenario/scenario_run.cc
+  search/falsification.cc
+  stl/formula.cc
+  stl/monitor.cc
   scenario/series_csv.cc
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_files_data.cc)
 add_library(dasr::engine ALIAS dasr_engine)
@@ -70,4 +74,4 @@ target_include_directories(dasr_engine PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_
                                               $<INSTALL_INTERFACE:include/dasr> $<INSTALL_INTERFACE:include>)
 target_compile_features(dasr_engine PUBLIC cxx_std_20)
 target_link_libraries(dasr_engine PUBLIC Eigen3::Eigen
-                      PRIVATE tomlplusplus::tomlplusplus fmt::fmt TBB::tbb SQLiteCpp nlohmann_json::nlohmann_json Boost::headers)
+                      PRIVATE tomlplusplus::tomlplusplus fmt::fmt TBB::tbb SQLiteCpp nlohmann_json::nlohmann_json Boost::headers Pagmo::pagmo)

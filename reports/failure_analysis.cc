@@ -64,11 +64,15 @@ std::vector<FailureGroup> GroupFailures(const std::vector<Ledger::Row>& rows) {
 std::vector<RequirementFailures> ViolatedRequirements(const Campaign& campaign, const std::vector<Ledger::Row>& rows) {
   std::vector<RequirementFailures> out;
   for (const Requirement& r : campaign.requirements) {
-    RequirementFailures v{r, {}, 0.0, SignalOf(r.metric), {}};
-    const bool below = r.op[0] == '<';  // violated above the value: the worst is the largest
+    const std::size_t k = static_cast<std::size_t>(&r - campaign.requirements.data());
+    RequirementFailures v{r, {}, 0.0, r.OverTime() ? "" : SignalOf(r.metric), {}};
+    // Violated above the value: the worst is the largest; over time, the lowest robustness.
+    const bool below = !r.OverTime() && r.op[0] == '<';
     for (const Ledger::Row& row : rows) {
-      const double x = row.metrics[r.column];
-      if (row.outcome != "requirement_violated" || r.Holds(x)) continue;
+      if (row.outcome != "requirement_violated") continue;
+      const double margin = r.OverTime() ? Ledger::MarginsOf(campaign, row)[k] : 0.0;
+      const double x = r.OverTime() ? margin : row.metrics[static_cast<std::size_t>(r.column)];
+      if (r.Met(row.metrics, margin)) continue;
       if (v.trials.empty() || (below ? x > v.worst : x < v.worst)) v.worst = x;
       v.trials.push_back(row.trial);
     }

@@ -13,6 +13,7 @@
 #include "common/input_error.h"
 #include "common/toml_reader.h"
 #include "scenario/scenario_file.h"
+#include "stl/formula.h"
 
 namespace dasr {
 
@@ -23,7 +24,9 @@ bool Requirement::Holds(double x) const {
   return x >= value;  // NaN never holds
 }
 
-bool Requirement::HoldsFor(const ScenarioMetrics& m) const { return Holds(NumericMetrics()[column].get(m)); }
+bool Requirement::Met(const std::vector<double>& metrics, double margin) const {
+  return OverTime() ? margin > 0.0 : Holds(metrics[static_cast<std::size_t>(column)]);
+}
 
 double Requirement::Margin(double x) const {
   if (std::isnan(x)) return -std::numeric_limits<double>::infinity();
@@ -44,22 +47,40 @@ namespace {
 // Integers from the file are range-checked as 64-bit values before they are narrowed.
 constexpr long long kIntMax = std::numeric_limits<int>::max();
 
-Requirement ParseRequirement(TomlReader& root, const std::string& key, const std::string& text) {
+// A requirement over time: the formula, checked against the base scenario (its anchors exist, its
+// windows resolve). Errors name the requirement and the position in it.
+Requirement ParseFormula(TomlReader& root, const std::string& key, const std::string& text, const Scenario& base) {
+  Requirement r;
+  r.text = text;
+  try {
+    r.formula = std::make_shared<const stl::Formula>(stl::Formula::Parse(text));
+  } catch (const stl::ParseError& e) {
+    root.Fail(key, fmt::format("'{}': at position {} ('{}'): {}", text, e.position() + 1, text.substr(e.position(), 16), e.what()));
+  }
+  if (r.formula->UsesPulse() && base.plant.disturbances.empty()) {
+    root.Fail(key, "'" + text + "': t_pulse / t_pulse_end, but the scenario has no [[disturbances]]");
+  }
+  return r;
+}
+
+Requirement ParseRequirement(TomlReader& root, const std::string& key, const std::string& text, const Scenario& base) {
   static const std::regex pattern(R"(^\s*([A-Za-z_0-9]+)\s*(<=|>=|<|>)\s*([-+0-9.eE]+)\s*$)");
   std::smatch m;
-  if (!std::regex_match(text, m, pattern)) {
-    root.Fail(key, "'" + text + "' is not of the form 'metric < value' (or <=, >, >=)");
+  const bool scalar = std::regex_match(text, m, pattern);
+  if (!scalar || MetricIndex(m[1]) < 0) {
+    const bool signal = std::any_of(stl::Signals().begin(), stl::Signals().end(), [&](const stl::Signal& s) { return scalar && m[1] == s.name; });
+    if (!scalar || signal) return ParseFormula(root, key, text, base);
+    std::vector<std::string> known, signals;
+    for (const MetricDef& d : NumericMetrics()) known.emplace_back(d.name);
+    for (const stl::Signal& s : stl::Signals()) signals.emplace_back(s.name);
+    root.Fail(key, fmt::format("'{}': no metric '{}' (known: {}; or a requirement over time on a signal: {})", text,
+                               m[1].str(), fmt::join(known, ", "), fmt::join(signals, ", ")));
   }
-  Requirement r{m[1], m[2], 0.0, text, MetricIndex(m[1])};
+  Requirement r{m[1], m[2], 0.0, text, MetricIndex(m[1]), nullptr};
   try {
     r.value = std::stod(m[3]);
   } catch (const std::exception&) {
     root.Fail(key, "'" + text + "': not a number");
-  }
-  if (r.column < 0) {
-    std::vector<std::string> known;
-    for (const MetricDef& d : NumericMetrics()) known.emplace_back(d.name);
-    root.Fail(key, fmt::format("'{}': no metric '{}' (known: {})", text, r.metric, fmt::join(known, ", ")));
   }
   return r;
 }
@@ -126,7 +147,7 @@ void BindInputs(TomlReader& root, Campaign* c) {
 
 void ReadRequirements(TomlReader& root, Campaign* c) {
   if (!root.Has("requirements")) return;
-  for (const std::string& r : root.StringArray("requirements")) c->requirements.push_back(ParseRequirement(root, "requirements", r));
+  for (const std::string& r : root.StringArray("requirements")) c->requirements.push_back(ParseRequirement(root, "requirements", r, c->base));
 }
 
 void ReadRetention(TomlReader& root, Retention* r) {
@@ -248,7 +269,8 @@ void ReadVerdict(TomlReader& root, Campaign* c) {
   for (TomlReader& t : root.TableOrTableArray("verdict")) {
     Criterion k;
     k.text = t.Has("requirement") ? t.String("requirement") : "all";
-    if (k.text != "all") k.requirement = ParseRequirement(t, "requirement", k.text);
+    if (k.text != "all") k.requirement = ParseRequirement(t, "requirement", k.text, c->base);
+    if (k.requirement && k.requirement->OverTime()) k.index = RequirementNamed(t, *c);  // its robustness is the trial's
     for (const Criterion& other : c->verdict) {
       if (other.text == k.text) t.Fail("requirement", "another verdict judges '" + k.text + "': give each requirement one criterion");
     }
@@ -285,6 +307,27 @@ void MakeDesign(TomlReader& root, Campaign* c) {
   }
 }
 
+// [falsify]: requirement (default: the only one), method, budget, population, sigma_bound, seed
+// and stop_at_violation.
+void ReadFalsify(TomlReader& root, Campaign* c) {
+  Falsify& f = c->falsify;
+  f.search.seed = c->seed;
+  if (c->requirements.size() == 1) f.requirement = 0;
+  if (!root.Has("falsify")) return;
+  TomlReader t = root.Table("falsify");
+  if (t.Has("requirement")) f.requirement = RequirementNamed(t, *c);
+  if (t.Has("method")) {
+    const std::string m = t.Choice("method", {"cmaes", "de", "random"});
+    f.search.method = m == "cmaes" ? FalsifyOptions::Method::kCmaes : m == "de" ? FalsifyOptions::Method::kDe : FalsifyOptions::Method::kRandom;
+  }
+  if (t.Has("budget")) f.search.budget = t.Integer("budget", 1, kMaxTrials, "trials' bound");
+  if (t.Has("population")) f.search.population = static_cast<int>(t.Integer("population", 5, 1 << 20));
+  if (t.Has("sigma_bound")) f.sigma_bound = t.PositiveNumber("sigma_bound");
+  if (t.Has("seed")) f.search.seed = static_cast<std::uint64_t>(t.Integer("seed", 0, std::numeric_limits<long long>::max()));
+  if (t.Has("stop_at_violation")) f.search.stop_at_violation = t.Boolean("stop_at_violation");
+  t.Finish();
+}
+
 }  // namespace
 
 Campaign ParseCampaign(const std::string& text, const std::string& source) {
@@ -303,6 +346,7 @@ Campaign ParseCampaign(const std::string& text, const std::string& source) {
   }
   ReadEarlyStop(root, &c);
   ReadVerdict(root, &c);
+  ReadFalsify(root, &c);
   if (c.estimator.Rare() && (c.early_stop.enabled || !c.verdict.empty())) {
     root.Fail(c.early_stop.enabled ? "early_stop" : "verdict",
               "judges independent trials, and a subset campaign's are not: remove it (the estimate has its own interval)");

@@ -10,22 +10,32 @@
 #include "rare/importance_sampling.h"
 #include "rare/subset_simulation.h"
 #include "scenario/scenario.h"
+#include "search/falsification.h"
 
 namespace dasr {
 
+namespace stl {
+class Formula;
+}
 struct ScenarioMetrics;
 class SamplingDesign;
 
-/// "metric < value" (or <=, >, >=) over one of NumericMetrics().
+/// "metric < value" (or <=, >, >=) over one of NumericMetrics(), or a requirement over time: a formula
+/// of signal temporal logic over the trial's signals (stl/formula.h), its margin the formula's
+/// robustness at time 0, computed online in the trial (stl/monitor.h).
 struct Requirement {
-  std::string metric;
+  std::string metric;  ///< "" for a requirement over time
   std::string op;  ///< "<", "<=", ">", ">="
   double value = 0.0;
   std::string text;  ///< as written
-  int column = -1;   ///< the metric's position in NumericMetrics() (and in ledger rows)
+  int column = -1;   ///< the metric's position in NumericMetrics() (and in ledger rows); -1 over time
+  std::shared_ptr<const stl::Formula> formula;  ///< set for a requirement over time
+  bool OverTime() const { return formula != nullptr; }
+  /// Whether a metric value x meets it (a requirement on a metric only).
   bool Holds(double x) const;
-  /// Whether a trial's metrics meet it.
-  bool HoldsFor(const ScenarioMetrics& m) const;
+  /// Whether a finished trial with numeric metrics `metrics` (NumericMetrics() order) and this
+  /// requirement's margin `margin` meets it: the metric against the value, or, over time, margin > 0.
+  bool Met(const std::vector<double>& metrics, double margin) const;
   /// The continuous margin g of the metric's value x: met iff g > 0 (at the threshold itself g = 0,
   /// which "<=" and ">=" count as met). For a threshold c > 0 in decades, so that every decade counts
   /// alike: log10(c / x) for "<", log10(x / c) for ">", x floored at the smallest normal double (a
@@ -65,6 +75,7 @@ struct EarlyStop {
 struct Criterion {
   std::string text;                        ///< the requirement as written, or "all"
   std::optional<Requirement> requirement;  ///< empty: the whole trial passes
+  int index = -1;  ///< a requirement over time: its index in Campaign::requirements (its margin is stored)
   double at_least = 0.0;                   ///< a fraction, 0 < at_least < 1
   double confidence = 0.9;                 ///< 0 < confidence < 1
 };
@@ -85,6 +96,16 @@ struct Estimator {
   int components = 1;            ///< kImportance: the mixture's components
   /// Whether trials are chosen by a rare-event method (subset simulation first), not a design.
   bool Rare() const { return method != Method::kMonteCarlo; }
+};
+
+/// `[falsify]`: the search `dasr falsify` runs by default (the command line overrides each key): the
+/// lowest robustness (margin) of `requirement` over the input space, each input searched over its
+/// support where its law is bounded (uniform, truncated normal, choice) and over `sigma_bound`
+/// standard deviations either side of its nominal value where it is not (campaign/run_falsify.h).
+struct Falsify {
+  int requirement = -1;     ///< index into Campaign::requirements; -1 with none
+  FalsifyOptions search;    ///< its seed defaults to the campaign's
+  double sigma_bound = 3.0; ///< k: an unbounded input's u within [-k, k]
 };
 
 /// The most trials a campaign may ask for: 2^32, the Sobol' design's limit, and far beyond what any
@@ -111,6 +132,7 @@ struct Campaign {
   EarlyStop early_stop;
   std::vector<Criterion> verdict;  ///< [verdict] / [[verdict]]: what `dasr run` exits 0 for; empty: none
   Estimator estimator;  ///< [estimator]; with subset simulation, trials = SubsetMaxEvaluations
+  Falsify falsify;      ///< [falsify]: only `dasr falsify` reads it
 };
 
 /// Parses and binds a campaign file (format: README "Campaign files"); the base scenario path is

@@ -54,8 +54,8 @@ namespace {
 // Whether a row meets the requirement the early-stop rule watches.
 bool RequirementMet(const Campaign& c, const Ledger::Row& row) {
   if (c.early_stop.requirement < 0) return false;
-  const Requirement& r = c.requirements[c.early_stop.requirement];
-  return r.Holds(row.metrics[r.column]);
+  const std::size_t k = static_cast<std::size_t>(c.early_stop.requirement);
+  return c.requirements[k].Met(row.metrics, Ledger::MarginsOf(c, row)[k]);
 }
 
 // `options`, demanding a stop rule where one is needed (before any file is made).

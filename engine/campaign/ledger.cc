@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fmt/format.h>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <unistd.h>
 
@@ -160,7 +161,15 @@ std::vector<double> Ledger::MarginsOf(const Campaign& campaign, const Row& row) 
   for (TrialOutcome o : {TrialOutcome::kPass, TrialOutcome::kRequirementViolated}) {
     if (row.outcome == ToString(o)) outcome = o;
   }
-  return Margins(campaign, outcome, row.metrics);
+  // A requirement over time's margin exists only as stored (its robustness is not a metric).
+  std::vector<double> stored(campaign.requirements.size(), 0.0);
+  if (!row.margins.empty()) {
+    const nlohmann::json margins = nlohmann::json::parse(row.margins);
+    for (std::size_t k = 0; k < stored.size() && k < margins.size(); ++k) {
+      stored[k] = margins[k].is_number() ? margins[k].get<double>() : -std::numeric_limits<double>::infinity();
+    }
+  }
+  return Margins(campaign, outcome, row.metrics, stored);
 }
 
 void Ledger::AddMargins(const Campaign& campaign) {

@@ -61,20 +61,10 @@ StoredMargins ReadStoredMargins(const Campaign& campaign, const Ledger& ledger) 
   return s;
 }
 
-namespace {
-
-// The margins of a batch: read from `stored` where it holds the point, asked of `compute` for the
-// others (in the batch's order); stopping short where `compute` does. With `progress`, a line on
-// stdout when a new level (or the importance samples) begins.
-SubsetEvaluator StoredOrComputed(const StoredMargins& stored, const std::string& where, bool progress, const SubsetEvaluator& compute) {
-  auto shown = std::make_shared<int>(-2);  // the level last announced
-  return [&stored, where, progress, &compute, shown](const std::vector<SubsetPoint>& batch) {
-    if (progress && batch.front().level != *shown) {
-      *shown = batch.front().level;
-      if (*shown >= 0) std::printf("subset level %d: from trial %lld\n", *shown, static_cast<long long>(batch.front().index));
-      else std::printf("importance samples: from trial %lld\n", static_cast<long long>(batch.front().index));
-      std::fflush(stdout);
-    }
+SubsetEvaluator StoredOrComputed(const StoredMargins& stored, const std::string& where, const BatchAnnouncer& announce,
+                                 const SubsetEvaluator& compute) {
+  return [&stored, where, announce, &compute](const std::vector<SubsetPoint>& batch) {
+    if (announce) announce(batch);
     std::vector<double> g(batch.size());
     std::vector<std::size_t> missing;
     std::vector<SubsetPoint> points;
@@ -96,6 +86,38 @@ SubsetEvaluator StoredOrComputed(const StoredMargins& stored, const std::string&
   };
 }
 
+SubsetEvaluator LocalEvaluator(const Campaign& campaign, Ledger* ledger, int threads, std::int64_t* ran) {
+  auto arena = std::make_shared<tbb::task_arena>(threads);
+  auto writing = std::make_shared<std::mutex>();
+  return [&campaign, ledger, ran, arena, writing](const std::vector<SubsetPoint>& points) {
+    std::vector<double> g(points.size());
+    arena->execute([&] {
+      tbb::parallel_for(std::size_t{0}, points.size(), [&](std::size_t k) {
+        const Ledger::Row row = ComputeSubsetRow(campaign, points[k], &g[k]);
+        const std::lock_guard<std::mutex> lock(*writing);
+        ledger->InsertSubsetRow(row, points[k]);
+        ++*ran;
+      });
+    });
+    return g;
+  };
+}
+
+namespace {
+
+// With `progress`, a line on stdout when a new level (or the importance samples) begins.
+BatchAnnouncer LevelAnnouncer(bool progress) {
+  if (!progress) return nullptr;
+  auto shown = std::make_shared<int>(-2);  // the level last announced
+  return [shown](const std::vector<SubsetPoint>& batch) {
+    if (batch.front().level == *shown) return;
+    *shown = batch.front().level;
+    if (*shown >= 0) std::printf("subset level %d: from trial %lld\n", *shown, static_cast<long long>(batch.front().index));
+    else std::printf("importance samples: from trial %lld\n", static_cast<long long>(batch.front().index));
+    std::fflush(stdout);
+  };
+}
+
 // An evaluator that computes nothing: a point the ledger lacks ends the run there ("incomplete").
 std::vector<double> NothingComputed(const std::vector<SubsetPoint>&) { return {}; }
 
@@ -106,7 +128,7 @@ SubsetSummary RunSubsetWith(const Campaign& campaign, const StoredMargins& store
   DemandSubset(campaign);
   SubsetOptions o = campaign.estimator.subset;
   o.first_level_point = [&campaign](std::int64_t index, Eigen::VectorXd* u) { campaign.design->Point(index, u); };
-  return RunSubsetSimulation(campaign.inputs.dimension(), o, StoredOrComputed(stored, where, progress, compute));
+  return RunSubsetSimulation(campaign.inputs.dimension(), o, StoredOrComputed(stored, where, LevelAnnouncer(progress), compute));
 }
 
 std::optional<ImportanceSummary> RunImportanceWith(const Campaign& campaign, const StoredMargins& stored, const std::string& where,
@@ -115,7 +137,7 @@ std::optional<ImportanceSummary> RunImportanceWith(const Campaign& campaign, con
     return std::nullopt;
   }
   return RunImportanceSampling(campaign.inputs.dimension(), FitImportanceDensity(subset.failure_points, campaign.estimator.components),
-                               campaign.estimator.importance, StoredOrComputed(stored, where, progress, compute));
+                               campaign.estimator.importance, StoredOrComputed(stored, where, LevelAnnouncer(progress), compute));
 }
 
 std::optional<ImportanceSummary> StoredImportanceEstimate(const Campaign& campaign, const Ledger& ledger, const SubsetSummary& subset) {
@@ -141,22 +163,9 @@ SubsetCampaignSummary RunSubsetCampaign(const Campaign& campaign, const Campaign
   Ledger ledger(options.out_dir, campaign, options.fresh);
   const int threads = ThreadCount(options.threads);
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
-  tbb::task_arena arena(threads);
-  std::mutex writing;
   std::int64_t ran = 0;
   SubsetCampaignSummary out;
-  const SubsetEvaluator compute = [&](const std::vector<SubsetPoint>& points) {
-    std::vector<double> g(points.size());
-    arena.execute([&] {
-      tbb::parallel_for(std::size_t{0}, points.size(), [&](std::size_t k) {
-        const Ledger::Row row = ComputeSubsetRow(campaign, points[k], &g[k]);
-        const std::lock_guard<std::mutex> lock(writing);
-        ledger.InsertSubsetRow(row, points[k]);
-        ++ran;
-      });
-    });
-    return g;
-  };
+  const SubsetEvaluator compute = LocalEvaluator(campaign, &ledger, threads, &ran);
   const StoredMargins stored = ReadStoredMargins(campaign, ledger);
   out.estimate = RunSubsetWith(campaign, stored, ledger.path(), options.progress, compute);
   out.importance = RunImportanceWith(campaign, stored, ledger.path(), options.progress, out.estimate, compute);

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -46,6 +47,21 @@ struct StoredMargins {
   std::optional<double> Find(const SubsetPoint& point, const std::string& where) const;
 };
 StoredMargins ReadStoredMargins(const Campaign& campaign, const Ledger& ledger);
+
+/// Called with each batch before it is looked up or computed (for progress lines).
+using BatchAnnouncer = std::function<void(const std::vector<SubsetPoint>& batch)>;
+
+/// The margins of a batch: read from `stored` where it holds the point (InputError naming `where`
+/// for a row of another point), asked of `compute` for the others (in the batch's order); stopping
+/// short where `compute` does. `announce` (if set) sees every batch first. `stored` and `compute`
+/// must outlive the evaluator.
+SubsetEvaluator StoredOrComputed(const StoredMargins& stored, const std::string& where, const BatchAnnouncer& announce,
+                                 const SubsetEvaluator& compute);
+
+/// Computes each point of a batch on `threads` oneTBB threads (ComputeSubsetRow) and commits its row
+/// with its place to `ledger` as it finishes, counting them in *ran. `campaign`, `ledger` and `ran`
+/// must outlive it.
+SubsetEvaluator LocalEvaluator(const Campaign& campaign, Ledger* ledger, int threads, std::int64_t* ran);
 
 /// The campaign's subset simulation on what is stored: `compute` gets each batch's points that
 /// `stored` lacks (in the batch's order) and returns their margins (SubsetMargin of their rows),

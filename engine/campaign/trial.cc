@@ -34,12 +34,15 @@ TrialRecord EvaluateTrial(const Campaign& campaign, const Eigen::VectorXd& u, bo
     record.outcome = TrialOutcome::kNumericalFailure;
     record.detail = (built ? "sampled scenario is invalid: " : "sampled robot is not physical: ") + why;
     record.metrics = UnrunMetrics();
-    record.margins = Margins(campaign, record.outcome, {});
+    record.margins = Margins(campaign, record.outcome, {}, {});
     return record;
   }
   RunOptions options;
   options.record_series = record_series;
   options.max_wall_time_s = campaign.max_trial_wall_time_s;
+  for (const Requirement& r : campaign.requirements) {
+    if (r.OverTime()) options.formulas.push_back(r.formula.get());
+  }
   ScenarioResult result = RunScenario(scenario, options);
   record.metrics = result.metrics;
   record.series = std::move(result.series);
@@ -49,23 +52,34 @@ TrialRecord EvaluateTrial(const Campaign& campaign, const Eigen::VectorXd& u, bo
   } else if (result.outcome == RunOutcome::kTimedOut) {
     record.outcome = TrialOutcome::kTimedOut;
     record.detail = result.message;
-  } else {
-    for (const Requirement& r : campaign.requirements) {
-      if (!r.HoldsFor(record.metrics)) record.detail += (record.detail.empty() ? "" : "; ") + r.text;
+  }
+  std::vector<double> values, robustness;
+  for (const MetricDef& m : NumericMetrics()) values.push_back(m.get(record.metrics));
+  auto next = result.robustness.begin();
+  for (const Requirement& r : campaign.requirements) robustness.push_back(r.OverTime() ? *next++ : 0.0);
+  const bool completed = result.outcome == RunOutcome::kCompleted;
+  record.margins = Margins(campaign, completed ? TrialOutcome::kPass : record.outcome, values, robustness);
+  if (completed) {
+    for (std::size_t k = 0; k < campaign.requirements.size(); ++k) {
+      const Requirement& r = campaign.requirements[k];
+      if (!r.Met(values, record.margins[k])) record.detail += (record.detail.empty() ? "" : "; ") + r.text;
     }
     record.outcome = record.detail.empty() ? TrialOutcome::kPass : TrialOutcome::kRequirementViolated;
   }
-  std::vector<double> values;
-  for (const MetricDef& m : NumericMetrics()) values.push_back(m.get(record.metrics));
-  record.margins = Margins(campaign, record.outcome, values);
   return record;
 }
 
-std::vector<double> Margins(const Campaign& campaign, TrialOutcome outcome, const std::vector<double>& metrics) {
+std::vector<double> Margins(const Campaign& campaign, TrialOutcome outcome, const std::vector<double>& metrics,
+                            const std::vector<double>& robustness) {
   const bool finished = outcome == TrialOutcome::kPass || outcome == TrialOutcome::kRequirementViolated;
   std::vector<double> margins;
-  for (const Requirement& r : campaign.requirements) {
-    margins.push_back(finished ? r.Margin(metrics[r.column]) : -std::numeric_limits<double>::infinity());
+  for (std::size_t k = 0; k < campaign.requirements.size(); ++k) {
+    const Requirement& r = campaign.requirements[k];
+    if (!finished) {
+      margins.push_back(-std::numeric_limits<double>::infinity());
+    } else {
+      margins.push_back(r.OverTime() ? robustness.at(k) : r.Margin(metrics[static_cast<std::size_t>(r.column)]));
+    }
   }
   return margins;
 }

@@ -34,11 +34,14 @@ struct TrialRecord {
 /// record's index is -1: the caller names it.
 TrialRecord EvaluateTrial(const Campaign& campaign, const Eigen::VectorXd& u, bool record_series);
 
-/// Requirement::Margin of each of campaign.requirements for a trial with `outcome` and numeric metrics
-/// `metrics` (NumericMetrics() order; unread where it did not finish): -infinity for every one where it
-/// did not finish (numerical failure, timed out). What TrialRecord::margins holds, and what a ledger
-/// written before margins were stored gets from its rows.
-std::vector<double> Margins(const Campaign& campaign, TrialOutcome outcome, const std::vector<double>& metrics);
+/// The margin of each of campaign.requirements for a trial with `outcome` and numeric metrics
+/// `metrics` (NumericMetrics() order; unread where it did not finish): Requirement::Margin of its
+/// metric, or for a requirement over time its robustness, robustness[k] (one entry per requirement,
+/// read only for those over time); -infinity for every one where it did not finish (numerical
+/// failure, timed out). What TrialRecord::margins holds, and what a ledger written before margins
+/// were stored gets from its rows.
+std::vector<double> Margins(const Campaign& campaign, TrialOutcome outcome, const std::vector<double>& metrics,
+                            const std::vector<double>& robustness);
 
 /// A trial's margins as a JSON array in requirement order, each the shortest text that reads back to
 /// the same double; -infinity (did not finish, or the metric undefined) as null.

@@ -10,9 +10,16 @@
 
 namespace dasr {
 
+namespace stl {
+class Formula;
+}
+
 struct RunOptions {
   bool record_series = false;   ///< keep one SeriesRow per control period
   double max_wall_time_s = 0.0; ///< wall-time budget; 0: none
+  /// Requirements over time whose robustness the run computes online (stl/monitor.h); they must
+  /// outlive the run.
+  std::vector<const stl::Formula*> formulas;
 };
 
 enum class RunOutcome { kCompleted, kNumericalFailure, kTimedOut };
@@ -46,6 +53,9 @@ struct ScenarioResult {
   std::string planner;
   int disturbances = 0;                 ///< how many pulses the scenario applies (Brief() then reports the base hold)
   ScenarioMetrics metrics;
+  /// The robustness of each of RunOptions::formulas at time 0, in order; -infinity where the run did
+  /// not complete.
+  std::vector<double> robustness;
   std::vector<SeriesRow> series;
   /// One line: the planner, outcome, end-effector errors, singular interval, base errors, momentum
   /// residual and, with disturbances, the base hold time and what ended it.

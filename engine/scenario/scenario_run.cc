@@ -89,6 +89,11 @@ ScenarioRun::ScenarioRun(const Scenario& scenario, const RunOptions& options)
   result_.planner = scenario.planner.name;
   result_.disturbances = static_cast<int>(scenario.plant.disturbances.size());
   StartMetrics(&result_.metrics);
+  exact_balance_sigma_ = options.record_series;
+  for (const stl::Formula* f : options.formulas) {
+    monitors_.emplace_back(*f, stl::AnchorsOf(scenario), h_);
+    exact_balance_sigma_ = exact_balance_sigma_ || f->Reads("sigma_min_JTwb");
+  }
 }
 
 void ScenarioRun::Fail(RunOutcome outcome, std::string message) {
@@ -115,9 +120,9 @@ bool ScenarioRun::PlanPeriod(long long k) {
   input_.q_NE = measured_.q_NE;
   input_.desired_ee = path_.At(t);
   // The metric is the smallest sigma_min(J_Tw^b) met, so its exact value is needed only where the
-  // planner's lower bound could lower it; the series records every period's exact value.
-  ws_.exact_balance_sigma_below = options_.record_series ? std::numeric_limits<double>::infinity()
-                                                         : result_.metrics.min_sigma_JTwb;
+  // planner's lower bound could lower it; the series and a monitor reading it take every period's.
+  ws_.exact_balance_sigma_below = exact_balance_sigma_ ? std::numeric_limits<double>::infinity()
+                                                       : result_.metrics.min_sigma_JTwb;
   const PlannerCommand& cmd = planner_.Plan(input_, &ws_);
   cmd_ = &cmd;
   commanded_.theta_dot_a = cmd.theta_dot_a;
@@ -195,6 +200,7 @@ void ScenarioRun::AccumulatePeriod(double t1) {
   samples_.joint_rate_rad_s = joint_rate;
   samples_.wheel_speed_rad_s = applied.wheel_speeds.size() > 0 ? applied.wheel_speeds.cwiseAbs().maxCoeff() : 0.0;
   AccumulateMetrics<MetricPhase::kMeasured>(samples_, &result_.metrics);
+  for (stl::Monitor& m : monitors_) m.Add(samples_);
 
   const bool within = samples_.base_position_error_m < scenario_.base_hold_position_tolerance &&
                       AttitudeErrorAngle(e_base_) < scenario_.base_hold_attitude_tolerance;
@@ -251,6 +257,10 @@ void ScenarioRun::Finish() {
   finish(base_p_, &samples_.rate_base_position_per_s, &samples_.rate_base_position_window_s, &samples_.rate_base_position_window);
   finish(base_q_, &samples_.rate_base_attitude_per_s, &samples_.rate_base_attitude_window_s, &samples_.rate_base_attitude_window);
   AccumulateMetrics<MetricPhase::kFinished>(samples_, &result_.metrics);
+  const bool completed = result_.outcome == RunOutcome::kCompleted && steps_taken_ > 0;
+  for (stl::Monitor& m : monitors_) {
+    result_.robustness.push_back(completed ? m.Finish() : -std::numeric_limits<double>::infinity());
+  }
 }
 
 ScenarioResult ScenarioRun::Run() {

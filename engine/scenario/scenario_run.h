@@ -8,6 +8,7 @@
 #include "path/line_slerp_path.h"
 #include "scenario/decay_window.h"
 #include "scenario/run_scenario.h"
+#include "stl/monitor.h"
 
 namespace dasr {
 
@@ -92,6 +93,8 @@ class ScenarioRun {
   const double path_moves_until_;  // [s]: the path's duration, or 0 if it stays at its start
   const double pulse_settle_;      // [s]: after a pulse, the momentum estimate's transient
   long long steps_taken_ = 0;
+  std::vector<stl::Monitor> monitors_;  // one per RunOptions::formulas
+  bool exact_balance_sigma_ = false;    // every period's exact sigma_min(J_Tw^b): the series or a monitor reads it
   ScenarioResult result_;
 };
 

@@ -16,7 +16,7 @@ namespace dasr {
 namespace {
 
 Requirement Req(const std::string& metric, const std::string& op, double value) {
-  return {metric, op, value, metric + " " + op + " " + std::to_string(value), MetricIndex(metric)};
+  return {metric, op, value, metric + " " + op + " " + std::to_string(value), MetricIndex(metric), nullptr};
 }
 
 // Whether `x` <op> `value`, written out rather than through Requirement::Holds.
