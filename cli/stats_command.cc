@@ -72,7 +72,8 @@ Json SubsetJson(const Campaign& campaign, const SubsetSummary& e) {
 }
 
 std::string LowestMargins(const analysis::CampaignStatistics& s) {
-  std::string out = "lowest margins (decades against a threshold > 0, else the metric's unit; -inf: did not finish)\n";
+  std::string out = "lowest margins (decades against a threshold > 0, else the metric's unit; over time, the robustness in the "
+                    "signal's unit; -inf: did not finish)\n";
   for (const analysis::RequirementVerdict& v : s.requirements) {
     out += fmt::format("  {:<40} {:.4g} (trial {})\n", v.text, v.lowest_margin, v.lowest_margin_trial);
   }

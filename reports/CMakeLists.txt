@@ -11,6 +11,7 @@ add_library(dasr_reports STATIC
   report_figures.cc
   report_numbers.cc
   report_pages.cc
+  search_section.cc
   subset_section.cc)
 add_library(dasr::reports ALIAS dasr_reports)
 target_include_directories(dasr_reports PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/dasr>)

@@ -18,6 +18,7 @@
 #include "reports/report_content.h"
 #include "reports/report_figures.h"
 #include "campaign/run_subset.h"
+#include "reports/search_section.h"
 #include "reports/report_numbers.h"
 #include "scenario/series_csv.h"
 
@@ -86,6 +87,7 @@ std::vector<std::string> Findings(const ReportContent& c) {
   const double conf = 100 * s.confidence;
   if (s.n == 0) return {"No trials are recorded yet."};
   if (c.subset) return SubsetFindings(c);
+  if (c.search) return SearchFindings(c);
   out.push_back(fmt::format("{} of {} trials pass every requirement: pass rate {:.1f}%, {:.0f}% interval [{:.1f}%, {:.1f}%].",
                             s.passed, s.n, 100 * s.pass.estimate, conf, 100 * s.pass.lower, 100 * s.pass.upper));
   const analysis::RequirementVerdict* weakest = nullptr;
@@ -266,6 +268,7 @@ std::vector<std::int64_t> ComputeContent(const Ledger& ledger, const std::vector
   std::vector<std::int64_t> worst = ledger.Worst(c->key_metric, static_cast<int>(rows.size()));
   GatherWorst(ledger, rows, worst, c);
   GatherSubset(ledger, rows, c);
+  GatherSearch(ledger, rows, c);
   c->sobol = analysis::CampaignSobolIndices(c->campaign, rows, c->options.confidence);
   c->findings = Findings(*c);
   return worst;
@@ -534,6 +537,7 @@ ReportSummary WriteCampaignReport(const std::string& dir, const ReportOptions& o
                  "rare"},
                 SubsetFigure(figures.Svg("subset_levels.svg"), c.subset->estimate, c.campaign.estimator.subset.confidence));
   }
+  AddSearchFigures(&c, &figures);
   AddDistributionFigures(&c, &figures);
   AddEnvelopeFigure(ledger, worst, &c, &figures);
   AddRateFigure(&c, &figures);

@@ -94,7 +94,7 @@ void AddFailureAnalysis(const Ledger& ledger, const std::vector<Ledger::Row>& ro
     if (v.signal.empty()) continue;
     const std::vector<std::int64_t> retained = Retained(ledger, v, kept, &series);
     const std::vector<Trace> traces = Traces(series, retained, v.signal);
-    TracePanel panel{"", WithUnit(v.signal), {}, Threshold{v.requirement.value, "requirement " + v.requirement.text}};
+    TracePanel panel{"", WithUnit(v.signal), {}, Threshold{v.requirement.value, "requirement " + v.requirement.text}, {}};
     for (std::size_t k = 0; k < retained.size(); ++k) {
       if (traces[k].t.size() < 2) continue;  // failed at once: nothing over time
       v.drawn.push_back(retained[k]);

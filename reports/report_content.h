@@ -14,7 +14,9 @@
 #include "analysis/campaign_statistics.h"
 #include "analysis/sobol_indices.h"
 #include "reports/campaign_report.h"
+#include "campaign/run_falsify.h"
 #include "reports/report_data.h"
+#include "reports/report_figures.h"
 #include "scenario/series_csv.h"
 
 namespace dasr {
@@ -58,6 +60,17 @@ struct SubsetContent {
   static constexpr std::size_t kFailuresShown = 20;
 };
 
+/// A search's ledger (campaign/run_falsify.h): what its rows found, replayed from them, and the
+/// counterexample's signals (the trial run again with its series).
+struct SearchContent {
+  Falsify falsify;
+  FalsifySummary found;
+  std::vector<double> robustness;                  ///< each evaluation's, in trial order
+  std::vector<std::vector<std::string>> inputs;    ///< parameter, at u = 0 (nominal), at the counterexample
+  std::string replay;                              ///< the shell command that replays the counterexample
+  std::vector<TracePanel> panels;                  ///< its signals against the requirement's thresholds and windows
+};
+
 struct ReportContent {
   ReportOptions options;
   std::string dir;  ///< the campaign folder as given
@@ -77,6 +90,7 @@ struct ReportContent {
   std::vector<RequirementFailures> violated;   ///< the requirements violated at least once, most violations first
   std::vector<ReportFigure> figures;
   std::optional<SubsetContent> subset;  ///< a subset campaign's ([estimator] method = "subset")
+  std::optional<SearchContent> search;  ///< a search's ledger (dasr falsify)
   std::vector<analysis::SobolIndices> sobol;  ///< a design = "saltelli" campaign's, on each requirement's margin
 };
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <fmt/format.h>
 
 #include "campaign/metrics.h"
@@ -174,7 +175,11 @@ std::string TraceFigure(const std::string& svg, const std::vector<TracePanel>& p
       parts.push_back(fmt::format("{:.17g} with lines lw 2 dt 2 lc rgb '{}' title {}", panel.threshold->value, kRed,
                                   Label(panel.threshold->text)));
     }
-    plots += fmt::format("set title {}\nset ylabel {}\nset xlabel 't [s]'\n", Label(panel.title), Label(panel.ylabel));
+    plots += fmt::format("set title {}\nset ylabel {}\nset xlabel 't [s]'\nunset object\n", Label(panel.title), Label(panel.ylabel));
+    for (const auto& [a, b] : panel.windows) {
+      plots += fmt::format("set object rect from {:.9g}, graph 0 to {:.9g}, graph 1 behind fc rgb '#e6eefa' fs solid noborder\n", a,
+                           std::max(b, a + 1e-3));
+    }
     plots += Axis('y', log) + fmt::format("set yrange [{:.9g}:{:.9g}]\nset key outside below horizontal maxcols 4\nset bmargin 9\n", lo, hi);
     plots += "plot ";
     for (std::size_t k = 0; k < parts.size(); ++k) plots += (k ? ", " : "") + parts[k];
@@ -285,6 +290,40 @@ std::string ScatterFigure(const std::string& svg, const std::vector<ScatterPanel
     plots += "\n";
   }
   return s + fmt::format("set multiplot layout 1,{}\n", panels.size()) + plots + "unset multiplot\n";
+}
+
+std::string SearchFigure(const std::string& svg, const std::vector<double>& robustness, const std::vector<GenerationStats>& generations) {
+  std::vector<double> index, value, best_index, best;
+  double lowest = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < robustness.size(); ++i) {
+    if (!std::isfinite(robustness[i])) continue;
+    index.push_back(static_cast<double>(i + 1));
+    value.push_back(robustness[i]);
+    lowest = std::min(lowest, robustness[i]);
+    best_index.push_back(static_cast<double>(i + 1));
+    best.push_back(lowest);
+  }
+  std::vector<double> at, median, low, high;
+  for (const GenerationStats& g : generations) {
+    if (!std::isfinite(g.lowest) || !std::isfinite(g.highest)) continue;
+    at.push_back(static_cast<double>(g.first_index) + 0.5 * static_cast<double>(g.evaluations) + 0.5);
+    median.push_back(g.median), low.push_back(g.lowest), high.push_back(g.highest);
+  }
+  std::vector<double> extent = value;
+  extent.push_back(0.0);
+  const auto [lo, hi] = Range(extent, false);
+  std::string s = Header(svg, 900, 420) + Axis('y', false) + Axis('x', false);
+  s += Block("points", {index, value}) + Block("best", {best_index, best}) + Block("generations", {at, median, low, high});
+  s += fmt::format("set yrange [{:.9g}:{:.9g}]\nset xrange [0:{:.9g}]\nset xlabel 'evaluations'\nset ylabel {}\nset key top right\n", lo, hi,
+                   1.02 * static_cast<double>(robustness.size()) + 1.0, Label("robustness (margin)"));
+  s += fmt::format(
+      "plot $generations using 1:2:3:4 with yerrorbars lw 1 pt 1 lc rgb '#999999' title {}, "
+      "$points using 1:2 with points pt 7 ps 0.35 lc rgb '{}' title {}, "
+      "$best using 1:2 with steps lw 2 lc rgb '{}' title {}, "
+      "0 with lines lw 2 dt 2 lc rgb '{}' title {}\n",
+      Label("each generation: lowest to highest, at its median"), kBlue, Label("each evaluation"), kOverlayColours[3], Label("lowest so far"),
+      kRed, Label("violated below 0"));
+  return s;
 }
 
 std::string SubsetFigure(const std::string& svg, const SubsetSummary& e, double confidence) {

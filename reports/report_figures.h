@@ -6,6 +6,7 @@
 
 #include "analysis/campaign_rates.h"
 #include "rare/subset_simulation.h"
+#include "search/falsification.h"
 #include "reports/report_data.h"
 
 namespace dasr {
@@ -42,6 +43,7 @@ struct TracePanel {
   std::string title, ylabel;
   std::vector<std::pair<std::string, Trace>> traces;  ///< label, trace
   std::optional<Threshold> threshold;
+  std::vector<std::pair<double, double>> windows;  ///< time windows [s] shaded behind the traces (a requirement's)
 };
 /// The panels two a row; a log y axis where the traces and the threshold are positive over two decades or more.
 std::string TraceFigure(const std::string& svg, const std::vector<TracePanel>& panels);
@@ -60,6 +62,11 @@ struct ScatterPanel {
   double rho = 0.0;
 };
 std::string ScatterFigure(const std::string& svg, const std::vector<ScatterPanel>& panels);
+
+/// A search's robustness against its evaluations: each evaluation's (finite) robustness, the lowest
+/// so far, each generation's range from lowest to highest at its median, and 0, below which the
+/// requirement is violated.
+std::string SearchFigure(const std::string& svg, const std::vector<double>& robustness, const std::vector<GenerationStats>& generations);
 
 /// Subset simulation's levels: P[g <= b_l], the product of the conditional probabilities up to each
 /// level, against the trials spent by its end (log scale), each level's threshold b_l beside its

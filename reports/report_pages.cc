@@ -11,6 +11,7 @@
 #include "reports/report_content.h"
 #include "reports/report_figures.h"
 #include "reports/report_numbers.h"
+#include "reports/search_section.h"
 #include "reports/subset_section.h"
 
 namespace dasr {
@@ -243,7 +244,9 @@ std::string ReportHtml(const ReportContent& c, const std::map<std::string, std::
                    HtmlEscape(c.findings.empty() ? "" : c.findings.front()));
   h += "<h2 id=\"findings\">What this campaign shows</h2>\n<ul>\n";
   for (const std::string& f : c.findings) h += "<li>" + HtmlEscape(f) + "</li>\n";
-  h += "</ul>\n" + (c.subset ? SubsetSectionHtml(c, Figures(c, svg, "rare")) : "<h2 id=\"verdicts\">Requirement verdicts</h2>\n" + Verdicts(c));
+  h += "</ul>\n" + (c.subset   ? SubsetSectionHtml(c, Figures(c, svg, "rare"))
+                    : c.search ? SearchSectionHtml(c, Figures(c, svg, "search"))
+                               : "<h2 id=\"verdicts\">Requirement verdicts</h2>\n" + Verdicts(c));
   h += "<h2 id=\"manifest\">What was run</h2>\n" + Manifest(c);
   h += "<h2 id=\"distributions\">Metric distributions</h2>\n" + Figures(c, svg, "metrics");
   h += "<h3>Every metric</h3>\n" + MetricTable(c);
@@ -271,6 +274,8 @@ std::string ReportMarkdown(const ReportContent& c) {
   for (const std::string& f : c.findings) m += "- " + e(f) + "\n";
   if (c.subset) {
     m += SubsetSectionMarkdown(c);
+  } else if (c.search) {
+    m += SearchSectionMarkdown(c);
   } else {
     m += "\n## Requirement verdicts\n\n| requirement | met | claim at " + conf + " confidence | failure rate [" + conf + " interval] |\n|---|---|---|---|\n";
     for (const analysis::RequirementVerdict& v : AllVerdicts(s)) {

@@ -90,12 +90,16 @@ SearchSummary RunFalsifyWith(const Campaign& campaign, const Falsify& f, const S
       points.push_back(std::move(q));
     }
     const std::vector<double> g = rows(points);
+    // A line for every generation that lowers the best robustness, and every tenth.
     if (progress && !g.empty()) {
       const double lowest = *std::min_element(g.begin(), g.end());
+      const bool lower = lowest < best;
       best = std::min(best, lowest);
-      std::printf("generation %d: trials %lld-%lld, lowest robustness %.6g, best so far %.6g\n", batch.front().generation,
-                  static_cast<long long>(batch.front().index), static_cast<long long>(batch.front().index + g.size() - 1), lowest, best);
-      std::fflush(stdout);
+      if (lower || batch.front().generation % 10 == 0) {
+        std::printf("generation %d: trials %lld-%lld, lowest robustness %.6g, best so far %.6g\n", batch.front().generation,
+                    static_cast<long long>(batch.front().index), static_cast<long long>(batch.front().index + g.size() - 1), lowest, best);
+        std::fflush(stdout);
+      }
     }
     return g;
   };
@@ -117,6 +121,16 @@ FalsifySummary RunFalsifyCampaign(const Campaign& campaign, const FalsifyRun& ru
   return FinishSearch(&ledger, std::move(search), ran, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
 }
 
+namespace {
+
+// The counterexample of a search summary (the first violation, else the lowest robustness) and its row.
+void FindCounterexample(const Ledger& ledger, FalsifySummary* out) {
+  out->counterexample = out->search.first_violation >= 0 ? out->search.first_violation : out->search.best_index;
+  if (out->counterexample >= 0) out->counterexample_row = ledger.StoredRow(out->counterexample);
+}
+
+}  // namespace
+
 void ClaimForSearch(Ledger* ledger, const Campaign& campaign, const Falsify& f) {
   const std::string identity = SearchManifest(campaign, f), held = ledger->Manifest("search");
   if (!held.empty() && held != identity) {
@@ -135,8 +149,44 @@ FalsifySummary FinishSearch(Ledger* ledger, SearchSummary search, std::int64_t r
   CountOutcomes(*ledger, &out.rows);
   out.rows.seconds = seconds;
   out.rows.database = ledger->path();
-  out.counterexample = out.search.first_violation >= 0 ? out.search.first_violation : out.search.best_index;
-  if (out.counterexample >= 0) out.counterexample_row = ledger->StoredRow(out.counterexample);
+  FindCounterexample(*ledger, &out);
+  return out;
+}
+
+std::optional<Falsify> StoredSearch(const Campaign& campaign, const Ledger& ledger) {
+  const std::string text = ledger.Manifest("search");
+  if (text.empty()) return std::nullopt;
+  const nlohmann::json j = nlohmann::json::parse(text);
+  Falsify f;
+  for (std::size_t k = 0; k < campaign.requirements.size(); ++k) {
+    if (campaign.requirements[k].text == j.at("requirement").get<std::string>()) f.requirement = static_cast<int>(k);
+  }
+  if (f.requirement < 0) throw InputError(ledger.path() + ": its search's requirement is not one of its campaign's");
+  const std::string method = j.at("method").get<std::string>();
+  f.search.method = method == "cmaes" ? FalsifyOptions::Method::kCmaes
+                    : method == "de"  ? FalsifyOptions::Method::kDe
+                                      : FalsifyOptions::Method::kRandom;
+  f.search.seed = j.at("seed").get<std::uint64_t>();
+  f.search.population = j.at("population").get<int>();
+  f.sigma_bound = j.at("sigma_bound").get<double>();
+  f.search.budget = std::max<std::int64_t>(1, static_cast<std::int64_t>(ledger.DoneTrials().size()));
+  f.search.stop_at_violation = false;
+  return f;
+}
+
+FalsifySummary StoredSearchSummary(const Campaign& campaign, const Falsify& f, const Ledger& ledger) {
+  const Campaign searched = SearchedCampaign(campaign, f);
+  const StoredMargins stored = ReadStoredMargins(searched, ledger);
+  const SubsetEvaluator nothing = [](const std::vector<SubsetPoint>&) { return std::vector<double>(); };
+  FalsifySummary out;
+  out.search = RunFalsifyWith(searched, f, stored, ledger.path(), false, nothing);
+  if (out.search.status == "incomplete" && out.search.evaluations == f.search.budget) {
+    out.search.status = out.search.first_violation >= 0 ? "violated" : "budget";  // every row replayed
+  }
+  out.rows.trials = out.search.evaluations;
+  CountOutcomes(ledger, &out.rows);
+  out.rows.database = ledger.path();
+  FindCounterexample(ledger, &out);
   return out;
 }
 

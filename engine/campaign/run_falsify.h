@@ -69,6 +69,13 @@ SearchSummary RunFalsifyWith(const Campaign& campaign, const Falsify& f, const S
 /// helpers (ComputeSubsetRow, ReadStoredMargins) read.
 Campaign SearchedCampaign(const Campaign& campaign, const Falsify& f);
 
+/// The search a ledger holds (its manifest's "search"), or std::nullopt for a campaign's ledger: its
+/// requirement, method, seed, population and k, the budget its rows spent, and no stop at the
+/// first violation (so that StoredSearch replays every generation the rows hold).
+std::optional<Falsify> StoredSearch(const Campaign& campaign, const Ledger& ledger);
+/// The search replayed from the ledger's rows alone (no trial runs): what the rows' search found.
+FalsifySummary StoredSearchSummary(const Campaign& campaign, const Falsify& f, const Ledger& ledger);
+
 /// What the search found, for people: the requirement, status, evaluations, the counterexample's
 /// robustness and inputs (as applied, beside the nominal values) and the replay command for `dir`.
 std::string FalsifyReport(const Campaign& campaign, const Falsify& f, const FalsifySummary& s, const std::string& dir,

@@ -116,6 +116,17 @@ TEST(FalsifyCampaign, PrintsTheCounterexampleWhichReplaysBitForBit) {
   const Result replay = Dasr("replay " + dir + " " + trial);
   EXPECT_EQ(replay.exit_code, 0) << replay.output;
   EXPECT_NE(replay.output.find("bit-for-bit identical"), std::string::npos) << replay.output;
+  // The report of the search: what it found, the robustness against evaluations, the counterexample's signals.
+  const Result report = Dasr("report " + dir);
+  ASSERT_EQ(report.exit_code, 0) << report.output;
+  const std::string md = ReadAll(std::filesystem::path(dir) / "report" / "report.md");
+  EXPECT_NE(md.find("## Falsification"), std::string::npos) << md;
+  EXPECT_NE(md.find("| first violation | trial " + trial + " (evaluation "), std::string::npos) << md;
+  EXPECT_NE(md.find("| robot.base.mass\\_kg | 400 | "), std::string::npos) << md;
+  EXPECT_NE(md.find("the search by cmaes found a counterexample"), std::string::npos) << md;
+  for (const char* figure : {"search_progress.svg", "search_counterexample.svg"}) {
+    EXPECT_TRUE(std::filesystem::exists(std::filesystem::path(dir) / "report" / "figures" / figure)) << figure;
+  }
   // The same folder for another search is refused; another requirement is named.
   const Result other = Dasr("falsify " + file + " --seed 5 --out " + dir);
   EXPECT_EQ(other.exit_code, 2) << other.output;

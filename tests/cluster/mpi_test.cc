@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "campaign/ledger.h"
+#include "rare/subset_simulation.h"
 #include "support/program.h"
 
 namespace dasr {
@@ -187,6 +188,26 @@ TEST(Mpi, SubsetSimulationOnThreeRanksGivesTheRowsOfOneThread) {
     EXPECT_EQ(pa[i].parent, pb[i].parent);
   }
   std::printf("measured: %s", run.output.substr(run.output.find("trials computed per MPI rank")).c_str());
+}
+
+// A search (issue 18) on three ranks: every rank runs the same optimiser, each generation's points are dealt
+// round-robin, rank 0 commits every row: the rows, their generations and the counterexample are one process's.
+TEST(Mpi, ASearchOnThreeRanksGivesTheRowsOfOneProcess) {
+  const fs::path mpi = testing::TempDir("mpi_falsify"), one = testing::TempDir("mpi_falsify_reference");
+  const std::string args = "falsify " + TestCampaign("falsify_small") + " --budget 60 --no-stop-at-violation --threads 1 --out ";
+  const Result run = RunCommand(kMpirun + "--mca orte_abort_on_non_zero_status 0 " + DASR_BINARY + " " + args + mpi.string());
+  EXPECT_NE(run.output.find("violated within 60 evaluations"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("trials computed per MPI rank: "), std::string::npos) << run.output;
+  const Result reference = Dasr(args + one.string());
+  EXPECT_EQ(reference.exit_code, 1) << reference.output;
+  EXPECT_EQ(Export(mpi), Export(one));
+  const Ledger a(mpi.string()), b(one.string());
+  const std::vector<SubsetPoint> pa = a.SubsetPoints(), pb = b.SubsetPoints();
+  ASSERT_EQ(pa.size(), 60u);
+  ASSERT_EQ(pa.size(), pb.size());
+  for (std::size_t i = 0; i < pa.size(); ++i) EXPECT_TRUE(pa[i].index == pb[i].index && pa[i].level == pb[i].level && pa[i].chain == pb[i].chain);
+  const auto found = [](const std::string& out) { return out.substr(std::min(out.size(), out.find("falsification of "))); };
+  EXPECT_EQ(found(run.output).substr(0, found(run.output).find("replay:")), found(reference.output).substr(0, found(reference.output).find("replay:")));
 }
 
 }  // namespace
