@@ -4,10 +4,6 @@
 // random sampling with the campaign's seed running the campaign's own trials, and bad input named.
 #include <gtest/gtest.h>
 
-#include <SQLiteCpp/SQLiteCpp.h>
-#include <signal.h>
-#include <sys/wait.h>
-
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -16,6 +12,7 @@
 #include "campaign/ledger.h"
 #include "campaign/run_falsify.h"
 #include "campaign/sampling_design.h"
+#include "support/kill_at.h"
 #include "support/program.h"
 
 namespace dasr {
@@ -146,25 +143,10 @@ TEST(FalsifyCampaign, AKilledSearchResumesToTheRowsAndCounterexampleOfAnUninterr
   // Every evaluation counts: the search goes on past the first violation to the budget.
   const std::string file = WriteCampaign("falsify_kill", CampaignText({{"budget = 400", budget + "\nstop_at_violation = false"}}));
   const std::filesystem::path killed = TempDir("falsify_killed"), whole = TempDir("falsify_whole");
-  const auto rows = [&] {
-    try {
-      SQLite::Database db((killed / Ledger::kFileName).string(), SQLite::OPEN_READONLY);
-      db.setBusyTimeout(1000);
-      return db.execAndGet("SELECT COUNT(*) FROM trials").getInt();
-    } catch (const SQLite::Exception&) {
-      return 0;
-    }
-  };
   const int total = std::stoi(budget.substr(9));
   for (const int moment : {total / 5, total / 2}) {
-    const pid_t pid = testing::StartDasr({"falsify", file, "--threads", "2", "--out", killed.string()});
-    ASSERT_GE(pid, 0);
-    for (int i = 0; i < 3000 && rows() < moment; ++i) usleep(20000);
-    kill(pid, SIGKILL);
-    int status = 0;
-    waitpid(pid, &status, 0);
-    ASSERT_TRUE(WIFSIGNALED(status)) << "the search finished before it could be killed at " << moment << " rows";
-    std::printf("measured: killed at %d rows (aimed at %d)\n", rows(), moment);
+    ASSERT_TRUE(testing::KillAtRows({"falsify", file, "--threads", "2", "--out", killed.string()}, killed, moment))
+        << "the search finished before it could be killed at " << moment << " rows";
   }
   const Result resumed = Dasr("falsify " + file + " --threads 2 --out " + killed.string());
   const Result uninterrupted = Dasr("falsify " + file + " --threads 1 --out " + whole.string());

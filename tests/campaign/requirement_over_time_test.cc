@@ -5,6 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+
 #include "analysis/campaign_statistics.h"
 #include "analysis/verdict.h"
 #include "campaign/campaign.h"
@@ -95,6 +97,32 @@ TEST(RequirementOverTime, RepeatsBitForBitAndIsJudgedByTheVerdict) {
   EXPECT_FALSE(analysis::Meets(c, c.verdict[0], row));
   row.margins = "[0.25]";
   EXPECT_EQ(analysis::Meets(c, c.verdict[0], row), row.outcome != "numerical_failure");
+}
+
+// An anchor moves with its dispersed event: over S2 with the pulse's start drawn from [2, 9] s, the
+// robustness of "always[t_pulse + 3, t_pulse + 8] x < c" is c minus the largest x of the trial's
+// series inside its own window, found from the series and the trial's as-applied start.
+TEST(RequirementOverTime, AnAnchorMovesWithItsDispersedEvent) {
+  const std::string text =
+      "name = \"anchored\"\nscenario = \"scenarios/S2.toml\"\ntrials = 3\nseed = 5\n"
+      "requirements = [\"always[t_pulse + 3, t_pulse + 8] base_position_error_m < 1e-4\"]\n"
+      "[[dispersions]]\nparameter = \"disturbances[0].start_s\"\ndistribution = \"uniform\"\nmode = \"set\"\nlow = 2.0\n"
+      "high = 9.0\nunit = \"s\"\n[retention]\nfailures = false\n";
+  const Campaign c = ParseCampaign(text, "builtin:campaigns/anchored.toml");
+  for (std::int64_t i = 0; i < 3; ++i) {
+    const TrialRecord r = RunTrial(c, i, /*record_series=*/true);
+    const double start = nlohmann::json::parse(r.inputs_json)["disturbances[0].start_s"].get<double>();
+    const double h = c.base.control_period, a = start + 3.0, b = start + 8.0;
+    double largest = 0.0;
+    int samples = 0;
+    for (const SeriesRow& row : r.series) {
+      if (row.t < a - 1e-9 * h || row.t > b + 1e-9 * h) continue;
+      largest = std::max(largest, row.base_position_error.norm());
+      ++samples;
+    }
+    EXPECT_GT(samples, 4990) << "start " << start;
+    EXPECT_EQ(r.margins.at(0), 1e-4 - largest) << "start " << start;
+  }
 }
 
 TEST(RequirementOverTime, MalformedOnesNameTheFileTheRequirementAndThePosition) {

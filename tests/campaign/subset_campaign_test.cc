@@ -17,6 +17,7 @@
 #include "campaign/ledger.h"
 #include "campaign/run_subset.h"
 #include "support/input_error_matcher.h"
+#include "support/kill_at.h"
 #include "support/program.h"
 
 namespace dasr {
@@ -146,28 +147,13 @@ TEST(SubsetCampaign, AKilledRunResumesToTheRowsOfAnUninterruptedOne) {
   std::filesystem::create_directories(killed);
   const std::string file = (killed.parent_path() / (killed.filename().string() + ".toml")).string();
   std::ofstream(file) << CampaignText(samples);
-  const auto rows = [&] {
-    try {
-      SQLite::Database db((killed / Ledger::kFileName).string(), SQLite::OPEN_READONLY);
-      db.setBusyTimeout(1000);
-      return db.execAndGet("SELECT COUNT(*) FROM trials").getInt();
-    } catch (const SQLite::Exception&) {
-      return 0;
-    }
-  };
   // Killed three times: inside level 0, inside level 1's chains, and at a moment drawn at random
   // (seeded by the clock, printed) further on; each time rerun from where it was.
   std::srand(static_cast<unsigned>(std::time(nullptr)));
   const int random_moment = samples + samples * 9 / 10 + std::rand() % (samples * 6 / 10);  // of the 2.8 N in all
   for (const int moment : {samples / 2, samples + samples / 5, random_moment}) {
-    const pid_t pid = testing::StartDasr({"run", file, "--threads", "2", "--no-report", "--out", killed.string()});
-    ASSERT_GE(pid, 0);
-    for (int i = 0; i < 3000 && rows() < moment; ++i) usleep(20000);
-    kill(pid, SIGKILL);
-    int status = 0;
-    waitpid(pid, &status, 0);
-    ASSERT_TRUE(WIFSIGNALED(status)) << "the run finished before it could be killed at " << moment << " rows";
-    std::printf("measured: killed at %d rows (aimed at %d)\n", rows(), moment);
+    ASSERT_TRUE(testing::KillAtRows({"run", file, "--threads", "2", "--no-report", "--out", killed.string()}, killed, moment))
+        << "the run finished before it could be killed at " << moment << " rows";
   }
   const Result resumed = Dasr("run " + file + " --threads 2 --out " + killed.string());
   ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
