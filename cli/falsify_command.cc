@@ -5,6 +5,7 @@
 #include "campaign/campaign.h"
 #include "campaign/run_falsify.h"
 #include "common/input_error.h"
+#include "reports/campaign_report.h"
 
 namespace dasr {
 
@@ -44,6 +45,13 @@ int FalsifyCommand(const FalsifyArgs& args, const Campaign& campaign, bool root,
   std::fflush(stdout);
   const FalsifySummary summary = runner(searched, run);
   if (root) std::printf("%s\n%s", summary.rows.Brief().c_str(), FalsifyReport(searched, f, summary, run.run.out_dir, args.program).c_str());
+  if (root && args.report && summary.search.evaluations > 0) {
+    std::fflush(stdout);
+    ReportOptions options;
+    options.program = args.program;
+    const ReportSummary report = WriteCampaignReport(run.run.out_dir, options);
+    std::printf("report: %s\n", report.html.c_str());
+  }
   if (summary.search.status == "incomplete") return 3;
   return summary.search.first_violation >= 0 ? 1 : 0;
 }

@@ -22,6 +22,7 @@ struct FalsifyArgs {
   int threads = 0;
   std::string out;              ///< default: runs/<campaign name>-falsify
   bool fresh = false;
+  bool report = true;           ///< write the report (DIR/report) at the end
   std::string program = "dasr"; ///< this program's path, for the replay command
 };
 
@@ -30,7 +31,8 @@ using FalsifyRunner = std::function<FalsifySummary(const Campaign& searched, con
 
 /// Runs the search of `campaign` (loaded from args.campaign) with `runner`; on the `root` process
 /// prints a line per generation and then what it found: the counterexample's inputs beside the
-/// nominal ones, its robustness and the replay command. Returns the exit code: 1 if it found a
+/// nominal ones, its robustness and the replay command, then writes the report and prints its path
+/// (unless args.report is false). Returns the exit code: 1 if it found a
 /// violation, 0 if the budget was spent without one, 3 if the search is incomplete. Throws
 /// InputError for bad input.
 int FalsifyCommand(const FalsifyArgs& args, const Campaign& campaign, bool root, const FalsifyRunner& runner);

@@ -390,6 +390,7 @@ int main(int argc, char** argv) {
   falsify->add_option("--threads", falsify_args.threads, "worker threads (default: every core)")->check(ThreadsValidator());
   falsify->add_option("--out", falsify_args.out, "output folder (default: runs/<campaign name>-falsify)");
   falsify->add_flag("--fresh", falsify_args.fresh, "delete an existing database of this folder first");
+  falsify->add_flag("!--no-report", falsify_args.report, "do not write the report (DIR/report) at the end");
   std::string robot_path;
   CLI::App* robot = app.add_subcommand("robot", "Load and validate a robot file and print its summary");
   robot->add_option("FILE", robot_path, "robot file (TOML); default: the built-in paper robot");

@@ -110,12 +110,12 @@ TEST(FalsifyCampaign, PrintsTheCounterexampleWhichReplaysBitForBit) {
   EXPECT_NE(r.output.find("robot.base.mass_kg"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("at u = 0 (nominal)"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("replay " + dir + " " + trial), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("report: " + dir + "/report/report.html"), std::string::npos) << r.output;
   const Result replay = Dasr("replay " + dir + " " + trial);
   EXPECT_EQ(replay.exit_code, 0) << replay.output;
   EXPECT_NE(replay.output.find("bit-for-bit identical"), std::string::npos) << replay.output;
-  // The report of the search: what it found, the robustness against evaluations, the counterexample's signals.
-  const Result report = Dasr("report " + dir);
-  ASSERT_EQ(report.exit_code, 0) << report.output;
+  // The report of the search, written at its end: what it found, the robustness against evaluations, the
+  // counterexample's signals.
   const std::string md = ReadAll(std::filesystem::path(dir) / "report" / "report.md");
   EXPECT_NE(md.find("## Falsification"), std::string::npos) << md;
   EXPECT_NE(md.find("| first violation | trial " + trial + " (evaluation "), std::string::npos) << md;
