@@ -135,7 +135,9 @@ void ChooseDrivers(ReportContent* c) {
   if (failures) {
     targets.insert("failure");
   } else {
-    for (const Requirement& r : c->campaign.requirements) targets.insert(r.metric);
+    for (const Requirement& r : c->campaign.requirements) {
+      if (!r.OverTime()) targets.insert(r.metric);
+    }
     targets.insert(c->key_metric);
   }
   c->drivers_target = failures ? "failure" : "the requirements' metrics";
@@ -186,7 +188,7 @@ void GatherWorst(const Ledger& ledger, const std::vector<Ledger::Row>& rows, con
   const std::vector<std::int64_t> order = WorstOrder(ledger, worst, c);
   std::vector<std::string> shown = {c->key_metric};
   for (const Requirement& r : c->campaign.requirements) {
-    if (std::find(shown.begin(), shown.end(), r.metric) == shown.end()) shown.push_back(r.metric);
+    if (!r.OverTime() && std::find(shown.begin(), shown.end(), r.metric) == shown.end()) shown.push_back(r.metric);
   }
   const std::string dir = fs::absolute(c->dir).lexically_normal().string();
   for (std::int64_t t : order) {
@@ -202,7 +204,8 @@ void GatherSubset(const Ledger& ledger, const std::vector<Ledger::Row>& rows, Re
   SubsetContent s;
   s.estimate = StoredSubsetEstimate(c->campaign, ledger);
   s.importance = StoredImportanceEstimate(c->campaign, ledger, s.estimate);
-  const std::vector<std::string> shown = {c->campaign.requirements[static_cast<std::size_t>(c->campaign.estimator.requirement)].metric};
+  const Requirement& estimated = c->campaign.requirements[static_cast<std::size_t>(c->campaign.estimator.requirement)];
+  const std::vector<std::string> shown = estimated.OverTime() ? std::vector<std::string>{} : std::vector<std::string>{estimated.metric};
   const auto entry = [&](std::int64_t t) {
     const auto row = std::lower_bound(rows.begin(), rows.end(), t, [](const Ledger::Row& r, std::int64_t x) { return r.trial < x; });
     return row != rows.end() && row->trial == t ? TrialEntry(*row, shown, *c) : WorstTrial{-1, "", "", "", {}, ""};
@@ -255,7 +258,10 @@ ReportContent LoadContent(const Ledger& ledger, const std::string& dir, const Re
 // What "worst" means: retention.worst_metric, else the first requirement's metric, else the largest position error.
 std::string KeyMetric(const Campaign& campaign) {
   if (FindMetric(campaign.retention.worst_metric) != nullptr) return campaign.retention.worst_metric;
-  return !campaign.requirements.empty() ? campaign.requirements.front().metric : "max_position_error_m";
+  for (const Requirement& r : campaign.requirements) {
+    if (!r.OverTime()) return r.metric;
+  }
+  return "max_position_error_m";
 }
 
 // Fills the statistics, rates, drivers, worst trials and findings of `rows`; returns every trial
@@ -287,7 +293,9 @@ fs::path MakePartialFolder(const fs::path& out) {
 // The metrics whose distributions are drawn: the requirements' metrics and the largest errors
 // first (also listed in `*primary`, repeats kept), every other summarised metric after.
 std::vector<std::string> DistributionOrder(const ReportContent& c, std::vector<std::string>* primary) {
-  for (const Requirement& r : c.campaign.requirements) primary->push_back(r.metric);
+  for (const Requirement& r : c.campaign.requirements) {
+    if (!r.OverTime()) primary->push_back(r.metric);
+  }
   for (const char* m : {c.key_metric.c_str(), "max_position_error_m", "max_attitude_error_deg", "max_base_position_error_m",
                         "max_base_attitude_error_deg"}) {
     primary->push_back(m);
@@ -427,7 +435,8 @@ std::vector<ScatterPanel> DriverPanels(const ReportContent& c, const std::vector
   for (const analysis::InputLink& l : c.drivers) {
     if (scatter.size() == 3 || used.count(l.input)) continue;
     used.insert(l.input);
-    const std::string metric = l.target != "failure" ? l.target : c.violated.empty() ? c.key_metric : c.violated.front().requirement.metric;
+    const auto on_metric = std::find_if(c.violated.begin(), c.violated.end(), [](const RequirementFailures& v) { return !v.requirement.OverTime(); });
+    const std::string metric = l.target != "failure" ? l.target : on_metric == c.violated.end() ? c.key_metric : on_metric->requirement.metric;
     const int column = MetricIndex(metric);
     ScatterPanel panel{l.input, metric, {}, {}, {}, std::nullopt, l.rho};
     const std::vector<double>& x = c.stats.inputs.at(l.input);
@@ -436,8 +445,8 @@ std::vector<ScatterPanel> DriverPanels(const ReportContent& c, const std::vector
       panel.x.push_back(x[i]), panel.y.push_back(rows[i].metrics[column]), panel.failed.push_back(rows[i].outcome != "pass");
     }
     const std::vector<Threshold> t = ThresholdsOf(c.campaign, metric);
-    if (l.target == "failure" && !c.violated.empty()) {
-      panel.threshold = ThresholdOf(c.violated.front().requirement);
+    if (l.target == "failure" && on_metric != c.violated.end()) {
+      panel.threshold = ThresholdOf(on_metric->requirement);
     } else if (!t.empty()) {
       panel.threshold = t.front();
     }

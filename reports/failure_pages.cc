@@ -44,9 +44,11 @@ std::vector<std::vector<std::string>> ViolatedRows(const ReportContent& c) {
   std::vector<std::vector<std::string>> rows = {{"requirement", "violated in", "worst value", "signal drawn", "traces drawn"}};
   for (const RequirementFailures& v : c.violated) {
     const std::string unit = MetricUnit(v.requirement.metric);
+    const bool over_time = v.requirement.OverTime();  // its worst is the lowest robustness
     rows.push_back({v.requirement.text, fmt::format("{} trials", v.trials.size()),
-                    FormatAgainst(v.worst, v.requirement.metric, c.campaign.requirements) + (unit.empty() ? "" : " " + unit),
-                    v.signal.empty() ? "none: no series column gives " + v.requirement.metric : v.signal,
+                    over_time ? "robustness " + FormatNumber(v.worst)
+                              : FormatAgainst(v.worst, v.requirement.metric, c.campaign.requirements) + (unit.empty() ? "" : " " + unit),
+                    over_time ? "none: a requirement over time" : v.signal.empty() ? "none: no series column gives " + v.requirement.metric : v.signal,
                     fmt::format("{} of {} (retained traces)", v.drawn.size(), v.trials.size())});
   }
   return rows;

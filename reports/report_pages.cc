@@ -239,7 +239,9 @@ std::string ReportHtml(const ReportContent& c, const std::map<std::string, std::
                   HtmlEscape(c.campaign.name) + "</title>\n<style>" + kStyle + "</style>\n</head>\n<body>\n<main>\n";
   h += "<h1>Campaign " + HtmlEscape(c.campaign.name) + "</h1>\n";
   h += "<p class=\"desc\">" + HtmlEscape(c.campaign.description) +
-       fmt::format(" &mdash; {} trials of scenario ", c.campaign.trials) + HtmlEscape(c.campaign.base.name) + "</p>\n";
+       fmt::format(" &mdash; {} {} of scenario ", c.search ? c.search->found.search.evaluations : c.campaign.trials,
+                   c.search ? "evaluations of a search" : "trials") +
+       HtmlEscape(c.campaign.base.name) + "</p>\n";
   h += fmt::format("<div class=\"banner {}\">{}</div>\n", all_pass ? "pass" : "fail",
                    HtmlEscape(c.findings.empty() ? "" : c.findings.front()));
   h += "<h2 id=\"findings\">What this campaign shows</h2>\n<ul>\n";

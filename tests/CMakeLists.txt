@@ -29,7 +29,7 @@ dasr_add_test(parameters_test SOURCES campaign/parameters_test.cc DEPS dasr::eng
 dasr_add_test(trial_queue_test SOURCES campaign/trial_queue_test.cc DEPS dasr_test_support dasr::analysis)
 dasr_add_test(campaign_test SOURCES campaign/campaign_test.cc DEPS dasr_test_support dasr::analysis SQLiteCpp)
 dasr_add_test(margin_test SOURCES campaign/margin_test.cc DEPS dasr_test_support dasr::analysis SQLiteCpp nlohmann_json::nlohmann_json)
-dasr_add_test(requirement_over_time_test SOURCES campaign/requirement_over_time_test.cc DEPS dasr_test_support dasr::analysis SQLiteCpp nlohmann_json::nlohmann_json)
+dasr_add_test(requirement_over_time_test SOURCES campaign/requirement_over_time_test.cc DEPS dasr_test_support dasr::analysis dasr::reports SQLiteCpp nlohmann_json::nlohmann_json)
 dasr_add_test(falsify_campaign_test SOURCES campaign/falsify_campaign_test.cc DEPS dasr::engine SQLiteCpp PROGRAM)
 dasr_add_test(verdict_file_test SOURCES campaign/verdict_file_test.cc DEPS dasr_test_support dasr::analysis)
 dasr_add_test(properties_test SOURCES properties/properties_test.cc DEPS dasr::properties rapidcheck_gtest LABEL properties)

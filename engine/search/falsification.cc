@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <memory>
 #include <pagmo/algorithm.hpp>
@@ -66,7 +67,9 @@ pagmo::algorithm Optimiser(const FalsifyOptions& o) {
 }
 
 // pagmo's fitness of a robustness: the lowest finite double for a trial that did not finish.
-double Fitness(double robustness) { return std::isnan(robustness) || robustness == -INFINITY ? std::numeric_limits<double>::lowest() : robustness; }
+double Fitness(double robustness) {
+  return std::isnan(robustness) || robustness == -std::numeric_limits<double>::infinity() ? std::numeric_limits<double>::lowest() : robustness;
+}
 
 }  // namespace
 

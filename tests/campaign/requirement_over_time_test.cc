@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <limits>
 
 #include "analysis/campaign_statistics.h"
 #include "analysis/verdict.h"
@@ -16,6 +17,7 @@
 #include "campaign/trial.h"
 #include "common/builtin_files.h"
 #include "common/input_error.h"
+#include "reports/campaign_report.h"
 #include "support/input_error_matcher.h"
 #include "support/program.h"
 
@@ -38,7 +40,7 @@ Campaign Small(const std::string& requirements, const std::string& more = "") {
 TEST(RequirementOverTime, IsTheMarginAndAgreesWithTheMetricsOfTheSameSamples) {
   const Campaign c = Small(
       "\"always[0, 0.2] ee_position_error_m < 2e-3\", \"always[0, t_end] base_position_error_m < 1e-6\", "
-      "\"always[t_end, t_end] ee_attitude_error_deg < 0.05\", \"eventually[0, 0.2] sigma_min_JTwb < 1e9\"");
+      "\"always[t_end, t_end] ee_attitude_error_deg < 0.05\", \"eventually[0, 0.2] sigma_min_JTwb > 1\"");
   ASSERT_EQ(c.requirements.size(), 4u);
   for (const Requirement& r : c.requirements) EXPECT_TRUE(r.OverTime()) << r.text;
   const std::string dir = testing::TempDir("over_time_rows").string();
@@ -58,8 +60,14 @@ TEST(RequirementOverTime, IsTheMarginAndAgreesWithTheMetricsOfTheSameSamples) {
     EXPECT_EQ(margins[0].get<double>(), 2e-3 - metric("max_position_error_m"));
     EXPECT_EQ(margins[1].get<double>(), 1e-6 - metric("max_base_position_error_m"));
     EXPECT_EQ(margins[2].get<double>(), 0.05 - metric("final_attitude_error_deg"));
-    // sigma_min(J_Tw^b) sampled exactly every period when a monitor reads it: its smallest is the metric.
-    EXPECT_EQ(margins[3].get<double>(), 1e9 - metric("min_sigma_JTwb"));
+    // sigma_min(J_Tw^b) is exact every period when a monitor reads it (not the planner's lower bound,
+    // which it reports where the bound cannot lower the minimum): its largest is the series' largest.
+    if (row.trial < 3) {
+      const TrialRecord with_series = RunTrial(c, row.trial, /*record_series=*/true);
+      double largest = 0.0;
+      for (const SeriesRow& r : with_series.series) largest = std::max(largest, r.sigma_min_JTwb);
+      EXPECT_EQ(margins[3].get<double>(), largest - 1.0) << row.trial;
+    }
     bool all = true;
     for (std::size_t k = 0; k < 4; ++k) {
       const bool met = margins[k].get<double>() > 0.0;
@@ -78,6 +86,24 @@ TEST(RequirementOverTime, IsTheMarginAndAgreesWithTheMetricsOfTheSameSamples) {
     for (const Ledger::Row& row : rows) met += nlohmann::json::parse(row.margins)[k].get<double>() > 0.0 ? 1 : 0;
     EXPECT_EQ(s.requirements[k].met, met) << c.requirements[k].text;
   }
+}
+
+// The report of a campaign whose first requirement is over time, violated by some trials: its tables
+// name it with its lowest robustness, and nothing reads a metric column it does not have (the
+// sanitizer build runs this too).
+TEST(RequirementOverTime, TheReportShowsARequirementOverTimeFirst) {
+  const Campaign c = Small("\"always[0.1, 0.2] ee_position_error_m < 2e-3\", \"max_position_error_m < 2e-3\"");
+  const std::string dir = testing::TempDir("over_time_report").string();
+  CampaignRunOptions options;
+  options.out_dir = dir;
+  options.threads = 2;
+  options.progress = false;
+  const CampaignSummary run = RunCampaign(c, options);
+  ASSERT_GT(run.violated, 0);
+  const ReportSummary report = WriteCampaignReport(dir, ReportOptions{});
+  const std::string md = testing::ReadAll(report.markdown);
+  EXPECT_NE(md.find("| always\\[0.1, 0.2\\] ee\\_position\\_error\\_m \\< 2e-3 | "), std::string::npos) << md;
+  EXPECT_NE(md.find("robustness -"), std::string::npos) << md;  // the violated table: its worst robustness
 }
 
 // The trial is a function of u: the same point gives the same robustness, bit for bit.
@@ -105,7 +131,8 @@ TEST(RequirementOverTime, RepeatsBitForBitAndIsJudgedByTheVerdict) {
 TEST(RequirementOverTime, AnAnchorMovesWithItsDispersedEvent) {
   const std::string text =
       "name = \"anchored\"\nscenario = \"scenarios/S2.toml\"\ntrials = 3\nseed = 5\n"
-      "requirements = [\"always[t_pulse + 3, t_pulse + 8] base_position_error_m < 1e-4\"]\n"
+      "requirements = [\"always[t_pulse + 3, t_pulse + 8] base_position_error_m < 1e-4\", "
+      "\"eventually[t_pulse + 6, t_end] sigma_min_JTwb > 0\"]\n"
       "[[dispersions]]\nparameter = \"disturbances[0].start_s\"\ndistribution = \"uniform\"\nmode = \"set\"\nlow = 2.0\n"
       "high = 9.0\nunit = \"s\"\n[retention]\nfailures = false\n";
   const Campaign c = ParseCampaign(text, "builtin:campaigns/anchored.toml");
@@ -113,15 +140,21 @@ TEST(RequirementOverTime, AnAnchorMovesWithItsDispersedEvent) {
     const TrialRecord r = RunTrial(c, i, /*record_series=*/true);
     const double start = nlohmann::json::parse(r.inputs_json)["disturbances[0].start_s"].get<double>();
     const double h = c.base.control_period, a = start + 3.0, b = start + 8.0;
-    double largest = 0.0;
+    double largest = 0.0, largest_sigma = 0.0;
     int samples = 0;
     for (const SeriesRow& row : r.series) {
+      if (row.t >= start + 6.0 - 1e-9 * h) largest_sigma = std::max(largest_sigma, row.sigma_min_JTwb);
       if (row.t < a - 1e-9 * h || row.t > b + 1e-9 * h) continue;
       largest = std::max(largest, row.base_position_error.norm());
       ++samples;
     }
     EXPECT_GT(samples, 4990) << "start " << start;
     EXPECT_EQ(r.margins.at(0), 1e-4 - largest) << "start " << start;
+    // A monitor reading sigma_min(J_Tw^b) sees the value the series records, the exact one every period.
+    // (The planner's lower bound, which it reports where the bound cannot lower the run's minimum, is
+    // not taken in these runs either way: the check holds with and without the monitor's demand.)
+    const TrialRecord without_series = RunTrial(c, i, /*record_series=*/false);
+    EXPECT_EQ(without_series.margins.at(1), largest_sigma) << "start " << start;
   }
 }
 
