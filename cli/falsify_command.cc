@@ -24,9 +24,7 @@ int FalsifyCommand(const FalsifyArgs& args, const Campaign& campaign, bool root,
   }
   if (args.budget > 0) f.search.budget = args.budget;
   if (!args.method.empty()) {
-    f.search.method = args.method == "cmaes" ? FalsifyOptions::Method::kCmaes
-                      : args.method == "de"  ? FalsifyOptions::Method::kDe
-                                             : FalsifyOptions::Method::kRandom;
+    f.search.method = MethodNamed(args.method);  // CLI11 has checked the name
   }
   if (args.seed >= 0) f.search.seed = static_cast<std::uint64_t>(args.seed);
   if (args.population > 0) f.search.population = args.population;

@@ -6,7 +6,6 @@
 #include <fmt/format.h>
 #include <functional>
 #include <limits>
-#include <nlohmann/json.hpp>
 #include <numbers>
 
 #include "campaign/input_space.h"
@@ -122,14 +121,6 @@ std::vector<TracePanel> Panels(const Campaign& campaign, const Requirement& r, c
   return panels;
 }
 
-// "x" or "[x, y, z]", 6 significant digits.
-std::string Shown(const nlohmann::json& v) {
-  if (!v.is_array()) return FormatNumber(v.get<double>());
-  std::string s = "[";
-  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + FormatNumber(v[i].get<double>());
-  return s + "]";
-}
-
 const Requirement& Searched(const ReportContent& c) {
   return c.campaign.requirements[static_cast<std::size_t>(c.search->falsify.requirement)];
 }
@@ -176,13 +167,7 @@ void GatherSearch(const Ledger& ledger, const std::vector<Ledger::Row>& rows, Re
   for (const Ledger::Row& row : rows) s.robustness.push_back(SubsetMargin(searched, row));
   if (s.found.counterexample_row) {
     const Ledger::Row& row = *s.found.counterexample_row;
-    TrialEdit edit(c->campaign.base);
-    const nlohmann::json nominal =
-        nlohmann::json::parse(InputsJson(c->campaign.inputs.Apply(Eigen::VectorXd::Zero(c->campaign.inputs.dimension()), &edit)));
-    const nlohmann::json found = nlohmann::json::parse(row.inputs);  // outlives the loop over its items
-    for (const auto& [parameter, value] : found.items()) {
-      s.inputs.push_back({parameter, nominal.contains(parameter) ? Shown(nominal[parameter]) : "-", Shown(value)});
-    }
+    for (const auto& [parameter, nominal, found] : InputsBesideNominal(c->campaign, row)) s.inputs.push_back({parameter, nominal, found});
     const std::string dir = std::filesystem::absolute(c->dir).lexically_normal().string();
     s.replay = ShellQuote(c->options.program) + " replay " + ShellQuote(dir) + " " + std::to_string(row.trial);
     s.panels = Panels(c->campaign, c->campaign.requirements[static_cast<std::size_t>(f->requirement)], ParseU(row.u));

@@ -318,7 +318,7 @@ void ReadFalsify(TomlReader& root, Campaign* c) {
   if (t.Has("requirement")) f.requirement = RequirementNamed(t, *c);
   if (t.Has("method")) {
     const std::string m = t.Choice("method", {"cmaes", "de", "random"});
-    f.search.method = m == "cmaes" ? FalsifyOptions::Method::kCmaes : m == "de" ? FalsifyOptions::Method::kDe : FalsifyOptions::Method::kRandom;
+    f.search.method = MethodNamed(m);
   }
   if (t.Has("budget")) f.search.budget = t.Integer("budget", 1, kMaxTrials, "trials' bound");
   if (t.Has("population")) f.search.population = static_cast<int>(t.Integer("population", 5, 1 << 20));

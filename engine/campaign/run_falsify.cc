@@ -3,6 +3,7 @@
 #include <oneapi/tbb/global_control.h>
 
 #include <algorithm>
+#include <array>
 #include <boost/math/distributions/normal.hpp>
 #include <chrono>
 #include <cmath>
@@ -106,9 +107,8 @@ SearchSummary RunFalsifyWith(const Campaign& campaign, const Falsify& f, const S
   return RunFalsification(campaign.inputs.dimension(), f.search, evaluate);
 }
 
-FalsifySummary RunFalsifyCampaign(const Campaign& campaign, const FalsifyRun& run) {
-  const Campaign searched = SearchedCampaign(campaign, run.falsify);
-  if (run.run.shard_count > 1) throw InputError(campaign.source + ": a search's generations depend on each other and cannot be sharded: run it whole");
+FalsifySummary RunFalsifyCampaign(const Campaign& searched, const FalsifyRun& run) {
+  if (run.run.shard_count > 1) throw InputError(searched.source + ": a search's generations depend on each other and cannot be sharded: run it whole");
   const auto start = std::chrono::steady_clock::now();
   Ledger ledger(run.run.out_dir, searched, run.run.fresh);
   ClaimForSearch(&ledger, searched, run.falsify);
@@ -163,9 +163,7 @@ std::optional<Falsify> StoredSearch(const Campaign& campaign, const Ledger& ledg
   }
   if (f.requirement < 0) throw InputError(ledger.path() + ": its search's requirement is not one of its campaign's");
   const std::string method = j.at("method").get<std::string>();
-  f.search.method = method == "cmaes" ? FalsifyOptions::Method::kCmaes
-                    : method == "de"  ? FalsifyOptions::Method::kDe
-                                      : FalsifyOptions::Method::kRandom;
+  f.search.method = MethodNamed(method);
   f.search.seed = j.at("seed").get<std::uint64_t>();
   f.search.population = j.at("population").get<int>();
   f.sigma_bound = j.at("sigma_bound").get<double>();
@@ -179,10 +177,7 @@ FalsifySummary StoredSearchSummary(const Campaign& campaign, const Falsify& f, c
   const StoredMargins stored = ReadStoredMargins(searched, ledger);
   const SubsetEvaluator nothing = [](const std::vector<SubsetPoint>&) { return std::vector<double>(); };
   FalsifySummary out;
-  out.search = RunFalsifyWith(searched, f, stored, ledger.path(), false, nothing);
-  if (out.search.status == "incomplete" && out.search.evaluations == f.search.budget) {
-    out.search.status = out.search.first_violation >= 0 ? "violated" : "budget";  // every row replayed
-  }
+  out.search = RunFalsifyWith(searched, f, stored, ledger.path(), false, nothing);  // the budget is the rows: it spends them all
   out.rows.trials = out.search.evaluations;
   CountOutcomes(ledger, &out.rows);
   out.rows.database = ledger.path();
@@ -202,6 +197,17 @@ std::string Shown(const nlohmann::json& v) {
 
 }  // namespace
 
+std::vector<std::array<std::string, 3>> InputsBesideNominal(const Campaign& campaign, const Ledger::Row& row) {
+  TrialEdit edit(campaign.base);
+  const nlohmann::json nominal = nlohmann::json::parse(InputsJson(campaign.inputs.Apply(Eigen::VectorXd::Zero(campaign.inputs.dimension()), &edit)));
+  const nlohmann::json found = nlohmann::json::parse(row.inputs);  // outlives the loop over its items
+  std::vector<std::array<std::string, 3>> out;
+  for (const auto& [parameter, value] : found.items()) {
+    out.push_back({parameter, nominal.contains(parameter) ? Shown(nominal[parameter]) : "-", Shown(value)});
+  }
+  return out;
+}
+
 std::string FalsifyReport(const Campaign& campaign, const Falsify& f, const FalsifySummary& s, const std::string& dir,
                           const std::string& program) {
   const Requirement& r = campaign.requirements[static_cast<std::size_t>(f.requirement)];
@@ -218,12 +224,9 @@ std::string FalsifyReport(const Campaign& campaign, const Falsify& f, const Fals
                                                     : std::string("no violation found"));
   text += fmt::format("  {}: trial {}, robustness {:.6g}, outcome {}{}{}\n", s.search.first_violation >= 0 ? "counterexample" : "closest to violation",
                       s.counterexample, SubsetMargin(campaign, row), row.outcome, row.detail.empty() ? "" : ": ", row.detail);
-  TrialEdit edit(campaign.base);
-  const nlohmann::json nominal = nlohmann::json::parse(InputsJson(campaign.inputs.Apply(Eigen::VectorXd::Zero(campaign.inputs.dimension()), &edit)));
-  const nlohmann::json found = nlohmann::json::parse(row.inputs);
   text += fmt::format("    {:<44} {:>28}  {:>28}\n", "input [SI units]", "at u = 0 (nominal)", "counterexample");
-  for (const auto& [parameter, value] : found.items()) {
-    text += fmt::format("    {:<44} {:>28}  {:>28}\n", parameter, nominal.contains(parameter) ? Shown(nominal[parameter]) : "-", Shown(value));
+  for (const auto& [parameter, nominal, found] : InputsBesideNominal(campaign, row)) {
+    text += fmt::format("    {:<44} {:>28}  {:>28}\n", parameter, nominal, found);
   }
   text += fmt::format("  replay: {} replay {} {}\n", program, dir, s.counterexample);
   return text;

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <string>
 #include <vector>
 
@@ -52,13 +53,13 @@ void ClaimForSearch(Ledger* ledger, const Campaign& campaign, const Falsify& f);
 /// The summary once the search has run: the rows' totals, the run time and the counterexample's row.
 FalsifySummary FinishSearch(Ledger* ledger, SearchSummary search, std::int64_t ran, double seconds);
 
-/// The search over `campaign`'s input space (RunFalsification) into the ledger of run.out_dir: every
+/// The search over `searched`'s input space (a SearchedCampaign) (RunFalsification) into the ledger of run.out_dir: every
 /// evaluation a row (trial = its evaluation index; its generation and place in the ledger's
 /// estimator_points as level and chain), each generation's points run in parallel on run.threads.
 /// Killed at any moment, run again it reads the rows it has and asks for the same points, so it ends
 /// with the rows and counterexample of an uninterrupted search, for any thread count. InputError for
 /// a campaign without dispersions or requirements, for shards, and for a ledger of another search.
-FalsifySummary RunFalsifyCampaign(const Campaign& campaign, const FalsifyRun& run);
+FalsifySummary RunFalsifyCampaign(const Campaign& searched, const FalsifyRun& run);
 
 /// The search of `campaign` (with `f`) evaluated by `compute` on what `stored` holds: what the local
 /// and the MPI runners share. With `progress`, a line per generation on stdout.
@@ -75,6 +76,10 @@ Campaign SearchedCampaign(const Campaign& campaign, const Falsify& f);
 std::optional<Falsify> StoredSearch(const Campaign& campaign, const Ledger& ledger);
 /// The search replayed from the ledger's rows alone (no trial runs): what the rows' search found.
 FalsifySummary StoredSearchSummary(const Campaign& campaign, const Falsify& f, const Ledger& ledger);
+
+/// The counterexample's as-applied inputs beside the nominal ones (u = 0), per parameter: its name,
+/// the nominal value and the row's, each "x" or "[x, y, z]" to 6 significant digits.
+std::vector<std::array<std::string, 3>> InputsBesideNominal(const Campaign& campaign, const Ledger::Row& row);
 
 /// What the search found, for people: the requirement, status, evaluations, the counterexample's
 /// robustness and inputs (as applied, beside the nominal values) and the replay command for `dir`.

@@ -29,10 +29,18 @@ const char* ToString(FalsifyOptions::Method method) {
   return "?";
 }
 
+FalsifyOptions::Method MethodNamed(const std::string& name) {
+  for (const auto m : {FalsifyOptions::Method::kCmaes, FalsifyOptions::Method::kDe, FalsifyOptions::Method::kRandom}) {
+    if (name == ToString(m)) return m;
+  }
+  throw std::invalid_argument("falsification: no method '" + name + "' (cmaes, de, random)");
+}
+
 namespace {
 
-// The values pagmo reads: while `recording`, an unknown point is noted (in the order asked) and
-// given a placeholder; otherwise every point must be one evaluated.
+// The values pagmo reads. While `recording` (the announcing copy's pass), every point asked is noted
+// in order and answered 0: only the copy's own update reads that answer, and the copy is then
+// dropped. Otherwise every point asked must be one of the generation just evaluated.
 struct Values {
   std::map<std::vector<double>, double> known;
   std::vector<std::vector<double>> asked;

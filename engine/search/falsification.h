@@ -24,6 +24,8 @@ struct FalsifyOptions {
   static int PopulationFor(int dimension);
 };
 const char* ToString(FalsifyOptions::Method method);
+/// The method ToString names ("cmaes", "de", "random"); std::invalid_argument for any other text.
+FalsifyOptions::Method MethodNamed(const std::string& name);
 
 /// One point the search asks for: its evaluation index (0, 1, ... in the order asked), its
 /// generation and place in it, and the point in the unit box [0, 1]^d (random sampling: empty, the
