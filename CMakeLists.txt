@@ -31,6 +31,7 @@ find_package(SQLiteCpp REQUIRED)
 find_package(Ceres REQUIRED)
 find_package(MPI REQUIRED COMPONENTS CXX)
 find_package(Pagmo CONFIG REQUIRED)  # the falsification optimisers (CMA-ES, differential evolution)
+find_package(mujoco REQUIRED)  # the dynamic plant (engine/plant/dynamic_plant.h)
 
 # Warnings for dasr's own code only: third-party headers come in through imported targets, whose
 # include directories are -isystem.
@@ -47,15 +48,6 @@ add_subdirectory(reports)
 add_subdirectory(cluster)
 add_subdirectory(cli)
 include(DasrInstall)
-
-# The robot as a MuJoCo model (tests/support/mujoco_model.cc): the tests' oracle and the
-# benchmarks' anchor (bench/mujoco_anchor_bench.cc), so either build needs MuJoCo.
-if(DASR_BUILD_TESTS OR DASR_BUILD_BENCHMARKS)
-  find_package(mujoco REQUIRED)
-  add_library(dasr_mujoco_model STATIC tests/support/mujoco_model.cc)
-  target_include_directories(dasr_mujoco_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tests)
-  target_link_libraries(dasr_mujoco_model PUBLIC dasr::engine PRIVATE fmt::fmt)
-endif()
 
 if(DASR_BUILD_TESTS)
   enable_testing()

@@ -2,6 +2,7 @@
 // --benchmark_format picks) wrapped so that it also keeps each benchmark's time, and after the runs
 // the ratio of dasr's S1 loop (scenario_bench.cc) to the MuJoCo anchor (mujoco_anchor_bench.cc):
 //   dasr/MuJoCo per control step (CPU time): far 5.2 us / 26.1 us = 0.20 (5.0x faster); singular ...
+// and of the kinematic plant's S1 step to the dynamic plant's (both scenario_bench.cc).
 // Only pairs whose two benchmarks both ran are printed (--benchmark_filter). With repetitions the
 // median aggregate is used, else the mean of the runs. The times are CPU time (the "CPU" column):
 // these benchmarks are single-threaded, so on a quiet machine it equals the real time, and on a
@@ -102,6 +103,10 @@ std::string RatioLines(const TimeCollector& times) {
         {"singular", "BM_S1ControlStepInSingularRegion", "BM_MujocoPlannerLoopStep", 1e-6, "us"}}},
       {"dasr/MuJoCo whole 20-s S1 run at 1 kHz (CPU time)",
        {{"", "BM_S1WholeRun", "BM_MujocoPlannerLoopWholeRun", 1e-3, "ms"}}},
+      {"kinematic/dynamic plant per control step (CPU time)",
+       {{"far", "BM_S1ControlStepFarFromSingular", "BM_S1DynamicControlStepFarFromSingular", 1e-6, "us"},
+        {"singular", "BM_S1ControlStepInSingularRegion", "BM_S1DynamicControlStepInSingularRegion", 1e-6, "us"},
+        {"whole run", "BM_S1WholeRun", "BM_S1DynamicWholeRun", 1e-3, "ms"}}},
   };
   std::string out;
   for (const Group& group : groups) {

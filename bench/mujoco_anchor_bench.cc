@@ -1,5 +1,5 @@
 // The anchor beside dasr's own S1 figures (scenario_bench.cc): a resolved-rate planner loop built on
-// MuJoCo 2.2.2, on the same robot S1 uses (tests/support/mujoco_model.cc builds its model), tracking
+// MuJoCo 2.2.2, on the same robot S1 uses (engine/plant/mujoco_model.cc builds its model), tracking
 // the same path. Per 1-ms control step: mj_forward, mj_jacSite (end-effector Jacobian), mj_fullM
 // (mass matrix), the generalised Jacobian of the free-floating robot, a 6x6 SVD of it (Eigen's
 // JacobiSVD) to solve the mission-arm rates, and mj_step with the RK4 integrator.
@@ -28,7 +28,7 @@
 #include "robot/kinematics.h"
 #include "scenario/run_scenario.h"
 #include "scenario/scenario_file.h"
-#include "support/mujoco_model.h"
+#include "plant/mujoco_model.h"
 
 namespace {
 
@@ -46,7 +46,7 @@ class MujocoPlannerLoop {
     // MuJoCo 2.2.2 loads MJCF from a file only.
     const std::filesystem::path xml = std::filesystem::temp_directory_path() /
                                       ("dasr_mujoco_anchor_" + std::to_string(::getpid()) + ".xml");
-    std::ofstream(xml) << dasr::testing::MujocoModelXml(robot);
+    std::ofstream(xml) << dasr::MujocoModelXml(robot);
     std::array<char, 1000> error{};
     model_.reset(mj_loadXML(xml.c_str(), nullptr, error.data(), static_cast<int>(error.size())));
     std::filesystem::remove(xml);

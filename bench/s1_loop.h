@@ -1,5 +1,6 @@
-// S1's control loop without the run's bookkeeping (measure, plan, RK4 plant step), for benchmarks
-// that time a step or sample what the planner meets along the path.
+// S1's control loop without the run's bookkeeping (measure, plan, plant step), for benchmarks that
+// time a step or sample what the planner meets along the path; on the kinematic plant (RK4 of eq. 6)
+// or the dynamic one (MuJoCo, S1 with the default servos).
 #pragma once
 
 #include <memory>
@@ -14,7 +15,9 @@ namespace dasr_bench {
 
 class S1Loop {
  public:
-  S1Loop() : s1_(dasr::LoadScenario("S1")), planner_(*s1_.robot, s1_.planner), ws_(*s1_.robot) {
+  explicit S1Loop(dasr::PlantModel model = dasr::PlantModel::kKinematic)
+      : s1_(dasr::LoadScenario("S1")), planner_(*s1_.robot, s1_.planner), ws_(*s1_.robot) {
+    s1_.plant.model = model;
     dasr::Kinematics kin(*s1_.robot);
     dasr::ComputeKinematics(*s1_.robot, s1_.initial, &kin);
     Eigen::Vector3d p_goal;
@@ -30,7 +33,7 @@ class S1Loop {
   const dasr::Scenario& scenario() const { return s1_; }
   const dasr::Plant& plant() const { return *plant_; }
   /// A fresh plant at S1's initial state.
-  void Restart() { plant_ = std::make_unique<dasr::Plant>(*s1_.robot, s1_.plant, s1_.initial, s1_.initial_momentum); }
+  void Restart() { plant_ = dasr::MakePlant(*s1_.robot, s1_.plant, s1_.initial, s1_.initial_momentum); }
 
   /// Plans at the current state (the planner reads the plant's kinematics, as RunScenario does with
   /// one robot); the plant is not stepped yet.

@@ -65,10 +65,11 @@ int PrintRobot(const std::string& path) {
   return 0;
 }
 
-int RunOneScenario(const std::string& path_or_name, const std::string& planner, bool json,
+int RunOneScenario(const std::string& path_or_name, const std::string& planner, const std::string& plant, bool json,
                    const std::string& series_path) {
   dasr::Scenario scenario = dasr::LoadScenario(path_or_name);
   if (!planner.empty()) scenario.planner = dasr::PlannerOptions::ForName(planner, scenario.planner);
+  if (!plant.empty()) scenario.plant.model = plant == "dynamic" ? dasr::PlantModel::kDynamic : dasr::PlantModel::kKinematic;
   dasr::RunOptions options;
   options.record_series = !series_path.empty();
   if (options.record_series) dasr::DemandSeriesFits(scenario, "--series");
@@ -395,13 +396,15 @@ int main(int argc, char** argv) {
   CLI::App* robot = app.add_subcommand("robot", "Load and validate a robot file and print its summary");
   robot->add_option("FILE", robot_path, "robot file (TOML); default: the built-in paper robot");
 
-  std::string scenario_arg, planner_name, series_path;
+  std::string scenario_arg, planner_name, plant_model, series_path;
   bool json = false;
   CLI::App* scenario = app.add_subcommand("scenario", "Run one scenario and print its metrics");
   scenario->add_option("SCENARIO", scenario_arg, "scenario file (TOML) or shipped name (S1, S2)")->required();
   scenario->add_flag("--json", json, "print one JSON object");
   scenario->add_option("--planner", planner_name, "override the scenario's planner")
       ->check(CLI::IsMember(dasr::PlannerOptions::Names()));
+  scenario->add_option("--plant", plant_model, "override the scenario's plant model (the dynamic one with its [plant] servo keys)")
+      ->check(CLI::IsMember({"kinematic", "dynamic"}));
   scenario->add_option("--series", series_path, "also write the time series (one row per control period) as CSV");
 
   CLI::App* list = app.add_subcommand("list", "List the shipped campaigns, scenarios and robots, and the planners");
@@ -444,7 +447,7 @@ int main(int argc, char** argv) {
     if (params->parsed()) return std::printf("%s", dasr::FormatParameters(dasr::LoadScenario(params_scenario)).c_str()) < 0;
     if (replay->parsed()) return ReplayCommand(ledger_dir, replay_trial, replay_output);
     if (robot->parsed()) return PrintRobot(robot_path);
-    if (scenario->parsed()) return RunOneScenario(scenario_arg, planner_name, json, series_path);
+    if (scenario->parsed()) return RunOneScenario(scenario_arg, planner_name, plant_model, json, series_path);
     if (paper->parsed()) return WritePaper(paper_dir);
   } catch (const dasr::InputError& e) {
     if (IsRoot()) std::fprintf(stderr, "dasr: error: %s\n", e.what());

@@ -13,7 +13,9 @@ set(DASR_BUILTIN_FILES
   campaigns/actuator_lag.toml
   campaigns/sensor_noise.toml
   campaigns/ci_quick.toml
-  campaigns/rare_base_hold.toml)
+  campaigns/rare_base_hold.toml
+  campaigns/servo_limits.toml
+  campaigns/servo_limits_S1.toml)
 dasr_embed_files(${CMAKE_CURRENT_BINARY_DIR}/builtin_files_data.cc ${PROJECT_SOURCE_DIR} ${DASR_BUILTIN_FILES})
 
 add_library(dasr_engine STATIC
@@ -46,6 +48,9 @@ add_library(dasr_engine STATIC
   rare/subset_simulation.cc
   planner/planner.cc
   planner/sdls.cc
+  plant/dynamic_plant.cc
+  plant/kinematic_plant.cc
+  plant/mujoco_model.cc
   plant/plant.cc
   robot/kinematics.cc
   robot/momentum.cc
@@ -74,4 +79,4 @@ target_include_directories(dasr_engine PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_
                                               $<INSTALL_INTERFACE:include/dasr> $<INSTALL_INTERFACE:include>)
 target_compile_features(dasr_engine PUBLIC cxx_std_20)
 target_link_libraries(dasr_engine PUBLIC Eigen3::Eigen
-                      PRIVATE tomlplusplus::tomlplusplus fmt::fmt TBB::tbb SQLiteCpp nlohmann_json::nlohmann_json Boost::headers Pagmo::pagmo)
+                      PRIVATE tomlplusplus::tomlplusplus fmt::fmt TBB::tbb SQLiteCpp nlohmann_json::nlohmann_json Boost::headers Pagmo::pagmo mujoco::mujoco)

@@ -5,7 +5,7 @@
 
 #include "path/line_slerp_path.h"
 #include "path/pose.h"
-#include "plant/plant.h"
+#include "plant/kinematic_plant.h"
 
 namespace dasr::properties {
 namespace {
@@ -32,7 +32,7 @@ ClosedLoopTrace RunClosedLoop(const ClosedLoopCase& c) {
   in.period = c.period;
   const Planner planner(robot, c.planner);
   PlannerWorkspace ws(robot);
-  Plant plant(robot, PlantOptions{}, c.state, Vector6d::Zero());
+  KinematicPlant plant(robot, PlantOptions{}, c.state, Vector6d::Zero());
   PlantMeasurement m;
   ClosedLoopTrace trace;
   trace.min_sigma_Jm = trace.min_sigma_JTwb = INFINITY;

@@ -37,6 +37,7 @@ std::string SignalOf(const std::string& metric) {
       {"max_base_position_error_m", "base_position_error_m"},
       {"max_base_attitude_error_deg", "base_attitude_error_deg"},
       {"momentum_residual", "momentum_residual"},
+      {"max_joint_rate_error_rad_s", "joint_rate_error_rad_s"},
       {"min_sigma_Jm", "sigma_min_Jm_lower_bound"},
       {"min_sigma_JTwb", "sigma_min_JTwb"},
   };

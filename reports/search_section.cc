@@ -30,6 +30,7 @@ double SignalAt(const SeriesRow& r, const std::string& name) {
   if (name == "base_attitude_error_deg") return r.base_rotation_error_deg.norm();
   if (name == "joint_rate_rad_s") return std::max(largest(r.theta_dot_a), largest(r.theta_dot_b));
   if (name == "wheel_speed_rad_s") return largest(r.wheel_speeds);
+  if (name == "joint_rate_error_rad_s") return r.joint_rate_error;
   if (name == "sigma_min_Jm") return r.sigma_min_Jm_lower_bound;
   if (name == "sigma_min_JTwb") return r.sigma_min_JTwb;
   if (name == "momentum_residual_Ns") return r.momentum_residual;
@@ -44,7 +45,7 @@ std::string SignalOfMetric(const std::string& metric) {
       {"max_base_position_error_m", "base_position_error_m"},  {"max_base_attitude_error_deg", "base_attitude_error_deg"},
       {"momentum_residual", "momentum_residual_Ns"},           {"peak_joint_rate_rad_s", "joint_rate_rad_s"},
       {"peak_wheel_speed_rad_s", "wheel_speed_rad_s"},         {"min_sigma_Jm", "sigma_min_Jm"},
-      {"min_sigma_JTwb", "sigma_min_JTwb"}};
+      {"min_sigma_JTwb", "sigma_min_JTwb"},                   {"max_joint_rate_error_rad_s", "joint_rate_error_rad_s"}};
   const auto it = signals.find(metric);
   return it == signals.end() ? "" : it->second;
 }

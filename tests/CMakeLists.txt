@@ -6,8 +6,7 @@ add_library(dasr_test_support STATIC
   support/finite_difference.cc
   support/kdl_chain.cc)
 target_include_directories(dasr_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${orocos_kdl_INCLUDE_DIRS})
-# support/mujoco_model.cc is the top-level dasr_mujoco_model, which the benchmarks link too.
-target_link_libraries(dasr_test_support PUBLIC dasr::engine dasr_mujoco_model ${orocos_kdl_LIBRARIES} PRIVATE fmt::fmt)
+target_link_libraries(dasr_test_support PUBLIC dasr::engine mujoco::mujoco ${orocos_kdl_LIBRARIES} PRIVATE fmt::fmt)
 
 dasr_add_test(kinematics_test SOURCES engine/kinematics_test.cc DEPS dasr_test_support)
 dasr_add_test(robot_file_test SOURCES engine/robot_file_test.cc DEPS dasr_test_support)
@@ -18,6 +17,7 @@ dasr_add_test(scenario_test SOURCES engine/scenario_test.cc DEPS dasr::engine)
 dasr_add_test(scenario_file_test SOURCES engine/scenario_file_test.cc DEPS dasr_test_support)
 dasr_add_test(planner_test SOURCES engine/planner_test.cc DEPS dasr::engine)
 dasr_add_test(plant_test SOURCES engine/plant_test.cc DEPS dasr::engine)
+dasr_add_test(dynamic_plant_test SOURCES engine/dynamic_plant_test.cc DEPS dasr_test_support)
 dasr_add_test(mrp_test SOURCES engine/mrp_test.cc DEPS dasr::engine)
 dasr_add_test(damped_inverse_test SOURCES engine/damped_inverse_test.cc DEPS dasr::engine)
 dasr_add_test(path_test SOURCES engine/path_test.cc DEPS dasr::engine)

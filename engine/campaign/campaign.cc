@@ -122,6 +122,12 @@ void LoadBaseScenario(TomlReader& root, const std::string& text, const std::stri
   } catch (const InputError& e) {
     throw InputError(std::string(e.what()) + " (the scenario named by 'scenario' in " + source + ")");
   }
+  if (root.Has("plant")) {  // the campaign's plant keys over the scenario's (README "Campaign files")
+    TomlReader plant = root.Table("plant");
+    ReadPlantTable(plant, &c->base.plant);
+    std::string why;
+    if (!c->base.IsValid(&why)) throw InputError(source + ": [plant]: " + why);
+  }
   std::string hashed = text + '\0' + scenario_text;
   for (const std::string& robot : c->base.robot_texts) hashed += '\0' + robot;
   c->hash = HashText(hashed);

@@ -31,6 +31,8 @@ const std::map<std::string, std::map<std::string, double>>& Units() {
       {"angular_rate", {{"rad/s", 1.0}, {"deg/s", std::numbers::pi / 180.0}}},
       {"momentum", {{"Ns", 1.0}}},
       {"angular_momentum", {{"Nms", 1.0}}},
+      {"servo_gain", {{"Nms/rad", 1.0}}},
+      {"torque", {{"Nm", 1.0}, {"mNm", 1e-3}}},
       {"1", {{"1", 1.0}}},
   };
   return units;

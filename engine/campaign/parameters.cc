@@ -122,6 +122,16 @@ std::vector<ParameterSpec> BuildTable() {
       Plain([](Scenario& s) { return &s.plant.wheel_speed_limit; }));
   add("plant.actuator_time_constant_s", "time", 1, M::kPlant, "first-order lag of every rate (0: none)",
       Plain([](Scenario& s) { return &s.plant.actuator_time_constant; }));
+  add("plant.servo_gain", "servo_gain", 1, M::kPlant, "joint velocity servo kv (dynamic plant)",
+      Plain([](Scenario& s) { return &s.plant.servo.gain; }));
+  add("plant.wheel_servo_gain", "servo_gain", 1, M::kPlant, "wheel velocity servo kv (dynamic plant)",
+      Plain([](Scenario& s) { return &s.plant.servo.wheel_gain; }));
+  add("plant.joint_torque_limit_Nm", "torque", 1, M::kPlant, "joint motor torque bound (dynamic plant; 0: none)",
+      Plain([](Scenario& s) { return &s.plant.servo.joint_torque_limit; }));
+  add("plant.wheel_torque_limit_Nm", "torque", 1, M::kPlant, "wheel motor torque bound (dynamic plant; 0: none)",
+      Plain([](Scenario& s) { return &s.plant.servo.wheel_torque_limit; }));
+  add("plant.rotor_inertia_kgm2", "inertia", 1, M::kPlant, "joint motor rotor inertia, before the gear (dynamic plant)",
+      Plain([](Scenario& s) { return &s.plant.servo.rotor_inertia; }));
   add("plant.base_position_noise_m", "length", 1, M::kPlant, "std. dev. of the measured base position",
       Plain([](Scenario& s) { return &s.plant.base_position_noise; }));
   add("plant.base_attitude_noise_rad", "angle", 1, M::kPlant, "std. dev. per axis of the measured base attitude",
@@ -241,6 +251,8 @@ const char* SiUnit(const std::string& dimension) {
   if (dimension == "angular_rate") return "rad/s";
   if (dimension == "momentum") return "N s";
   if (dimension == "angular_momentum") return "N m s";
+  if (dimension == "servo_gain") return "N m s/rad";
+  if (dimension == "torque") return "N m";
   return "";
 }
 

@@ -1,10 +1,9 @@
 #include "plant/plant.h"
 
 #include <cmath>
-#include <limits>
 
-#include "common/input_error.h"
-#include "robot/momentum.h"
+#include "plant/dynamic_plant.h"
+#include "plant/kinematic_plant.h"
 
 namespace dasr {
 
@@ -23,129 +22,48 @@ bool PlantOptions::IsValid(std::string* why) const {
       return fail("a disturbance needs a finite start, a duration > 0 and finite impulses");
     }
   }
+  if (model == PlantModel::kDynamic) {
+    const ServoOptions& s = servo;
+    for (double x : {s.gain, s.wheel_gain, s.gear_ratio}) {
+      if (!(x > 0.0) || !std::isfinite(x)) return fail("servo gains and the gear ratio must be finite and > 0");
+    }
+    for (double x : {s.joint_torque_limit, s.wheel_torque_limit, s.rotor_inertia}) {
+      if (!(x >= 0.0) || !std::isfinite(x)) return fail("torque limits and the rotor inertia must be finite and >= 0");
+    }
+    if (s.substeps < 1 || s.substeps > ServoOptions::kMaxSubsteps) {
+      return fail("substeps must be in [1, " + std::to_string(ServoOptions::kMaxSubsteps) + "]");
+    }
+  }
   return true;
 }
 
-Plant::Plant(const Robot& robot, PlantOptions options, const RobotState& initial, const Vector6d& F0)
-    : robot_(robot),
-      options_(std::move(options)),
-      state_(initial),
-      stage_(initial),
-      period_start_(initial),
-      F_(F0),
-      velocity_(RobotVelocity::Zero(robot)),
-      kin_(robot),
-      joints_kin_{Kinematics(robot), Kinematics(robot)},
-      velocity_B_(RobotVelocity::Zero(robot)),
-      joints_offset_{std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()},
-      delta_a_(initial.theta_a.size()),
-      delta_b_(initial.theta_b.size()),
-      noise_(options_.noise_seed, "plant.noise") {
-  std::string why;
-  if (!options_.IsValid(&why)) throw InputError("plant: " + why);
-  state_.q_NB.normalize();
-  ComputeKinematics(robot_, state_, &kin_);
-  for (std::vector<Eigen::Vector3d>* v : {&kin_.p_NCm, &kin_.p_NJ, &kin_.z_N}) {
-    for (Eigen::Vector3d& x : *v) x.setConstant(std::numeric_limits<double>::quiet_NaN());
+const char* ToString(PlantModel model) { return model == PlantModel::kKinematic ? "kinematic" : "dynamic"; }
+
+const char* ToString(Integrator integrator) {
+  switch (integrator) {
+    case Integrator::kEuler: return "euler";
+    case Integrator::kRk4: return "rk4";
+    case Integrator::kImplicit: return "implicit";
   }
-  for (Eigen::Matrix3d& R : kin_.R_NL) R.setConstant(std::numeric_limits<double>::quiet_NaN());
-  ComputeKinematicsInBaseFrame(robot_, state_.theta_a, state_.theta_b, &joints_kin_[end_slot_]);
-  UpdateBaseVelocity();
+  return "?";
 }
 
-void Plant::UpdateBaseVelocity() {
-  velocity_.V0 = BaseVelocity(kin_, F_, velocity_);
-  velocity_B_.V0 << kin_.R_NB.transpose() * velocity_.V0.head<3>(), kin_.R_NB.transpose() * velocity_.V0.tail<3>();
-  velocity_B_.theta_dot_a = velocity_.theta_dot_a;  // same sizes: no allocation
-  velocity_B_.theta_dot_b = velocity_.theta_dot_b;
-  velocity_B_.wheel_speeds = velocity_.wheel_speeds;
+const std::string& Plant::failure() const {
+  static const std::string kNone;
+  return kNone;
 }
 
-Vector6d Plant::WrenchAt(double t) const {
-  Vector6d w = Vector6d::Zero();  // [force; torque about C0], in N
-  for (const Disturbance& d : options_.disturbances) {
-    if (t >= d.start && t < d.start + d.duration) {
-      w.head<3>() += d.linear_impulse / d.duration;
-      w.tail<3>() += d.angular_impulse / d.duration;
-    }
-  }
-  return w;
+bool Plant::H0_singular() const {
+  const Kinematics& kin = kinematics();
+  const double norm1 = kin.I_Scm_N.cwiseAbs().colwise().sum().maxCoeff();
+  const double inverse_norm1 = kin.I_Scm_N_inverse.cwiseAbs().colwise().sum().maxCoeff();
+  return !(1.0 / (norm1 * inverse_norm1) > 1e-14);  // NaN too
 }
 
-namespace {
-
-// The joints' cos and sin are computed afresh at the end of every this many periods (Plant::JointsAt).
-constexpr std::int64_t kFreshTrigPeriods = 16;
-
-}  // namespace
-
-int Plant::JointsAt(double t_offset) {
-  for (int i = 0; i < 2; ++i) {
-    if (joints_offset_[i] == t_offset) return i;
-  }
-  const int slot = joints_oldest_;
-  joints_oldest_ = 1 - slot;
-  joints_offset_[slot] = t_offset;
-  // The end of every kFreshTrigPeriods-th period directly, so that the angle additions' rounding
-  // carries over at most that many periods.
-  if (t_offset == period_length_ && steps_ % kFreshTrigPeriods == kFreshTrigPeriods - 1) {
-    SetJoints(t_offset, &stage_);
-    ComputeKinematicsInBaseFrame(robot_, stage_.theta_a, stage_.theta_b, &joints_kin_[slot]);
-  } else {
-    delta_a_ = t_offset * velocity_.theta_dot_a;
-    delta_b_ = t_offset * velocity_.theta_dot_b;
-    ComputeKinematicsInBaseFrame(robot_, kin_, delta_a_, delta_b_, &joints_kin_[slot]);
-  }
-  joints_momentum_[slot] = JointAndWheelMomentum(joints_kin_[slot], velocity_);  // the rates hold for the period
-  return slot;
-}
-
-void Plant::SetJoints(double t_offset, RobotState* state) const {
-  state->theta_a = period_start_.theta_a + t_offset * velocity_.theta_dot_a;
-  state->theta_b = period_start_.theta_b + t_offset * velocity_.theta_dot_b;
-}
-
-Plant::Derivative Plant::Evaluate(double t_offset, const Eigen::Vector3d& p, const Eigen::Quaterniond& q,
-                                  const Vector6d& F, const Vector6d& wrench, bool reuse_current) {
-  // eq. (6), the plant's own robot
-  Vector6d V0;
-  if (reuse_current) {
-    V0 = BaseVelocity(kin_, F, velocity_);
-  } else {
-    const int slot = JointsAt(t_offset);
-    V0 = BaseVelocityAtBasePose(joints_kin_[slot], joints_momentum_[slot], q.toRotationMatrix(), p, F);
-  }
-  Derivative d;
-  d.p_dot = V0.head<3>();
-  const Eigen::Vector3d w = V0.tail<3>();  // in N: q_dot = 1/2 [0, w] (x) q
-  d.q_dot = 0.5 * (Eigen::Quaterniond(0.0, w.x(), w.y(), w.z()) * q).coeffs();
-  d.F_dot.head<3>() = wrench.head<3>();
-  d.F_dot.tail<3>() = wrench.tail<3>() + p.cross(wrench.head<3>());  // torque about N's origin
-  return d;
-}
-
-void Plant::Integrate(double t0, double t1, double t_period_start) {
-  const double h = t1 - t0;
-  const Vector6d wrench = WrenchAt(0.5 * (t0 + t1));
-  const Eigen::Vector3d p = state_.p_NC0;
-  const Eigen::Quaterniond q = state_.q_NB;
-  const Vector6d F = F_;
-  auto advance = [&q](const Eigen::Vector4d& dq, double dt) {
-    Eigen::Quaterniond out;
-    out.coeffs() = q.coeffs() + dt * dq;
-    return out.normalized();
-  };
-  const double s0 = t0 - t_period_start;
-  const Derivative k1 = Evaluate(s0, p, q, F, wrench, /*reuse_current=*/t0 == t_period_start);
-  const Derivative k2 = Evaluate(s0 + h / 2, p + h / 2 * k1.p_dot, advance(k1.q_dot, h / 2), F + h / 2 * k1.F_dot,
-                                 wrench, false);
-  const Derivative k3 = Evaluate(s0 + h / 2, p + h / 2 * k2.p_dot, advance(k2.q_dot, h / 2), F + h / 2 * k2.F_dot,
-                                 wrench, false);
-  const Derivative k4 = Evaluate(s0 + h, p + h * k3.p_dot, advance(k3.q_dot, h), F + h * k3.F_dot, wrench, false);
-  state_.p_NC0 = p + h / 6 * (k1.p_dot + 2 * k2.p_dot + 2 * k3.p_dot + k4.p_dot);
-  state_.q_NB = advance(k1.q_dot + 2 * k2.q_dot + 2 * k3.q_dot + k4.q_dot, h / 6);
-  F_ = F + h / 6 * (k1.F_dot + 2 * k2.F_dot + 2 * k3.F_dot + k4.F_dot);
-  SetJoints(t1 - t_period_start, &state_);
+std::unique_ptr<Plant> MakePlant(const Robot& robot, const PlantOptions& options, const RobotState& initial,
+                                 const Vector6d& F0) {
+  if (options.model == PlantModel::kDynamic) return std::make_unique<DynamicPlant>(robot, options, initial, F0);
+  return std::make_unique<KinematicPlant>(robot, options, initial, F0);
 }
 
 namespace {
@@ -165,76 +83,47 @@ bool Saturate(double limit, Eigen::VectorXd* x) {
 
 }  // namespace
 
-void Plant::Step(const Eigen::VectorXd& theta_dot_a, const Eigen::VectorXd& theta_dot_b,
-                 const Eigen::VectorXd& wheel_speeds, double h) {
-  // Actuators: first-order lag towards the command (exact over a held period), then limits.
-  const double blend = options_.actuator_time_constant > 0.0 ? 1.0 - std::exp(-h / options_.actuator_time_constant) : 1.0;
-  velocity_.theta_dot_a += blend * (theta_dot_a - velocity_.theta_dot_a);
-  velocity_.theta_dot_b += blend * (theta_dot_b - velocity_.theta_dot_b);
-  velocity_.wheel_speeds += blend * (wheel_speeds - velocity_.wheel_speeds);
-  joint_rate_limited_ = Saturate(options_.joint_rate_limit, &velocity_.theta_dot_a);
-  joint_rate_limited_ = Saturate(options_.joint_rate_limit, &velocity_.theta_dot_b) || joint_rate_limited_;
-  wheel_speed_limited_ = Saturate(options_.wheel_speed_limit, &velocity_.wheel_speeds);
-
-  period_start_ = state_;  // kin_ is at this state
-  joints_offset_[0] = joints_offset_[1] = std::numeric_limits<double>::quiet_NaN();  // a new period's joints
-  const double t_start = time_;
-  const double t_end = static_cast<double>(steps_ + 1) * h;
-  period_length_ = t_end - t_start;
-  double t = t_start;
-  while (t < t_end) {
-    double t_next = t_end;  // split the period where a pulse starts or ends
-    for (const Disturbance& d : options_.disturbances) {
-      for (double edge : {d.start, d.start + d.duration}) {
-        if (edge > t + 1e-12 && edge < t_next - 1e-12) t_next = edge;
-      }
-    }
-    Integrate(t, t_next, t_start);
-    t = t_next;
-  }
-  ++steps_;
-  time_ = t_end;
-  // The end state has the last stage's joint angles (one SetJoints for both): its kinematics are that
-  // stage's, moved to the base pose.
-  end_slot_ = JointsAt(period_length_);
-  MoveToBasePose(robot_, joints_kin_[end_slot_], state_.q_NB.normalized().toRotationMatrix(), state_.p_NC0, &kin_);
-  UpdateBaseVelocity();
+ShapedRates ShapeRates(const PlantOptions& options, const Eigen::VectorXd& theta_dot_a,
+                       const Eigen::VectorXd& theta_dot_b, const Eigen::VectorXd& wheel_speeds, double h,
+                       RobotVelocity* applied) {
+  const double blend = options.actuator_time_constant > 0.0 ? 1.0 - std::exp(-h / options.actuator_time_constant) : 1.0;
+  applied->theta_dot_a += blend * (theta_dot_a - applied->theta_dot_a);
+  applied->theta_dot_b += blend * (theta_dot_b - applied->theta_dot_b);
+  applied->wheel_speeds += blend * (wheel_speeds - applied->wheel_speeds);
+  ShapedRates out;
+  out.joint_rate_limited = Saturate(options.joint_rate_limit, &applied->theta_dot_a);
+  out.joint_rate_limited = Saturate(options.joint_rate_limit, &applied->theta_dot_b) || out.joint_rate_limited;
+  out.wheel_speed_limited = Saturate(options.wheel_speed_limit, &applied->wheel_speeds);
+  return out;
 }
 
-void Plant::Measure(PlantMeasurement* out) const {
-  out->state = state_;
-  out->p_NE = kin_.p_NE;
-  out->q_NE = Eigen::Quaterniond(kin_.R_NE);
-  out->V0 = velocity_.V0;
-  const std::uint64_t c = static_cast<std::uint64_t>(steps_) * 12;
-  auto noise3 = [this](std::uint64_t counter, double sigma) {
-    return Eigen::Vector3d(sigma * noise_.Normal(counter), sigma * noise_.Normal(counter + 1),
-                           sigma * noise_.Normal(counter + 2));
+void AddMeasurementNoise(const PlantOptions& options, const CounterRng& noise, std::int64_t steps,
+                         PlantMeasurement* out) {
+  const std::uint64_t c = static_cast<std::uint64_t>(steps) * 12;
+  auto noise3 = [&noise](std::uint64_t counter, double sigma) {
+    return Eigen::Vector3d(sigma * noise.Normal(counter), sigma * noise.Normal(counter + 1),
+                           sigma * noise.Normal(counter + 2));
   };
   auto turn = [](const Eigen::Vector3d& rotation_vector, const Eigen::Quaterniond& q) {
     const double angle = rotation_vector.norm();
     if (angle == 0.0) return q;
     return (Eigen::Quaterniond(Eigen::AngleAxisd(angle, rotation_vector / angle)) * q).normalized();
   };
-  if (options_.base_position_noise > 0.0) out->state.p_NC0 += noise3(c, options_.base_position_noise);
-  if (options_.base_attitude_noise > 0.0) out->state.q_NB = turn(noise3(c + 3, options_.base_attitude_noise), out->state.q_NB);
-  if (options_.ee_position_noise > 0.0) out->p_NE += noise3(c + 6, options_.ee_position_noise);
-  if (options_.ee_attitude_noise > 0.0) out->q_NE = turn(noise3(c + 9, options_.ee_attitude_noise), out->q_NE);
+  if (options.base_position_noise > 0.0) out->state.p_NC0 += noise3(c, options.base_position_noise);
+  if (options.base_attitude_noise > 0.0) out->state.q_NB = turn(noise3(c + 3, options.base_attitude_noise), out->state.q_NB);
+  if (options.ee_position_noise > 0.0) out->p_NE += noise3(c + 6, options.ee_position_noise);
+  if (options.ee_attitude_noise > 0.0) out->q_NE = turn(noise3(c + 9, options.ee_attitude_noise), out->q_NE);
 }
 
-double Plant::MomentumResidual(double* largest_body_momentum) const {
-  // In B about C0, then to N: P = R_NB P_B, L = R_NB L_B + p_NC0 x P.
-  const Vector6d F_B = MomentumBodyByBody(robot_, joints_kin_[end_slot_], velocity_B_, largest_body_momentum);
-  Vector6d F;
-  F.head<3>() = kin_.R_NB * F_B.head<3>();
-  F.tail<3>() = kin_.R_NB * F_B.tail<3>() + kin_.p_NC0.cross(F.head<3>());
-  return (F - F_).norm();
-}
-
-bool Plant::H0_singular() const {
-  const double norm1 = kin_.I_Scm_N.cwiseAbs().colwise().sum().maxCoeff();
-  const double inverse_norm1 = kin_.I_Scm_N_inverse.cwiseAbs().colwise().sum().maxCoeff();
-  return !(1.0 / (norm1 * inverse_norm1) > 1e-14);  // NaN too
+Vector6d DisturbanceWrenchAt(const std::vector<Disturbance>& disturbances, double t) {
+  Vector6d w = Vector6d::Zero();  // [force; torque about C0], in N
+  for (const Disturbance& d : disturbances) {
+    if (t >= d.start && t < d.start + d.duration) {
+      w.head<3>() += d.linear_impulse / d.duration;
+      w.tail<3>() += d.angular_impulse / d.duration;
+    }
+  }
+  return w;
 }
 
 }  // namespace dasr

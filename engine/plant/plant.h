@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -20,8 +21,32 @@ struct Disturbance {
   Eigen::Vector3d angular_impulse = Eigen::Vector3d::Zero();  ///< [N m s]
 };
 
+/// Which model turns the planner's rates into motion.
+enum class PlantModel {
+  kKinematic,  ///< every rate met exactly, the base by momentum conservation (the paper's model)
+  kDynamic,    ///< MuJoCo multibody dynamics with velocity servos and motor torque limits (dynamic_plant.h)
+};
+
+/// MuJoCo's integrators (mjINT_*): semi-implicit Euler, RK4, implicit in velocity.
+enum class Integrator { kEuler, kRk4, kImplicit };
+
+/// The dynamic plant's servos and integration; read only with PlantModel::kDynamic.
+struct ServoOptions {
+  double gain = 1000.0;               ///< joint velocity servo kv [N m s/rad]: tau = kv (theta_dot_cmd - theta_dot)
+  double wheel_gain = 1000.0;         ///< wheel motor velocity servo kv [N m s/rad]
+  double joint_torque_limit = 0.0;    ///< |tau| bound of every joint motor, at the joint [N m]; 0: none
+  double wheel_torque_limit = 0.0;    ///< |tau| bound of every wheel motor [N m]; 0: none
+  double rotor_inertia = 0.0;         ///< each joint motor's rotor inertia [kg m^2], reflected by gear_ratio^2
+  double gear_ratio = 1.0;            ///< joint motor gear ratio (> 0)
+  Integrator integrator = Integrator::kImplicit;
+  int substeps = 1;                   ///< MuJoCo steps per control period, in [1, kMaxSubsteps]
+  static constexpr int kMaxSubsteps = 1000;
+};
+
 /// The plant's options; every effect is off at its default (as in S1 and S2).
 struct PlantOptions {
+  PlantModel model = PlantModel::kKinematic;
+  ServoOptions servo;
   double joint_rate_limit = 0.0;         ///< |theta_dot| bound [rad/s]; 0: none
   double wheel_speed_limit = 0.0;        ///< |w_c| bound [rad/s]; 0: none
   double actuator_time_constant = 0.0;   ///< first-order lag of every rate [s]; 0: none
@@ -35,93 +60,75 @@ struct PlantOptions {
   bool IsValid(std::string* why) const;
 };
 
+const char* ToString(PlantModel model);
+const char* ToString(Integrator integrator);
+
 /// What the planner's sensors report at the start of a period.
 struct PlantMeasurement {
   RobotState state;                    ///< base pose (with noise) and joints (exact encoders)
   Eigen::Vector3d p_NE = Eigen::Vector3d::Zero();
   Eigen::Quaterniond q_NE = Eigen::Quaterniond::Identity();
-  Vector6d V0 = Vector6d::Zero();      ///< base twist at this instant under the last period's rates
+  Vector6d V0 = Vector6d::Zero();      ///< base twist at this instant
 };
 
-/// The free-floating robot. Each Step holds the rates over one control period; the base moves by
-/// eq. (6) with the plant's own robot, integrated by RK4 on (p_NC0, q_NB, F) with stage
-/// quaternions normalised, joints at theta_k + theta_dot (t - t_k), and the period split where a
-/// disturbance starts or ends. Allocation-free after construction. One instance per thread.
+/// The free-floating robot the planner drives: each Step holds the commanded rates over one control
+/// period. Implementations: KinematicPlant (the paper's model) and DynamicPlant (MuJoCo). One
+/// instance per run and thread.
 class Plant {
  public:
-  Plant(const Robot& robot, PlantOptions options, const RobotState& initial, const Vector6d& F0);
+  virtual ~Plant() = default;
 
-  /// Applies limits and lag to the commanded rates and advances by `h` seconds.
-  void Step(const Eigen::VectorXd& theta_dot_a, const Eigen::VectorXd& theta_dot_b,
-            const Eigen::VectorXd& wheel_speeds, double h);
+  /// Holds the commanded rates (after the options' lag and limits) for `h` seconds.
+  virtual void Step(const Eigen::VectorXd& theta_dot_a, const Eigen::VectorXd& theta_dot_b,
+                    const Eigen::VectorXd& wheel_speeds, double h) = 0;
   /// Fills `out` with the measurement at the current time (noise drawn by step count).
-  void Measure(PlantMeasurement* out) const;
+  virtual void Measure(PlantMeasurement* out) const = 0;
 
-  double time() const { return time_; }
-  std::int64_t steps() const { return steps_; }
-  const RobotState& state() const { return state_; }
-  /// Momentum [P; L about N's origin]: the initial one plus every impulse applied so far.
-  const Vector6d& momentum() const { return F_; }
-  /// Kinematics at the current state (plant robot): the momentum map, J0, Jm, the end-effector pose
-  /// and the centres of mass. Its per-body poses are not kept (NaN): ComputeKinematics at state()
-  /// gives them.
-  const Kinematics& kinematics() const { return kin_; }
-  /// The rates applied over the last period, with the base twist now (eq. 6).
-  const RobotVelocity& velocity() const { return velocity_; }
-  /// |momentum summed body by body from the motion now - momentum()| [N s, N m s]: the sum over the
-  /// bodies' poses in B (the end state's own sweep, independent of the moved map kinematics() holds),
-  /// turned to N.
-  /// `largest_body_momentum`, if given, receives max_i |m_i v_i| now.
-  double MomentumResidual(double* largest_body_momentum = nullptr) const;
+  virtual double time() const = 0;
+  virtual const RobotState& state() const = 0;
+  /// Momentum [P; L about N's origin] in N: the initial one plus every impulse applied so far.
+  virtual const Vector6d& momentum() const = 0;
+  /// Kinematics of the plant's robot at state(): the momentum map, J0, Jm, the end-effector pose and
+  /// the centres of mass (the per-body poses may be NaN: ComputeKinematics at state() gives them).
+  virtual const Kinematics& kinematics() const = 0;
+  /// The joint rates and wheel speeds now (the kinematic plant: those applied over the last period),
+  /// with the base twist [m/s; rad/s] in N.
+  virtual const RobotVelocity& velocity() const = 0;
+  /// |momentum summed body by body from the motion now - momentum()| [N s, N m s], found without
+  /// the momentum map kinematics() holds; `largest_body_momentum`, if given, receives max_i |m_i v_i|.
+  virtual double MomentumResidual(double* largest_body_momentum = nullptr) const = 0;
   /// Whether the last step's rates hit the joint-rate or wheel-speed limit.
-  bool joint_rate_limited() const { return joint_rate_limited_; }
-  bool wheel_speed_limited() const { return wheel_speed_limited_; }
+  virtual bool joint_rate_limited() const = 0;
+  virtual bool wheel_speed_limited() const = 0;
+  /// Time [s] of the last step during which a joint or wheel motor was at its torque limit.
+  virtual double torque_limited_s() const { return 0.0; }
+  /// Why the last step cannot be trusted (a MuJoCo warning), or empty.
+  virtual const std::string& failure() const;
   /// H0 numerically singular at the current state: the system's central inertia, whose 3x3 solve
   /// gives eq. (6) (momentum.h), has a reciprocal condition number (1-norm) below 1e-14, or is NaN.
   bool H0_singular() const;
-
- private:
-  struct Derivative {
-    Eigen::Vector3d p_dot;
-    Eigen::Vector4d q_dot;  // (x, y, z, w) of q_NB
-    Vector6d F_dot;
-  };
-  Derivative Evaluate(double t_offset, const Eigen::Vector3d& p, const Eigen::Quaterniond& q, const Vector6d& F,
-                      const Vector6d& wrench, bool reuse_current);
-  // Kinematics with the base at N's origin, unturned, and the joints `t_offset` [s] into the period:
-  // one of two slots, computed only when neither holds that offset (RK4's two mid stages share one,
-  // and the last stage's serves the next split's first and the end state). Inside the period the
-  // joints' cos and sin come by angle addition from kin_'s (the period's start), and so at its end,
-  // except every 16th period's end, where they are computed afresh, so that rounding carries over at
-  // most 16 periods (a few ulp). Returns the slot, whose joints_momentum_ is filled with it.
-  int JointsAt(double t_offset);
-  // Sets `state`'s joints `t_offset` [s] into the period, at the held rates.
-  void SetJoints(double t_offset, RobotState* state) const;
-  void Integrate(double t0, double t1, double t_period_start);
-  Vector6d WrenchAt(double t) const;
-  void UpdateBaseVelocity();
-
-  const Robot& robot_;
-  PlantOptions options_;
-  RobotState state_;
-  RobotState stage_;       // scratch for RK4 stages
-  RobotState period_start_;
-  Vector6d F_;
-  RobotVelocity velocity_;
-  Kinematics kin_;         // at state_, per-body poses NaN (MoveToBasePose does not move them)
-  Kinematics joints_kin_[2];
-  int end_slot_ = 0;       // the joints_kin_ of state_'s joints
-  RobotVelocity velocity_B_;  // velocity_ with V0 in B
-  Vector6d joints_momentum_[2];  // JointAndWheelMomentum of joints_kin_, in B about C0
-  double joints_offset_[2];
-  int joints_oldest_ = 0;
-  double period_length_ = 0.0;            // [s]
-  Eigen::VectorXd delta_a_, delta_b_;     // joint angle increments [rad], scratch for JointsAt
-  double time_ = 0.0;
-  std::int64_t steps_ = 0;
-  bool joint_rate_limited_ = false;
-  bool wheel_speed_limited_ = false;
-  CounterRng noise_;
 };
+
+/// The plant `options.model` names, for `robot` from `initial` with momentum `F0`.
+std::unique_ptr<Plant> MakePlant(const Robot& robot, const PlantOptions& options, const RobotState& initial,
+                                 const Vector6d& F0);
+
+/// The actuators both plants share: a first-order lag towards the command (exact over a held
+/// period of `h` s), then the rate and speed limits. Updates `applied`'s rates (the lag's state);
+/// returns whether the joint-rate and the wheel-speed limit cut.
+struct ShapedRates {
+  bool joint_rate_limited = false;
+  bool wheel_speed_limited = false;
+};
+ShapedRates ShapeRates(const PlantOptions& options, const Eigen::VectorXd& theta_dot_a,
+                       const Eigen::VectorXd& theta_dot_b, const Eigen::VectorXd& wheel_speeds, double h,
+                       RobotVelocity* applied);
+
+/// Adds the options' sensor noise to `out` (drawn from `noise` by the step count `steps`).
+void AddMeasurementNoise(const PlantOptions& options, const CounterRng& noise, std::int64_t steps,
+                         PlantMeasurement* out);
+
+/// The wrench [force [N]; torque about C0 [N m]] in N of the pulses acting at `t` [s].
+Vector6d DisturbanceWrenchAt(const std::vector<Disturbance>& disturbances, double t);
 
 }  // namespace dasr

@@ -32,6 +32,8 @@ struct MetricSamples {
   double momentum_residual_Ns = 0.0, body_momentum_Ns = 0.0;
   double joint_rate_rad_s = 0.0;   ///< largest |applied joint rate| of both arms
   double wheel_speed_rad_s = 0.0;  ///< largest |applied wheel speed|
+  double joint_rate_error_rad_s = 0.0;  ///< largest |joint rate - planner's command| at the period's end, both arms
+  double torque_limited_period_s = 0.0; ///< time in the period with a motor at its torque limit (dynamic plant)
   // kFinished
   long long steps = 0;             ///< control periods whose plant step ran
   double base_hold_s = 0.0;
@@ -68,6 +70,9 @@ struct MetricSamples {
   X(max_body_momentum_Ns, double, kMeasured, Max, body_momentum_Ns, "N s", "largest |m_i v_i| of any body")                \
   X(peak_joint_rate_rad_s, double, kMeasured, Max, joint_rate_rad_s, "rad/s", "largest applied joint rate, both arms")     \
   X(peak_wheel_speed_rad_s, double, kMeasured, Max, wheel_speed_rad_s, "rad/s", "largest applied wheel speed")             \
+  X(max_joint_rate_error_rad_s, double, kMeasured, Max, joint_rate_error_rad_s, "rad/s",                                   \
+    "largest |joint rate - commanded rate| at a period's end, both arms")                                                  \
+  X(torque_limited_s, double, kMeasured, Sum, torque_limited_period_s, "s", "time with a motor at its torque limit")      \
   X(min_sigma_Jm, double, kPlanned, Min, sigma_min_Jm, "1",                                                                \
     "smallest sigma_min(J_m) met: exact when below xi, else a lower bound 1/|J_m^-1|_F")                                   \
   X(min_sigma_JTwb, double, kPlanned, Min, sigma_min_JTwb, "kg m", "smallest sigma_min(J_Tw^b) met (exact)")               \
@@ -104,7 +109,8 @@ struct MetricSamples {
 /// channel's decay window (scenario/decay_window.h), found from the signal after the last event that
 /// excites the channel; NaN where there is no window, and rate_*_window says why (no_event, at_floor,
 /// too_short) or what ended it (departure, floor, balance_arm_singular, horizon). base_hold_end is
-/// one of horizon, never_held, balance_arm_singular, joint_rate_limit, wheel_speed_limit, drift
+/// one of horizon, never_held, balance_arm_singular, joint_rate_limit, torque_limit, wheel_speed_limit,
+/// drift
 /// (ERRATA P1).
 struct ScenarioMetrics {
 #define DASR_METRIC_FIELD(name, type, phase, rule, sample, unit, label) type name{};

@@ -39,6 +39,7 @@ struct SeriesRow {
   double sigma_min_Jm_lower_bound = 0.0;
   double momentum_residual = 0.0;  ///< [N s, N m s]
   double sigma_min_JTwb = 0.0;     ///< exact smallest singular value of J_Tw^b at the start of the period [kg m]
+  double joint_rate_error = 0.0;   ///< largest |joint rate - planner's command| at the end of the period, both arms [rad/s]
   Eigen::VectorXd theta_b;         ///< balance-arm joint angles at the end of the period [rad], n_b
   Eigen::VectorXd theta_dot_a, theta_dot_b;  ///< joint rates applied over the period [rad/s], n_a and n_b
   Eigen::VectorXd wheel_speeds;    ///< wheel speeds applied over the period [rad/s], n_w

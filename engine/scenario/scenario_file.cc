@@ -75,7 +75,9 @@ void ReadPlanner(TomlReader& t, Scenario* s) {
   t.Finish();
 }
 
-void ReadPlant(TomlReader& t, PlantOptions* p) {
+}  // namespace
+
+void ReadPlantTable(TomlReader& t, PlantOptions* p) {
   auto optional = [&t](const char* key, double* value, double scale = 1.0) {
     if (t.Has(key)) *value = t.NonNegativeNumber(key) * scale;
   };
@@ -87,8 +89,30 @@ void ReadPlant(TomlReader& t, PlantOptions* p) {
   optional("ee_position_noise_m", &p->ee_position_noise);
   optional("ee_attitude_noise_deg", &p->ee_attitude_noise, kDegToRad);
   if (t.Has("noise_seed")) p->noise_seed = static_cast<std::uint64_t>(t.Integer("noise_seed", 0, std::numeric_limits<long long>::max()));
+  if (t.Has("model")) p->model = t.Choice("model", {"kinematic", "dynamic"}) == "dynamic" ? PlantModel::kDynamic : PlantModel::kKinematic;
+  static const char* const kServoKeys[] = {"servo_gain", "wheel_servo_gain", "joint_torque_limit_Nm", "wheel_torque_limit_Nm",
+                                           "rotor_inertia_kgm2", "gear_ratio", "integrator", "substeps"};
+  for (const char* key : kServoKeys) {
+    if (p->model == PlantModel::kKinematic && t.Has(key)) t.Fail(key, "is a key of the dynamic plant: set model = \"dynamic\"");
+  }
+  ServoOptions& servo = p->servo;
+  if (t.Has("servo_gain")) servo.gain = t.PositiveNumber("servo_gain");
+  if (t.Has("wheel_servo_gain")) servo.wheel_gain = t.PositiveNumber("wheel_servo_gain");
+  optional("joint_torque_limit_Nm", &servo.joint_torque_limit);
+  optional("wheel_torque_limit_Nm", &servo.wheel_torque_limit);
+  optional("rotor_inertia_kgm2", &servo.rotor_inertia);
+  if (t.Has("gear_ratio")) servo.gear_ratio = t.PositiveNumber("gear_ratio");
+  if (t.Has("integrator")) {
+    const std::string integrator = t.Choice("integrator", {"implicit", "rk4", "euler"});
+    servo.integrator = integrator == "implicit" ? Integrator::kImplicit : integrator == "rk4" ? Integrator::kRk4 : Integrator::kEuler;
+  }
+  if (t.Has("substeps")) {
+    servo.substeps = static_cast<int>(t.Integer("substeps", 1, ServoOptions::kMaxSubsteps, "MuJoCo steps per control period"));
+  }
   t.Finish();
 }
+
+namespace {
 
 Disturbance ReadDisturbance(TomlReader& t) {
   Disturbance d;
@@ -146,7 +170,7 @@ Scenario ParseScenario(std::string_view text, const std::string& source) {
   }
   if (root.Has("plant")) {
     TomlReader plant = root.Table("plant");
-    ReadPlant(plant, &s.plant);
+    ReadPlantTable(plant, &s.plant);
   }
   if (root.Has("disturbances")) {
     for (TomlReader& d : root.TableArray("disturbances")) s.plant.disturbances.push_back(ReadDisturbance(d));

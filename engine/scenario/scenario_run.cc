@@ -67,7 +67,7 @@ ScenarioRun::ScenarioRun(const Scenario& scenario, const RunOptions& options)
       path_(DesiredPath(scenario)),
       shared_kinematics_(scenario.robot == scenario.plant_robot && scenario.plant.base_position_noise == 0.0 &&
                          scenario.plant.base_attitude_noise == 0.0),
-      plant_(*scenario.plant_robot, scenario.plant, scenario.initial, scenario.initial_momentum),
+      plant_(MakePlant(*scenario.plant_robot, scenario.plant, scenario.initial, scenario.initial_momentum)),
       planner_(*scenario.robot, scenario.planner),
       ws_(*scenario.robot),
       filter_gain_(scenario.momentum_filter_time_constant > 0.0 ? 1.0 - std::exp(-h_ / scenario.momentum_filter_time_constant)
@@ -103,11 +103,11 @@ void ScenarioRun::Fail(RunOutcome outcome, std::string message) {
 
 bool ScenarioRun::PlanPeriod(long long k) {
   const double t = static_cast<double>(k) * h_;
-  plant_.Measure(&measured_);
-  const Kinematics& kin = shared_kinematics_ ? planner_.Observe(measured_.state, plant_.kinematics(), &ws_)
+  plant_->Measure(&measured_);
+  const Kinematics& kin = shared_kinematics_ ? planner_.Observe(measured_.state, plant_->kinematics(), &ws_)
                                              : planner_.Observe(measured_.state, &ws_);
   if (scenario_.momentum == MomentumKnowledge::kExact) {
-    input_.F = plant_.momentum();
+    input_.F = plant_->momentum();
   } else {
     if (k > 0) {  // F_meas from the previous period's measured V0 and commanded rates (REFERENCE.md S2)
       commanded_.V0 = measured_.V0;
@@ -162,25 +162,29 @@ void ScenarioRun::MarkEvents(double t, const PlannerCommand& cmd) {
 }
 
 bool ScenarioRun::StepAndMeasure(double t1) {
-  plant_.Step(cmd_->theta_dot_a, cmd_->theta_dot_b, cmd_->wheel_speeds, h_);
+  plant_->Step(cmd_->theta_dot_a, cmd_->theta_dot_b, cmd_->wheel_speeds, h_);
   ++steps_taken_;
   const PoseAndTwist desired = path_.At(t1);
-  const Kinematics& truth = plant_.kinematics();
+  const Kinematics& truth = plant_->kinematics();
   e_ee_ = PoseError(truth.p_NE, Eigen::Quaterniond(truth.R_NE), desired);
-  e_base_ = PoseError(truth.p_NC0, plant_.state().q_NB, desired_base_);
+  e_base_ = PoseError(truth.p_NC0, plant_->state().q_NB, desired_base_);
   MetricSamples& s = samples_;
   s.ee_position_error_m = e_ee_.head<3>().norm();
   s.ee_attitude_error_deg = AttitudeErrorAngle(e_ee_) * kRadToDeg;
   s.base_position_error_m = e_base_.head<3>().norm();
   s.base_attitude_error_deg = AttitudeErrorAngle(e_base_) * kRadToDeg;
-  s.momentum_residual_Ns = plant_.MomentumResidual(&s.body_momentum_Ns);
+  s.momentum_residual_Ns = plant_->MomentumResidual(&s.body_momentum_Ns);
   if (!std::isfinite(s.ee_position_error_m + s.ee_attitude_error_deg + s.base_position_error_m + s.base_attitude_error_deg +
                      s.momentum_residual_Ns) ||
-      !plant_.velocity().V0.allFinite()) {
+      !plant_->velocity().V0.allFinite()) {
     Fail(RunOutcome::kNumericalFailure, fmt::format("non-finite state at t = {:.3f} s", t1));
     return false;
   }
-  if (plant_.H0_singular()) {
+  if (!plant_->failure().empty()) {
+    Fail(RunOutcome::kNumericalFailure, plant_->failure());
+    return false;
+  }
+  if (plant_->H0_singular()) {
     Fail(RunOutcome::kNumericalFailure, fmt::format("singular H_0 at t = {:.3f} s", t1));
     return false;
   }
@@ -193,20 +197,28 @@ bool ScenarioRun::StepAndMeasure(double t1) {
 }
 
 void ScenarioRun::AccumulatePeriod(double t1) {
-  const RobotVelocity& applied = plant_.velocity();
+  const RobotVelocity& applied = plant_->velocity();
   double joint_rate = 0.0;
   if (applied.theta_dot_a.size() > 0) joint_rate = applied.theta_dot_a.cwiseAbs().maxCoeff();
   if (applied.theta_dot_b.size() > 0) joint_rate = std::max(joint_rate, applied.theta_dot_b.cwiseAbs().maxCoeff());
   samples_.joint_rate_rad_s = joint_rate;
   samples_.wheel_speed_rad_s = applied.wheel_speeds.size() > 0 ? applied.wheel_speeds.cwiseAbs().maxCoeff() : 0.0;
+  double rate_error = 0.0;  // the joints' rates against the planner's command
+  if (applied.theta_dot_a.size() > 0) rate_error = (applied.theta_dot_a - cmd_->theta_dot_a).cwiseAbs().maxCoeff();
+  if (applied.theta_dot_b.size() > 0) {
+    rate_error = std::max(rate_error, (applied.theta_dot_b - cmd_->theta_dot_b).cwiseAbs().maxCoeff());
+  }
+  samples_.joint_rate_error_rad_s = rate_error;
+  samples_.torque_limited_period_s = plant_->torque_limited_s();
   AccumulateMetrics<MetricPhase::kMeasured>(samples_, &result_.metrics);
   for (stl::Monitor& m : monitors_) m.Add(samples_);
 
   const bool within = samples_.base_position_error_m < scenario_.base_hold_position_tolerance &&
                       AttitudeErrorAngle(e_base_) < scenario_.base_hold_attitude_tolerance;
   const char* reason = cmd_->balance.sigma_min < scenario_.planner.xi ? "balance_arm_singular"
-                       : plant_.joint_rate_limited()                  ? "joint_rate_limit"
-                       : plant_.wheel_speed_limited()                 ? "wheel_speed_limit"
+                       : plant_->joint_rate_limited()                  ? "joint_rate_limit"
+                       : plant_->torque_limited_s() > 0.0              ? "torque_limit"
+                       : plant_->wheel_speed_limited()                 ? "wheel_speed_limit"
                                                                       : "drift";
   hold_.Sample(t1, within, reason);
   ee_p_.Add(t1, e_ee_.head<3>().norm());
@@ -217,7 +229,7 @@ void ScenarioRun::AccumulatePeriod(double t1) {
 
 void ScenarioRun::RecordSeriesRow(double t1) {
   if (!options_.record_series) return;
-  const RobotVelocity& applied = plant_.velocity();
+  const RobotVelocity& applied = plant_->velocity();
   SeriesRow& row = result_.series.emplace_back();
   row.t = t1;
   row.ee_position_error = e_ee_.head<3>();
@@ -228,7 +240,8 @@ void ScenarioRun::RecordSeriesRow(double t1) {
   row.sigma_min_Jm_lower_bound = cmd_->mission.sigma_min;
   row.momentum_residual = samples_.momentum_residual_Ns;
   row.sigma_min_JTwb = cmd_->balance.sigma_min;
-  row.theta_b = plant_.state().theta_b;
+  row.joint_rate_error = samples_.joint_rate_error_rad_s;
+  row.theta_b = plant_->state().theta_b;
   row.theta_dot_a = applied.theta_dot_a;
   row.theta_dot_b = applied.theta_dot_b;
   row.wheel_speeds = applied.wheel_speeds;

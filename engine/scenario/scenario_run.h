@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <string>
 
 #include "path/line_slerp_path.h"
@@ -76,7 +77,7 @@ class ScenarioRun {
   // With the planner's model equal to the plant's robot and an exact base measurement, the planner's
   // kinematics are the plant's: reused rather than computed twice.
   const bool shared_kinematics_;
-  Plant plant_;
+  std::unique_ptr<Plant> plant_;
   const Planner planner_;
   PlannerWorkspace ws_;
   PlantMeasurement measured_;

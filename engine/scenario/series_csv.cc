@@ -77,7 +77,7 @@ std::string SeriesCsvHeader(Eigen::Index mission_joints, Eigen::Index balance_jo
   return "t_s,ee_ex_m,ee_ey_m,ee_ez_m,ee_position_error_m,ee_rx_deg,ee_ry_deg,ee_rz_deg,ee_attitude_error_deg,"
          "base_vx_m_s,base_vy_m_s,base_vz_m_s,base_wx_rad_s,base_wy_rad_s,base_wz_rad_s,"
          "base_ex_m,base_ey_m,base_ez_m,base_position_error_m,base_rx_deg,base_ry_deg,base_rz_deg,"
-         "base_attitude_error_deg,sigma_min_Jm_lower_bound,momentum_residual,sigma_min_JTwb" +
+         "base_attitude_error_deg,sigma_min_Jm_lower_bound,momentum_residual,sigma_min_JTwb,joint_rate_error_rad_s" +
          Numbered("theta_b", balance_joints, "_rad") + Numbered("theta_dot_a", mission_joints, "_rad_s") +
          Numbered("theta_dot_b", balance_joints, "_rad_s") + Numbered("wheel_speed", wheels, "_rad_s") +
          Numbered("F_hat_P", 3, "_Ns") + Numbered("F_hat_L", 3, "_Nms") + "\n";
@@ -95,9 +95,9 @@ std::string SeriesCsvText(const std::vector<SeriesRow>& series) {
     text += fmt::format("{:.6f},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},", r.t, e.x(), e.y(), e.z(),
                         e.norm(), a.x(), a.y(), a.z(), a.norm());
     text += fmt::format("{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},", r.V0[0], r.V0[1], r.V0[2], r.V0[3], r.V0[4], r.V0[5]);
-    text += fmt::format("{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.3e},{:.9e}", b.x(), b.y(), b.z(),
-                        b.norm(), c.x(), c.y(), c.z(), c.norm(), r.sigma_min_Jm_lower_bound, r.momentum_residual,
-                        r.sigma_min_JTwb);
+    text += fmt::format("{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.3e},{:.9e},{:.3e}", b.x(), b.y(),
+                        b.z(), b.norm(), c.x(), c.y(), c.z(), c.norm(), r.sigma_min_Jm_lower_bound, r.momentum_residual,
+                        r.sigma_min_JTwb, r.joint_rate_error);
     AppendValues(&text, r.theta_b);
     AppendValues(&text, r.theta_dot_a);
     AppendValues(&text, r.theta_dot_b);

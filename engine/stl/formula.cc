@@ -17,6 +17,7 @@ const std::vector<Signal>& Signals() {
       {"base_attitude_error_deg", "deg", &MetricSamples::base_attitude_error_deg},
       {"joint_rate_rad_s", "rad/s", &MetricSamples::joint_rate_rad_s},
       {"wheel_speed_rad_s", "rad/s", &MetricSamples::wheel_speed_rad_s},
+      {"joint_rate_error_rad_s", "rad/s", &MetricSamples::joint_rate_error_rad_s},
       {"sigma_min_Jm", "1", &MetricSamples::sigma_min_Jm},
       {"sigma_min_JTwb", "kg m", &MetricSamples::sigma_min_JTwb},
       {"momentum_residual_Ns", "N s, N m s", &MetricSamples::momentum_residual_Ns},

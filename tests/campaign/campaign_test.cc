@@ -22,6 +22,7 @@
 #include "campaign/trial_pipeline.h"
 #include "common/builtin_files.h"
 #include "common/input_error.h"
+#include "scenario/scenario_file.h"
 #include "scenario/series_csv.h"
 #include "support/input_error_matcher.h"
 #include "support/program.h"
@@ -44,13 +45,28 @@ CampaignSummary RunInto(const Campaign& c, const std::string& dir, int threads) 
 
 TEST(Campaign, ShippedCampaignsLoadAndBind) {
   for (const char* name : {"default", "paper_singularity", "paper_disturbance", "model_mismatch", "singular_crossings",
-                           "actuator_lag", "sensor_noise"}) {
+                           "actuator_lag", "sensor_noise", "servo_limits", "servo_limits_S1"}) {
     const Campaign c = LoadCampaign(name);
     EXPECT_EQ(c.name, name);
     EXPECT_GT(c.trials, 0);
     EXPECT_GT(c.inputs.dimension(), 0) << name;
     EXPECT_FALSE(c.requirements.empty()) << name;
   }
+}
+
+TEST(Campaign, APlantTableRunsItsScenarioOnTheDynamicPlant) {
+  // servo_limits_S1 names scenarios/S1.toml (kinematic) and sets model = "dynamic" in its [plant].
+  const Campaign c = LoadCampaign("servo_limits_S1");
+  EXPECT_EQ(LoadScenario("S1").plant.model, PlantModel::kKinematic);
+  EXPECT_EQ(c.base.plant.model, PlantModel::kDynamic);
+  EXPECT_EQ(c.base.plant.servo.integrator, Integrator::kImplicit);
+  const TrialRecord t = RunTrial(c, 0, false);
+  ASSERT_NE(t.outcome, TrialOutcome::kNumericalFailure) << t.detail;
+  // The servos lag their set points (the kinematic plant's rates meet them exactly), and the row
+  // records the dispersed servo inputs.
+  EXPECT_GT(t.metrics.max_joint_rate_error_rad_s, 1e-6);
+  EXPECT_NE(t.inputs_json.find("plant.joint_torque_limit_Nm"), std::string::npos);
+  EXPECT_EQ(RunTrial(c, 0, false).metrics.max_position_error_m, t.metrics.max_position_error_m);  // bit for bit
 }
 
 TEST(Campaign, LoadsFromProvidedTextsAloneAsAnMpiRankDoes) {
@@ -387,6 +403,10 @@ INSTANTIATE_TEST_SUITE_P(
                     {"dispersions[0].distribution", "expected one of", "gaussian"}},
         MalformedCase{"bad_requirement", "max_position_error_m < 2e-3", "max_position_error < 2e-3",
                     {"requirements", "no metric 'max_position_error'"}},
+        MalformedCase{"plant_servo_gain", "max_position_error_m < 2e-3\"]", "max_position_error_m < 2e-3\"]\n[plant]\nmodel = \"dynamic\"\nservo_gain = -1",
+                      {"plant.servo_gain", "> 0", "-1"}},
+        MalformedCase{"plant_servo_key_on_kinematic", "max_position_error_m < 2e-3\"]", "max_position_error_m < 2e-3\"]\n[plant]\nwheel_servo_gain = 5",
+                      {"plant.wheel_servo_gain", "model = \"dynamic\""}},
         MalformedCase{"bad_design", "random_count = 2", "random_count = 2\n[sampling]\ndesign = \"halton\"",
                       {"sampling.design", "expected one of", "halton"}},
         // Issue 13: integers are range-checked as the file's 64-bit value before they are narrowed. A stride of

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "planner/planner.h"
-#include "plant/plant.h"
+#include "plant/kinematic_plant.h"
 #include "robot/kinematics.h"
 #include "robot/momentum.h"
 #include "robot/robot_file.h"
@@ -66,7 +66,7 @@ TEST(Allocation, AControlStepPlanAndPlantAllocatesNothing) {
   PlannerWorkspace ws(robot);
   PlantOptions options;
   options.disturbances.push_back(Disturbance{0.01, 0.02, Eigen::Vector3d(0.5, 0, 0), Eigen::Vector3d(0, 0, 0.1)});
-  Plant plant(robot, options, initial, Vector6d::Zero());
+  KinematicPlant plant(robot, options, initial, Vector6d::Zero());
   PlantMeasurement measured;
   plant.Measure(&measured);  // sizes the measurement's vectors once
   PlannerInput input;

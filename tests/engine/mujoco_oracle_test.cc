@@ -1,4 +1,4 @@
-// The same robot built as a MuJoCo 2.2.2 model from its parameters (tests/support/mujoco_model.cc):
+// The same robot built as a MuJoCo 2.2.2 model from its parameters (engine/plant/mujoco_model.cc):
 // centres of mass, the end-effector Jacobian and the momentum map from MuJoCo's mass matrix.
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
@@ -13,7 +13,7 @@
 #include "robot/kinematics.h"
 #include "robot/robot_file.h"
 #include "support/agreement.h"
-#include "support/mujoco_model.h"
+#include "plant/mujoco_model.h"
 #include "support/random_state.h"
 
 namespace dasr {
@@ -32,7 +32,7 @@ MujocoRobot LoadMujoco(const Robot& robot) {
   const std::filesystem::path path = std::filesystem::temp_directory_path() /
                                      ("dasr_mujoco_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
                                       "_" + std::to_string(reinterpret_cast<std::uintptr_t>(&robot)) + ".xml");
-  std::ofstream(path) << testing::MujocoModelXml(robot);
+  std::ofstream(path) << MujocoModelXml(robot);
   std::array<char, 1000> error{};
   MujocoRobot out;
   out.model.reset(mj_loadXML(path.c_str(), nullptr, error.data(), static_cast<int>(error.size())));

@@ -9,7 +9,7 @@
 #include <random>
 
 #include "path/pose.h"
-#include "plant/plant.h"
+#include "plant/kinematic_plant.h"
 #include "robot/robot_file.h"
 
 namespace dasr {
@@ -44,7 +44,7 @@ StepResult StepOnce(const PlannerOptions& options, double dt) {
   const PlannerCommand cmd = planner.Plan(in, &ws);
   EXPECT_FALSE(cmd.mission.damped) << "the initial state is outside the singular region";
 
-  Plant plant(robot, PlantOptions{}, state, Vector6d::Zero());
+  KinematicPlant plant(robot, PlantOptions{}, state, Vector6d::Zero());
   plant.Step(cmd.theta_dot_a, cmd.theta_dot_b, cmd.wheel_speeds, dt);
   PoseAndTwist ee_later = in.desired_ee;
   ee_later.p_NX += dt * in.desired_ee.v_NX;

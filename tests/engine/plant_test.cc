@@ -1,5 +1,5 @@
 // The free-floating plant: impulses, conservation and the integrator's order.
-#include "plant/plant.h"
+#include "plant/kinematic_plant.h"
 
 #include <gtest/gtest.h>
 
@@ -12,7 +12,7 @@ namespace {
 // Point masses on one line have no inertia about it: H0 is singular, and the plant says so.
 TEST(Plant, H0IsSingularForPointMassesOnALineAndNotForThePaperRobot) {
   const Robot paper = DefaultRobot();
-  EXPECT_FALSE(Plant(paper, PlantOptions{}, RobotState::Initial(paper), Vector6d::Zero()).H0_singular());
+  EXPECT_FALSE(KinematicPlant(paper, PlantOptions{}, RobotState::Initial(paper), Vector6d::Zero()).H0_singular());
   RobotParams params;
   params.base_mass = 1.0;
   for (ArmParams* arm : {&params.mission_arm, &params.balance_arm}) {
@@ -24,7 +24,7 @@ TEST(Plant, H0IsSingularForPointMassesOnALineAndNotForThePaperRobot) {
   }
   params.initial_state.theta_a = params.initial_state.theta_b = Eigen::VectorXd::Zero(2);
   const Robot line(params);
-  EXPECT_TRUE(Plant(line, PlantOptions{}, RobotState::Initial(line), Vector6d::Zero()).H0_singular());
+  EXPECT_TRUE(KinematicPlant(line, PlantOptions{}, RobotState::Initial(line), Vector6d::Zero()).H0_singular());
 }
 
 TEST(Plant, APulseChangesMomentumByExactlyItsImpulse) {
@@ -38,7 +38,7 @@ TEST(Plant, APulseChangesMomentumByExactlyItsImpulse) {
   options.disturbances.push_back(d);
   const Eigen::VectorXd ra = Eigen::VectorXd::Constant(6, 0.1), rb = Eigen::VectorXd::Constant(3, -0.1),
                         rw = Eigen::VectorXd::Constant(3, 0.2);
-  Plant plant(robot, options, RobotState::Initial(robot), Vector6d::Zero());
+  KinematicPlant plant(robot, options, RobotState::Initial(robot), Vector6d::Zero());
   Eigen::Vector3d p_mid = Eigen::Vector3d::Zero();
   Vector6d F_before = Vector6d::Zero();
   for (int k = 0; k < 100; ++k) {
@@ -66,7 +66,7 @@ TEST(Plant, KinematicsAndMomentumCheckAfterManyPeriodsEqualAFreshSweepAtTheState
   const Eigen::VectorXd rb = (Eigen::VectorXd(3) << -0.2, 0.3, 0.1).finished(), rw = Eigen::VectorXd::Constant(3, 0.5);
   Vector6d F0;
   F0 << 0.3, -0.1, 0.2, 0.05, 0.1, -0.2;
-  Plant plant(robot, PlantOptions{}, RobotState::Initial(robot), F0);
+  KinematicPlant plant(robot, PlantOptions{}, RobotState::Initial(robot), F0);
   for (int k = 0; k < 1000; ++k) {
     plant.Step(ra, rb, rw, 1e-3);
     if (k % 97 != 0 && k != 999) continue;
@@ -103,7 +103,7 @@ TEST(Plant, BasePoseIntegrationIsFourthOrder) {
   const Eigen::VectorXd ra = (Eigen::VectorXd(6) << 0.3, -0.2, 0.4, 0.5, -0.3, 0.2).finished();
   const Eigen::VectorXd rb = (Eigen::VectorXd(3) << -0.2, 0.3, 0.1).finished(), rw = Eigen::VectorXd::Constant(3, 0.5);
   auto final_pose = [&](double h) {
-    Plant plant(robot, PlantOptions{}, RobotState::Initial(robot), Vector6d::Zero());
+    KinematicPlant plant(robot, PlantOptions{}, RobotState::Initial(robot), Vector6d::Zero());
     const int steps = static_cast<int>(std::lround(0.8 / h));
     for (int k = 0; k < steps; ++k) plant.Step(ra, rb, rw, h);
     return plant.state();
@@ -124,7 +124,7 @@ TEST(Plant, LimitsAndLagShapeTheAppliedRates) {
   options.joint_rate_limit = 0.5;
   options.wheel_speed_limit = 1.0;
   options.actuator_time_constant = 0.1;
-  Plant plant(robot, options, RobotState::Initial(robot), Vector6d::Zero());
+  KinematicPlant plant(robot, options, RobotState::Initial(robot), Vector6d::Zero());
   const Eigen::VectorXd ra = Eigen::VectorXd::Constant(6, 2.0), rb = Eigen::VectorXd::Constant(3, 0.2),
                         rw = Eigen::VectorXd::Constant(3, -5.0);
   plant.Step(ra, rb, rw, 0.01);
@@ -141,8 +141,8 @@ TEST(Plant, MeasurementNoiseIsDeterministicAndHasTheStatedSize) {
   PlantOptions options;
   options.ee_position_noise = 1e-3;
   options.noise_seed = 42;
-  Plant a(robot, options, RobotState::Initial(robot), Vector6d::Zero());
-  Plant b(robot, options, RobotState::Initial(robot), Vector6d::Zero());
+  KinematicPlant a(robot, options, RobotState::Initial(robot), Vector6d::Zero());
+  KinematicPlant b(robot, options, RobotState::Initial(robot), Vector6d::Zero());
   const Eigen::VectorXd ra = Eigen::VectorXd::Zero(6), rb = Eigen::VectorXd::Zero(3), rw = Eigen::VectorXd::Zero(3);
   double sum2 = 0.0;
   const int n = 2000;

@@ -15,7 +15,7 @@
 #include "campaign/trial.h"
 #include "math/damped_inverse.h"
 #include "math/mrp.h"
-#include "plant/plant.h"
+#include "plant/kinematic_plant.h"
 #include "properties/closed_loop.h"
 #include "properties/generators.h"
 #include "robot/kinematics.h"
@@ -115,7 +115,7 @@ RC_GTEST_PROP(Momentum, BodyByBodyIsConservedAndJumpsByTheImpulse, ()) {
   Disturbance d{*InRange(0.02, 0.05), *InRange(0.005, 0.02), Vec(1.0), Vec(1.0)};
   options.disturbances.push_back(d);
   RC_CLASSIFY(d.linear_impulse.norm() > 1.0, "large linear impulse");
-  Plant plant(robot, options, state, F0);
+  KinematicPlant plant(robot, options, state, F0);
   const Eigen::VectorXd ra = Eigen::VectorXd::NullaryExpr(robot.num_joints(ArmId::kMission), [] { return *InRange(-0.5, 0.5); });
   const Eigen::VectorXd rb = Eigen::VectorXd::NullaryExpr(robot.num_joints(ArmId::kBalance), [] { return *InRange(-0.5, 0.5); });
   const Eigen::VectorXd rw = Eigen::VectorXd::NullaryExpr(robot.num_wheels(), [] { return *InRange(-1.0, 1.0); });
@@ -144,7 +144,7 @@ RC_GTEST_PROP(Momentum, SystemCentreOfMassMovesAtPOverM, ()) {
   const RobotState state = *properties::GenState(robot.params(), false);
   Vector6d F0;
   F0 << Vec(2.0), Vec(1.0);
-  Plant plant(robot, PlantOptions{}, state, F0);
+  KinematicPlant plant(robot, PlantOptions{}, state, F0);
   const Eigen::Vector3d c0 = plant.kinematics().p_NScm;
   const Eigen::VectorXd ra = Eigen::VectorXd::NullaryExpr(robot.num_joints(ArmId::kMission), [] { return *InRange(-0.5, 0.5); });
   const Eigen::VectorXd rb = Eigen::VectorXd::NullaryExpr(robot.num_joints(ArmId::kBalance), [] { return *InRange(-0.5, 0.5); });

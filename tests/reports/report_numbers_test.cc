@@ -91,7 +91,7 @@ TEST(ReportSignalOf, EverySignalIsASeriesColumnAndEveryErrorHasOne) {
     // The signal is in the metric's unit.
     EXPECT_EQ(MetricUnit(signal), m.unit) << name << " -> " << signal;
   }
-  EXPECT_EQ(with, 7 + 2);  // 6 errors, the residual, the two smallest singular values
+  EXPECT_EQ(with, 8 + 2);  // 6 errors, the residual, the joint-rate error, the two smallest singular values
 }
 
 TEST(ReportGroupFailures, ByOutcomeDetailAndHoldEndMostTrialsFirst) {
