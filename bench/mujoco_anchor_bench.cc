@@ -13,14 +13,10 @@
 #include <Eigen/LU>
 #include <Eigen/SVD>
 #include <algorithm>
-#include <array>
 #include <cstdint>
-#include <filesystem>
-#include <fstream>
 #include <memory>
 #include <stdexcept>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 #include "path/line_slerp_path.h"
@@ -43,14 +39,8 @@ class MujocoPlannerLoop {
  public:
   explicit MujocoPlannerLoop(const dasr::Scenario& s1) : s1_(s1) {
     const dasr::Robot& robot = *s1.robot;
-    // MuJoCo 2.2.2 loads MJCF from a file only.
-    const std::filesystem::path xml = std::filesystem::temp_directory_path() /
-                                      ("dasr_mujoco_anchor_" + std::to_string(::getpid()) + ".xml");
-    std::ofstream(xml) << dasr::MujocoModelXml(robot);
-    std::array<char, 1000> error{};
-    model_.reset(mj_loadXML(xml.c_str(), nullptr, error.data(), static_cast<int>(error.size())));
-    std::filesystem::remove(xml);
-    if (model_ == nullptr) throw std::runtime_error(std::string("MuJoCo rejected the model: ") + error.data());
+    dasr::MujocoModel compiled = dasr::CompileMujocoModel(dasr::MujocoModelXml(robot), "the anchor's model");
+    model_.reset(compiled.model.release());
     model_->opt.timestep = s1.control_period;  // 1 ms: one mj_step per control period
     model_->opt.integrator = mjINT_RK4;
     data_.reset(mj_makeData(model_.get()));
@@ -67,13 +57,7 @@ class MujocoPlannerLoop {
     // dasr's order, wheels at 0), at rest: zero momentum, as S1's `momentum = "exact"` (P = L = 0).
     mjData* d = data_.get();
     const dasr::RobotState& x0 = s1.initial;
-    for (int i = 0; i < 3; ++i) d->qpos[i] = x0.p_NC0[i];
-    d->qpos[3] = x0.q_NB.w();
-    d->qpos[4] = x0.q_NB.x();
-    d->qpos[5] = x0.q_NB.y();
-    d->qpos[6] = x0.q_NB.z();
-    for (int i = 0; i < na_; ++i) d->qpos[7 + i] = x0.theta_a[i];
-    for (int i = 0; i < robot.num_joints(dasr::ArmId::kBalance); ++i) d->qpos[7 + na_ + i] = x0.theta_b[i];
+    dasr::SetMujocoPositions(x0, d->qpos);
     mj_forward(model_.get(), d);
     qpos0_.assign(d->qpos, d->qpos + model_->nq);
 

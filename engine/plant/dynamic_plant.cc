@@ -59,13 +59,7 @@ DynamicPlant::DynamicPlant(const Robot& robot, PlantOptions options, const Robot
   if (m->nq != 7 + n || m->nv != 6 + n || m->nu != n) throw InputError("the dynamic plant's model has unexpected sizes");
 
   state_.q_NB.normalize();
-  for (int i = 0; i < 3; ++i) d->qpos[i] = state_.p_NC0[i];
-  d->qpos[3] = state_.q_NB.w();
-  d->qpos[4] = state_.q_NB.x();
-  d->qpos[5] = state_.q_NB.y();
-  d->qpos[6] = state_.q_NB.z();
-  for (int i = 0; i < n_a_; ++i) d->qpos[7 + i] = state_.theta_a[i];
-  for (int i = 0; i < n_b_; ++i) d->qpos[7 + n_a_ + i] = state_.theta_b[i];
+  SetMujocoPositions(state_, d->qpos);
   // At rest in the joints, the base moves with the initial momentum (eq. 6).
   ComputeKinematics(robot_, state_, &kin_);
   const Vector6d V0 = BaseVelocity(kin_, F_, velocity_);

@@ -117,6 +117,17 @@ std::string MujocoModelXml(const Robot& robot, const ServoOptions& servo, double
   return ModelXml(robot, &servo, timestep);
 }
 
+void SetMujocoPositions(const RobotState& state, double* qpos) {
+  for (int i = 0; i < 3; ++i) qpos[i] = state.p_NC0[i];
+  qpos[3] = state.q_NB.w();
+  qpos[4] = state.q_NB.x();
+  qpos[5] = state.q_NB.y();
+  qpos[6] = state.q_NB.z();
+  const Eigen::Index n_a = state.theta_a.size();
+  for (Eigen::Index i = 0; i < n_a; ++i) qpos[7 + i] = state.theta_a[i];
+  for (Eigen::Index i = 0; i < state.theta_b.size(); ++i) qpos[7 + n_a + i] = state.theta_b[i];
+}
+
 MujocoModel CompileMujocoModel(const std::string& xml, const std::string& what) {
   static std::mutex compiler;
   constexpr const char* kFile = "dasr_robot.xml";

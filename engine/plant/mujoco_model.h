@@ -5,6 +5,7 @@
 
 #include "plant/plant.h"
 #include "robot/robot.h"
+#include "robot/state.h"
 
 struct mjModel_;
 struct mjData_;
@@ -25,6 +26,10 @@ std::string MujocoModelXml(const Robot& robot);
 /// that order; each joint's armature rotor_inertia * gear_ratio^2 [kg m^2]; the integrator and the
 /// time step `timestep` [s].
 std::string MujocoModelXml(const Robot& robot, const ServoOptions& servo, double timestep);
+
+/// Writes `state` into a qpos of that model: [p_NC0; q_NB as w x y z; theta_a; theta_b]; the wheels'
+/// angles after them are left as they are.
+void SetMujocoPositions(const RobotState& state, double* qpos);
 
 /// A compiled model and its data, freed together.
 struct MujocoModel {

@@ -3,17 +3,14 @@
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
-#include <array>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <memory>
 #include <random>
 
+#include "plant/mujoco_model.h"
 #include "robot/kinematics.h"
 #include "robot/robot_file.h"
 #include "support/agreement.h"
-#include "plant/mujoco_model.h"
 #include "support/random_state.h"
 
 namespace dasr {
@@ -23,35 +20,10 @@ constexpr double kTolPosition = 1e-12;     // [m]
 constexpr double kTolJacobian = 1e-12;     // absolute, entries are O(1)
 constexpr double kTolMomentumMap = 1e-9;   // relative to the largest entry (MuJoCo re-diagonalises inertias)
 
-struct MujocoRobot {
-  std::unique_ptr<mjModel, void (*)(mjModel*)> model{nullptr, mj_deleteModel};
-  std::unique_ptr<mjData, void (*)(mjData*)> data{nullptr, mj_deleteData};
-};
-
-MujocoRobot LoadMujoco(const Robot& robot) {
-  const std::filesystem::path path = std::filesystem::temp_directory_path() /
-                                     ("dasr_mujoco_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-                                      "_" + std::to_string(reinterpret_cast<std::uintptr_t>(&robot)) + ".xml");
-  std::ofstream(path) << MujocoModelXml(robot);
-  std::array<char, 1000> error{};
-  MujocoRobot out;
-  out.model.reset(mj_loadXML(path.c_str(), nullptr, error.data(), static_cast<int>(error.size())));
-  std::filesystem::remove(path);
-  if (out.model == nullptr) ADD_FAILURE() << "MuJoCo rejected the model: " << error.data();
-  else out.data.reset(mj_makeData(out.model.get()));
-  return out;
-}
-
 void SetState(const Robot& robot, const RobotState& state, const mjModel* m, mjData* d) {
-  const int na = robot.num_joints(ArmId::kMission);
-  for (int i = 0; i < 3; ++i) d->qpos[i] = state.p_NC0[i];
-  d->qpos[3] = state.q_NB.w();
-  d->qpos[4] = state.q_NB.x();
-  d->qpos[5] = state.q_NB.y();
-  d->qpos[6] = state.q_NB.z();
-  for (int i = 0; i < na; ++i) d->qpos[7 + i] = state.theta_a[i];
-  for (int i = 0; i < robot.num_joints(ArmId::kBalance); ++i) d->qpos[7 + na + i] = state.theta_b[i];
-  for (int k = 0; k < robot.num_wheels(); ++k) d->qpos[7 + na + robot.num_joints(ArmId::kBalance) + k] = 0.0;
+  SetMujocoPositions(state, d->qpos);
+  const int n_joints = robot.num_joints(ArmId::kMission) + robot.num_joints(ArmId::kBalance);
+  for (int k = 0; k < robot.num_wheels(); ++k) d->qpos[7 + n_joints + k] = 0.0;
   mj_forward(m, d);
 }
 
@@ -59,8 +31,7 @@ class MujocoOracleTest : public ::testing::TestWithParam<testing::Regime> {};
 
 TEST_P(MujocoOracleTest, CentresOfMassJacobianAndMomentumMapAgree) {
   const Robot robot = DefaultRobot();
-  MujocoRobot mj = LoadMujoco(robot);
-  ASSERT_NE(mj.model, nullptr);
+  const MujocoModel mj = CompileMujocoModel(MujocoModelXml(robot), "the oracle's model");
   const mjModel* m = mj.model.get();
   mjData* d = mj.data.get();
   const int n = robot.num_velocities();
