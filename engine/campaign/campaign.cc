@@ -12,6 +12,7 @@
 #include "common/builtin_files.h"
 #include "common/input_error.h"
 #include "common/toml_reader.h"
+#include "plant/plant.h"
 #include "scenario/scenario_file.h"
 #include "stl/formula.h"
 
@@ -127,6 +128,13 @@ void LoadBaseScenario(TomlReader& root, const std::string& text, const std::stri
     ReadPlantTable(plant, &c->base.plant);
     std::string why;
     if (!c->base.IsValid(&why)) throw InputError(source + ": [plant]: " + why);
+  }
+  if (c->base.plant.model == PlantModel::kDynamic) {  // the nominal robot must compile as a MuJoCo model
+    try {
+      MakePlant(*c->base.plant_robot, c->base.plant, c->base.initial, c->base.initial_momentum);
+    } catch (const InputError& e) {
+      throw InputError(source + ": " + e.what());
+    }
   }
   std::string hashed = text + '\0' + scenario_text;
   for (const std::string& robot : c->base.robot_texts) hashed += '\0' + robot;

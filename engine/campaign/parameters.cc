@@ -72,6 +72,17 @@ ScenarioAt Plain(Get get) {
   return [get](Scenario& s, std::int64_t, std::string*) -> Found { return ParameterTarget(get(s)); };
 }
 
+// A servo field, which exists only on the dynamic plant (a kinematic plant would ignore it).
+template <typename Get>
+ScenarioAt ServoField(Get get) {
+  return [get](Scenario& s, std::int64_t, std::string* error) -> Found {
+    if (s.plant.model != PlantModel::kDynamic) {
+      return *error = "acts on the dynamic plant only: set [plant] model = \"dynamic\" (in the scenario or the campaign)", std::nullopt;
+    }
+    return ParameterTarget(get(s));
+  };
+}
+
 // A field of disturbance i.
 template <typename Field>
 ScenarioAt PulseField(Field field) {
@@ -123,15 +134,15 @@ std::vector<ParameterSpec> BuildTable() {
   add("plant.actuator_time_constant_s", "time", 1, M::kPlant, "first-order lag of every rate (0: none)",
       Plain([](Scenario& s) { return &s.plant.actuator_time_constant; }));
   add("plant.servo_gain", "servo_gain", 1, M::kPlant, "joint velocity servo kv (dynamic plant)",
-      Plain([](Scenario& s) { return &s.plant.servo.gain; }));
+      ServoField([](Scenario& s) { return &s.plant.servo.gain; }));
   add("plant.wheel_servo_gain", "servo_gain", 1, M::kPlant, "wheel velocity servo kv (dynamic plant)",
-      Plain([](Scenario& s) { return &s.plant.servo.wheel_gain; }));
+      ServoField([](Scenario& s) { return &s.plant.servo.wheel_gain; }));
   add("plant.joint_torque_limit_Nm", "torque", 1, M::kPlant, "joint motor torque bound (dynamic plant; 0: none)",
-      Plain([](Scenario& s) { return &s.plant.servo.joint_torque_limit; }));
+      ServoField([](Scenario& s) { return &s.plant.servo.joint_torque_limit; }));
   add("plant.wheel_torque_limit_Nm", "torque", 1, M::kPlant, "wheel motor torque bound (dynamic plant; 0: none)",
-      Plain([](Scenario& s) { return &s.plant.servo.wheel_torque_limit; }));
+      ServoField([](Scenario& s) { return &s.plant.servo.wheel_torque_limit; }));
   add("plant.rotor_inertia_kgm2", "inertia", 1, M::kPlant, "joint motor rotor inertia, before the gear (dynamic plant)",
-      Plain([](Scenario& s) { return &s.plant.servo.rotor_inertia; }));
+      ServoField([](Scenario& s) { return &s.plant.servo.rotor_inertia; }));
   add("plant.base_position_noise_m", "length", 1, M::kPlant, "std. dev. of the measured base position",
       Plain([](Scenario& s) { return &s.plant.base_position_noise; }));
   add("plant.base_attitude_noise_rad", "angle", 1, M::kPlant, "std. dev. per axis of the measured base attitude",

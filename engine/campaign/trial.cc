@@ -7,6 +7,7 @@
 #include "campaign/input_space.h"
 #include "campaign/parameters.h"
 #include "campaign/sampling_design.h"
+#include "common/input_error.h"
 #include "scenario/metrics.h"
 
 namespace dasr {
@@ -30,12 +31,15 @@ TrialRecord EvaluateTrial(const Campaign& campaign, const Eigen::VectorXd& u, bo
   std::string why;
   Scenario scenario;
   const bool built = edit.Build(&scenario, &why);
-  if (!built || !scenario.IsValid(&why)) {
+  auto unrun = [&campaign, &record](std::string detail) {  // a trial that cannot run is a numerical failure
     record.outcome = TrialOutcome::kNumericalFailure;
-    record.detail = (built ? "sampled scenario is invalid: " : "sampled robot is not physical: ") + why;
+    record.detail = std::move(detail);
     record.metrics = UnrunMetrics();
     record.margins = Margins(campaign, record.outcome, {}, {});
     return record;
+  };
+  if (!built || !scenario.IsValid(&why)) {
+    return unrun((built ? "sampled scenario is invalid: " : "sampled robot is not physical: ") + why);
   }
   RunOptions options;
   options.record_series = record_series;
@@ -43,7 +47,12 @@ TrialRecord EvaluateTrial(const Campaign& campaign, const Eigen::VectorXd& u, bo
   for (const Requirement& r : campaign.requirements) {
     if (r.OverTime()) options.formulas.push_back(r.formula.get());
   }
-  ScenarioResult result = RunScenario(scenario, options);
+  ScenarioResult result;
+  try {
+    result = RunScenario(scenario, options);
+  } catch (const InputError& e) {  // valid by the checks above, refused by the plant: MuJoCo's compiler
+    return unrun(std::string("sampled robot is not physical: ") + e.what());
+  }
   record.metrics = result.metrics;
   record.series = std::move(result.series);
   if (result.outcome == RunOutcome::kNumericalFailure) {

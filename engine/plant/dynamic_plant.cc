@@ -12,8 +12,6 @@
 namespace dasr {
 namespace {
 
-static_assert(mjNWARNING == 8, "DynamicPlant::warnings_ holds one count per MuJoCo warning");
-
 constexpr int kBaseBody = 1;  // the model's first body after the world
 
 const char* WarningName(int i) {
@@ -47,6 +45,7 @@ DynamicPlant::DynamicPlant(const Robot& robot, PlantOptions options, const Robot
       velocity_(RobotVelocity::Zero(robot)),
       set_points_(RobotVelocity::Zero(robot)),
       set_point_(Eigen::VectorXd::Zero(n_a_ + n_b_ + n_w_)),
+      implicit_servos_(options_.servo.integrator == Integrator::kImplicit),
       kin_(robot),
       noise_(options_.noise_seed, "plant.noise") {
   std::string why;
@@ -57,6 +56,10 @@ DynamicPlant::DynamicPlant(const Robot& robot, PlantOptions options, const Robot
   mjData* d = mj_.data.get();
   const int n = n_a_ + n_b_ + n_w_;
   if (m->nq != 7 + n || m->nv != 6 + n || m->nu != n) throw InputError("the dynamic plant's model has unexpected sizes");
+  units_ = Eigen::VectorXd::Zero(n * m->nv);  // motor u's unit vector on its degree of freedom 6 + u
+  for (int u = 0; u < n; ++u) units_[u * m->nv + 6 + u] = 1.0;
+  solved_.resize(n * m->nv);
+  inverse_inertia_.resize(n);
 
   state_.q_NB.normalize();
   SetMujocoPositions(state_, d->qpos);
@@ -89,6 +92,11 @@ void DynamicPlant::ReadState() {
   mj_comPos(m, d);
   mj_comVel(m, d);
   mj_subtreeVel(m, d);
+  // (M^-1)_uu of each motor's joint at this state, for the next period's limit decisions.
+  mj_crb(m, d);
+  mj_factorM(m, d);
+  mj_solveM(m, d, solved_.data(), units_.data(), m->nu);
+  for (int u = 0; u < m->nu; ++u) inverse_inertia_[u] = solved_[u * m->nv + 6 + u];
 }
 
 bool DynamicPlant::Substep(double t, double dt) {
@@ -97,27 +105,31 @@ bool DynamicPlant::Substep(double t, double dt) {
   m->opt.timestep = dt;
   const Vector6d wrench = DisturbanceWrenchAt(options_.disturbances, t + 0.5 * dt);
   for (int i = 0; i < 6; ++i) d->xfrc_applied[6 * kBaseBody + i] = wrench[i];  // [force; torque] at the body's centre of mass
-  // Each motor for this step: a velocity servo, or, when the servo's torque kv (set point - rate) at
-  // the step's start exceeds the motor's limit, the limit itself as a constant torque. MuJoCo 2.2.2
-  // clamps a servo's force but its implicit integrator still differentiates the unclamped servo (a
-  // damping kv that the clamped motor does not have; fixed upstream in 2026), so a clamped servo left
-  // to MuJoCo would be integrated with the wrong dynamics.
+  // The motors. MuJoCo 2.2.2 clamps a velocity servo's force at its forcerange, but its implicit
+  // integrator still differentiates the unclamped servo, as if a motor at its limit had a damping kv
+  // it does not have (fixed upstream only in 2026): it would slow a saturated joint by 1 + kv h / I.
+  // So under the implicit integrator each motor is, for this step, either the servo, or, when the
+  // torque the implicit servo would reach at the step's end, kv e / (1 + kv h (M^-1)_uu) with e the
+  // rate error at its start, exceeds the limit, the limit as a constant torque (no derivative). The
+  // explicit integrators take no derivative: MuJoCo's own clamp, at every RK4 stage, serves them.
+  const bool implicit = implicit_servos_;
   bool limited = false;
   for (int u = 0; u < m->nu; ++u) {
     const bool joint = u < n_a_ + n_b_;
     const double limit = joint ? options_.servo.joint_torque_limit : options_.servo.wheel_torque_limit;
     const double kv = joint ? options_.servo.gain : options_.servo.wheel_gain;
-    const double set_point = set_point_[u];
-    const double torque = kv * (set_point - d->qvel[6 + u]);
-    const bool at_limit = limit > 0.0 && std::abs(torque) >= limit;
+    const double error = set_point_[u] - d->qvel[6 + u];
+    const double torque = implicit ? kv * error / (1.0 + kv * dt * inverse_inertia_[u]) : kv * error;
+    const bool at_limit = limit > 0.0 && std::abs(torque) > limit;
+    limited = limited || at_limit;
+    if (!implicit) continue;
     m->actuator_gainprm[u * mjNGAIN] = at_limit ? 1.0 : kv;  // force = gain ctrl + bias_2 qvel
     m->actuator_biasprm[u * mjNBIAS + 2] = at_limit ? 0.0 : -kv;
-    d->ctrl[u] = at_limit ? std::copysign(limit, torque) : set_point;
-    limited = limited || at_limit;
+    d->ctrl[u] = at_limit ? std::copysign(limit, error) : set_point_[u];
   }
   if (limited) torque_limited_s_ += dt;
   const Eigen::Vector3d p_before(d->qpos[0], d->qpos[1], d->qpos[2]);
-  for (int i = 0; i < mjNWARNING; ++i) warnings_[i] = d->warning[i].number;
+  for (int i = 0; i < mjNWARNING; ++i) d->warning[i].number = 0;  // a reset zeroes them too: count afresh
   mj_step(m, d);
   if (wrench.squaredNorm() > 0.0) {
     const Eigen::Vector3d p_mid = 0.5 * (p_before + Eigen::Vector3d(d->qpos[0], d->qpos[1], d->qpos[2]));
@@ -125,7 +137,7 @@ bool DynamicPlant::Substep(double t, double dt) {
     F_.tail<3>() += dt * (wrench.tail<3>() + p_mid.cross(wrench.head<3>()));  // torque about N's origin
   }
   for (int i = 0; i < mjNWARNING; ++i) {
-    if (d->warning[i].number > warnings_[i]) {
+    if (d->warning[i].number > 0) {
       failure_ = fmt::format("MuJoCo {} at t = {:.4f} s", WarningName(i), t);
       return false;
     }
@@ -141,8 +153,12 @@ void DynamicPlant::Step(const Eigen::VectorXd& theta_dot_a, const Eigen::VectorX
   for (int i = 0; i < n_a_; ++i) set_point_[i] = set_points_.theta_dot_a[i];
   for (int i = 0; i < n_b_; ++i) set_point_[n_a_ + i] = set_points_.theta_dot_b[i];
   for (int k = 0; k < n_w_; ++k) set_point_[n_a_ + n_b_ + k] = set_points_.wheel_speeds[k];
+  mjData* d = mj_.data.get();
+  if (!implicit_servos_) {
+    for (int u = 0; u < mj_.model->nu; ++u) d->ctrl[u] = set_point_[u];
+  }
   torque_limited_s_ = 0.0;
-  failure_.clear();
+  if (!failure_.empty()) return;  // MuJoCo reset its state: nothing after it can be trusted
 
   const double t_start = time_, t_end = static_cast<double>(steps_ + 1) * h;
   const int n = options_.servo.substeps;

@@ -1,6 +1,5 @@
 #pragma once
 
-#include <array>
 #include <cstdint>
 #include <string>
 
@@ -14,14 +13,15 @@ namespace dasr {
 /// after the options' lag and limits, as the velocity servos' set points (a zero-order hold: the
 /// period is `substeps` MuJoCo steps of h / substeps, split where a pulse starts or ends); the
 /// servos' torques, clamped at the motor limits, move the coupled multibody system, and the base moves
-/// by its dynamics, not by eq. (6). A motor whose servo torque exceeds its limit at a step's start
-/// applies the limit as a constant torque over that step (Substep says why). A pulse is MuJoCo's
-/// xfrc_applied on the base body at C0.
+/// by its dynamics, not by eq. (6). Under the implicit integrator a motor whose servo would exceed its
+/// limit over a step applies the limit as a constant torque for that step (Substep says why); the
+/// explicit ones use MuJoCo's own clamp. A pulse is MuJoCo's xfrc_applied on the base body at C0.
 ///
 /// momentum() is the initial momentum plus the impulses (as in KinematicPlant); MomentumResidual()
 /// compares it with MuJoCo's own momentum of the state (mj_subtreeVel), so it measures how well the
-/// integration conserves momentum. A MuJoCo warning in a step (a bad qacc, qvel or qpos, a singular
-/// inertia; MuJoCo then resets its state) is reported by failure(). One instance per run and thread.
+/// integration conserves momentum. A MuJoCo warning in a step (a bad number in qpos, qvel or qacc,
+/// after which MuJoCo resets its state; bad controls; a singular inertia) is reported by failure(),
+/// and the plant steps no further. One instance per run and thread.
 class DynamicPlant final : public Plant {
  public:
   /// Throws InputError if MuJoCo rejects the generated model or the options are invalid.
@@ -68,6 +68,9 @@ class DynamicPlant final : public Plant {
   RobotVelocity velocity_;
   RobotVelocity set_points_;
   Eigen::VectorXd set_point_;  // set_points_ stacked in actuator order [a; b; wheels]
+  const bool implicit_servos_;  // the implicit integrator: the motors are switched step by step (Substep)
+  Eigen::VectorXd units_, solved_;  // nu unit vectors of size nv, and M^-1 of them (ReadState)
+  Eigen::VectorXd inverse_inertia_;  // (M^-1)_uu per motor at the last state read
   Kinematics kin_;
   double time_ = 0.0;
   std::int64_t steps_ = 0;
@@ -75,7 +78,6 @@ class DynamicPlant final : public Plant {
   bool wheel_speed_limited_ = false;
   double torque_limited_s_ = 0.0;
   std::string failure_;
-  std::array<int, 8> warnings_{};  // MuJoCo's warning counts (mjNWARNING == 8) before the step
   CounterRng noise_;
 };
 

@@ -30,6 +30,15 @@ bool PlantOptions::IsValid(std::string* why) const {
     for (double x : {s.joint_torque_limit, s.wheel_torque_limit, s.rotor_inertia}) {
       if (!(x >= 0.0) || !std::isfinite(x)) return fail("torque limits and the rotor inertia must be finite and >= 0");
     }
+    if (s.gain > ServoOptions::kMaxGain || s.wheel_gain > ServoOptions::kMaxGain) {
+      return fail("servo gains must be at most 1e9 N m s/rad");
+    }
+    if (s.joint_torque_limit > ServoOptions::kMaxTorque || s.wheel_torque_limit > ServoOptions::kMaxTorque) {
+      return fail("torque limits must be at most 1e6 N m");
+    }
+    if (!(s.rotor_inertia * s.gear_ratio * s.gear_ratio <= ServoOptions::kMaxArmature)) {
+      return fail("the reflected rotor inertia rotor_inertia gear_ratio^2 must be at most 1e3 kg m^2");
+    }
     if (s.substeps < 1 || s.substeps > ServoOptions::kMaxSubsteps) {
       return fail("substeps must be in [1, " + std::to_string(ServoOptions::kMaxSubsteps) + "]");
     }

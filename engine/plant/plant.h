@@ -41,6 +41,10 @@ struct ServoOptions {
   Integrator integrator = Integrator::kImplicit;
   int substeps = 1;                   ///< MuJoCo steps per control period, in [1, kMaxSubsteps]
   static constexpr int kMaxSubsteps = 1000;
+  /// Upper bounds, well inside MuJoCo's 1e10 (mjMAXVAL, beyond which it rejects a control or a state).
+  static constexpr double kMaxGain = 1e9;          ///< [N m s/rad]
+  static constexpr double kMaxTorque = 1e6;        ///< [N m]
+  static constexpr double kMaxArmature = 1e3;      ///< rotor_inertia gear_ratio^2 [kg m^2]
 };
 
 /// The plant's options; every effect is off at its default (as in S1 and S2).

@@ -96,12 +96,24 @@ void ReadPlantTable(TomlReader& t, PlantOptions* p) {
     if (p->model == PlantModel::kKinematic && t.Has(key)) t.Fail(key, "is a key of the dynamic plant: set model = \"dynamic\"");
   }
   ServoOptions& servo = p->servo;
-  if (t.Has("servo_gain")) servo.gain = t.PositiveNumber("servo_gain");
-  if (t.Has("wheel_servo_gain")) servo.wheel_gain = t.PositiveNumber("wheel_servo_gain");
+  auto bounded = [&t](const char* key, double value, double max, const char* unit) {
+    t.AtMost(key, value, max, unit);
+    return value;
+  };
+  if (t.Has("servo_gain")) servo.gain = bounded("servo_gain", t.PositiveNumber("servo_gain"), ServoOptions::kMaxGain, "N m s/rad");
+  if (t.Has("wheel_servo_gain")) {
+    servo.wheel_gain = bounded("wheel_servo_gain", t.PositiveNumber("wheel_servo_gain"), ServoOptions::kMaxGain, "N m s/rad");
+  }
   optional("joint_torque_limit_Nm", &servo.joint_torque_limit);
   optional("wheel_torque_limit_Nm", &servo.wheel_torque_limit);
   optional("rotor_inertia_kgm2", &servo.rotor_inertia);
+  bounded("joint_torque_limit_Nm", servo.joint_torque_limit, ServoOptions::kMaxTorque, "N m");
+  bounded("wheel_torque_limit_Nm", servo.wheel_torque_limit, ServoOptions::kMaxTorque, "N m");
   if (t.Has("gear_ratio")) servo.gear_ratio = t.PositiveNumber("gear_ratio");
+  if (t.Has("rotor_inertia_kgm2") || t.Has("gear_ratio")) {
+    bounded(t.Has("rotor_inertia_kgm2") ? "rotor_inertia_kgm2" : "gear_ratio", servo.rotor_inertia * servo.gear_ratio * servo.gear_ratio,
+            ServoOptions::kMaxArmature, "kg m^2 as rotor_inertia_kgm2 gear_ratio^2");
+  }
   if (t.Has("integrator")) {
     const std::string integrator = t.Choice("integrator", {"implicit", "rk4", "euler"});
     servo.integrator = integrator == "implicit" ? Integrator::kImplicit : integrator == "rk4" ? Integrator::kRk4 : Integrator::kEuler;

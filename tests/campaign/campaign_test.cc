@@ -69,6 +69,15 @@ TEST(Campaign, APlantTableRunsItsScenarioOnTheDynamicPlant) {
   EXPECT_EQ(RunTrial(c, 0, false).metrics.max_position_error_m, t.metrics.max_position_error_m);  // bit for bit
 }
 
+TEST(Campaign, ARobotMujocoRefusesIsANumericalFailureOfItsTrial) {
+  const Campaign c = LoadCampaign(kData + "dynamic_heavy_wheel.toml");
+  const TrialRecord t = RunTrial(c, 0, false);
+  EXPECT_EQ(t.outcome, TrialOutcome::kNumericalFailure);
+  EXPECT_NE(t.detail.find("sampled robot is not physical"), std::string::npos) << t.detail;
+  EXPECT_NE(t.detail.find("MuJoCo rejected the model"), std::string::npos) << t.detail;
+  EXPECT_TRUE(std::isinf(t.margins[0]));
+}
+
 TEST(Campaign, LoadsFromProvidedTextsAloneAsAnMpiRankDoes) {
   // What one process read from disk, handed to another: no file at those paths needed.
   const std::string small = std::string(DASR_SOURCE_DIR) + "/tests/data/campaigns/small.toml";
@@ -407,6 +416,9 @@ INSTANTIATE_TEST_SUITE_P(
                       {"plant.servo_gain", "> 0", "-1"}},
         MalformedCase{"plant_servo_key_on_kinematic", "max_position_error_m < 2e-3\"]", "max_position_error_m < 2e-3\"]\n[plant]\nwheel_servo_gain = 5",
                       {"plant.wheel_servo_gain", "model = \"dynamic\""}},
+        // A servo dispersion on a kinematic plant would change nothing: refused.
+        MalformedCase{"servo_dispersion_on_kinematic_plant", "parameter = \"robot.base.mass_kg\"", "parameter = \"plant.servo_gain\"",
+                      {"dispersions[0].parameter", "dynamic plant only"}},
         MalformedCase{"bad_design", "random_count = 2", "random_count = 2\n[sampling]\ndesign = \"halton\"",
                       {"sampling.design", "expected one of", "halton"}},
         // Issue 13: integers are range-checked as the file's 64-bit value before they are narrowed. A stride of

@@ -18,7 +18,8 @@ std::string WithIndex(const std::string& pattern, int index) {
 }
 
 TEST(Parameters, EveryTableEntryBindsOnTheReferenceScenariosWithItsSize) {
-  const Scenario s2 = LoadScenario("S2");  // has a disturbance and a joint-angle goal
+  Scenario s2 = LoadScenario("S2");  // has a disturbance and a joint-angle goal
+  s2.plant.model = PlantModel::kDynamic;  // the servo entries exist only on the dynamic plant
   for (const ParameterSpec& spec : ParameterTable()) {
     std::string why;
     const std::optional<BoundParameter> p = BindParameter(s2, WithIndex(spec.pattern, 1), &why);
@@ -30,6 +31,21 @@ TEST(Parameters, EveryTableEntryBindsOnTheReferenceScenariosWithItsSize) {
     EXPECT_EQ(p->size, spec.size == 0 ? 6 : spec.size) << spec.pattern;
     EXPECT_EQ(p->spec, &spec);
   }
+}
+
+TEST(Parameters, ServoEntriesBindOnlyOnTheDynamicPlant) {
+  Scenario s1 = LoadScenario("S1");
+  std::string why;
+  EXPECT_FALSE(BindParameter(s1, "plant.servo_gain", &why).has_value());
+  EXPECT_NE(why.find("dynamic plant only"), std::string::npos) << why;
+  s1.plant.model = PlantModel::kDynamic;
+  const std::optional<BoundParameter> p = BindParameter(s1, "plant.joint_torque_limit_Nm", &why);
+  ASSERT_TRUE(p.has_value()) << why;
+  TrialEdit edit(s1);
+  edit.Apply(*p, Eigen::VectorXd::Constant(1, 0.25));
+  Scenario built;
+  ASSERT_TRUE(edit.Build(&built, &why)) << why;
+  EXPECT_EQ(built.plant.servo.joint_torque_limit, 0.25);
 }
 
 TEST(Parameters, EachEntryWritesTheFieldItNames) {

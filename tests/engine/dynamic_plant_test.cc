@@ -134,25 +134,31 @@ TEST(DynamicPlant, ATorqueLimitIsReachedAndSlowsTheJoints) {
   EXPECT_GT(b.metrics.max_joint_rate_error_rad_s, 10.0 * a.metrics.max_joint_rate_error_rad_s);
 }
 
-TEST(DynamicPlant, AMotorAtItsLimitIsIntegratedAsRk4WithSmallStepsIntegratesIt) {
-  // A servo at its torque limit is a constant torque over the step. The implicit integrator, with
-  // the step split ten times, against RK4 with 64 steps per period (its stable limit at kv = 2000 is
-  // about 18 us): RK4 uses no derivative of the forces, so it is the reference for the clamped motion.
+TEST(DynamicPlant, AMotorAtItsLimitConvergesToRk4sClampedMotion) {
+  // Under the implicit integrator a motor past its limit is a constant torque for the step (Substep).
+  // The reference: RK4 with 64 steps per period (its stable limit at kv = 2000 is about 18 us), which
+  // takes no derivative and leaves the clamp to MuJoCo at every stage. The implicit runs approach it
+  // at first order in the step, and at the default single step the time at the limit is within 5%:
+  // a motor leaves its limit once its joint reaches the set point instead of chattering at +-limit.
   auto limited = [](Integrator integrator, int substeps) {
     Scenario s = DynamicS1(2000.0, integrator, substeps);
     s.plant.servo.wheel_gain = 1000.0;
     s.plant.servo.joint_torque_limit = 0.05;  // [N m]: S1 asks for 0.1 to 0.2
     s.horizon = 3.0;
-    return RunScenario(s);
+    const ScenarioResult r = RunScenario(s);
+    EXPECT_EQ(r.outcome, RunOutcome::kCompleted) << r.message;
+    return r.metrics;
   };
-  const ScenarioResult implicit = limited(Integrator::kImplicit, 10), rk4 = limited(Integrator::kRk4, 64);
-  ASSERT_EQ(implicit.outcome, RunOutcome::kCompleted) << implicit.message;
-  ASSERT_EQ(rk4.outcome, RunOutcome::kCompleted) << rk4.message;
-  EXPECT_GT(rk4.metrics.torque_limited_s, 1.0);
-  EXPECT_NEAR(implicit.metrics.max_position_error_m, rk4.metrics.max_position_error_m, 1e-4 * rk4.metrics.max_position_error_m);
-  EXPECT_NEAR(implicit.metrics.max_base_position_error_m, rk4.metrics.max_base_position_error_m,
-              1e-4 * rk4.metrics.max_base_position_error_m);
-  EXPECT_NEAR(implicit.metrics.torque_limited_s, rk4.metrics.torque_limited_s, 0.05 * rk4.metrics.torque_limited_s);
+  const ScenarioMetrics rk4 = limited(Integrator::kRk4, 64), one = limited(Integrator::kImplicit, 1),
+                        ten = limited(Integrator::kImplicit, 10);
+  EXPECT_GT(rk4.torque_limited_s, 1.0);
+  const double error_one = std::abs(one.max_position_error_m / rk4.max_position_error_m - 1.0);
+  const double error_ten = std::abs(ten.max_position_error_m / rk4.max_position_error_m - 1.0);
+  RecordProperty("relative_error_1_10_steps", Sci(error_one) + " " + Sci(error_ten));
+  EXPECT_LT(error_one, 1e-2);
+  EXPECT_GT(error_one / error_ten, 5.0);  // first order: 10 for a tenth of the step
+  EXPECT_NEAR(one.torque_limited_s, rk4.torque_limited_s, 0.05 * rk4.torque_limited_s);
+  EXPECT_NEAR(ten.torque_limited_s, rk4.torque_limited_s, 0.01 * rk4.torque_limited_s);
 }
 
 TEST(DynamicPlant, S1ConvergesToTheKinematicPlantAsTheServosStiffen) {
