@@ -92,7 +92,10 @@ void DynamicPlant::ReadState() {
   mj_comPos(m, d);
   mj_comVel(m, d);
   mj_subtreeVel(m, d);
-  // (M^-1)_uu of each motor's joint at this state, for the next period's limit decisions.
+  // (M^-1)_uu of each motor's joint at this state, for the next period's limit decisions (only the
+  // implicit integrator's, and only with a limit).
+  const ServoOptions& servo = options_.servo;
+  if (!implicit_servos_ || (servo.joint_torque_limit == 0.0 && servo.wheel_torque_limit == 0.0)) return;
   mj_crb(m, d);
   mj_factorM(m, d);
   mj_solveM(m, d, solved_.data(), units_.data(), m->nu);
