@@ -151,11 +151,7 @@ void KinematicPlant::Step(const Eigen::VectorXd& theta_dot_a, const Eigen::Vecto
 }
 
 void KinematicPlant::Measure(PlantMeasurement* out) const {
-  out->state = state_;
-  out->p_NE = kin_.p_NE;
-  out->q_NE = Eigen::Quaterniond(kin_.R_NE);
-  out->V0 = velocity_.V0;
-  AddMeasurementNoise(options_, noise_, steps_, out);
+  dasr::Measure(options_, noise_, steps_, state_, kin_, velocity_.V0, out);
 }
 
 double KinematicPlant::MomentumResidual(double* largest_body_momentum) const {

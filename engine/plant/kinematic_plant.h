@@ -9,9 +9,10 @@
 namespace dasr {
 
 /// The paper's kinematic plant: every commanded rate is met. Each Step holds the rates over one
-/// control period; the base moves by eq. (6) with the plant's own robot, integrated by RK4 on (p_NC0, q_NB, F) with stage
-/// quaternions normalised, joints at theta_k + theta_dot (t - t_k), and the period split where a
-/// disturbance starts or ends. Allocation-free after construction. One instance per thread.
+/// control period; the base moves by eq. (6) with the plant's own robot, integrated by RK4 on
+/// (p_NC0, q_NB, F) with stage quaternions normalised, joints at theta_k + theta_dot (t - t_k), and
+/// the period split where a disturbance starts or ends. Allocation-free after construction. One
+/// instance per thread.
 class KinematicPlant final : public Plant {
  public:
   KinematicPlant(const Robot& robot, PlantOptions options, const RobotState& initial, const Vector6d& F0);

@@ -106,8 +106,12 @@ ShapedRates ShapeRates(const PlantOptions& options, const Eigen::VectorXd& theta
   return out;
 }
 
-void AddMeasurementNoise(const PlantOptions& options, const CounterRng& noise, std::int64_t steps,
-                         PlantMeasurement* out) {
+void Measure(const PlantOptions& options, const CounterRng& noise, std::int64_t steps, const RobotState& state,
+             const Kinematics& kin, const Vector6d& V0, PlantMeasurement* out) {
+  out->state = state;
+  out->p_NE = kin.p_NE;
+  out->q_NE = Eigen::Quaterniond(kin.R_NE);
+  out->V0 = V0;
   const std::uint64_t c = static_cast<std::uint64_t>(steps) * 12;
   auto noise3 = [&noise](std::uint64_t counter, double sigma) {
     return Eigen::Vector3d(sigma * noise.Normal(counter), sigma * noise.Normal(counter + 1),

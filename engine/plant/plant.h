@@ -128,9 +128,10 @@ ShapedRates ShapeRates(const PlantOptions& options, const Eigen::VectorXd& theta
                        const Eigen::VectorXd& theta_dot_b, const Eigen::VectorXd& wheel_speeds, double h,
                        RobotVelocity* applied);
 
-/// Adds the options' sensor noise to `out` (drawn from `noise` by the step count `steps`).
-void AddMeasurementNoise(const PlantOptions& options, const CounterRng& noise, std::int64_t steps,
-                         PlantMeasurement* out);
+/// The measurement both plants report: `state`, the end-effector pose of `kin` and the base twist
+/// `V0`, with the options' sensor noise (drawn from `noise` by the step count `steps`).
+void Measure(const PlantOptions& options, const CounterRng& noise, std::int64_t steps, const RobotState& state,
+             const Kinematics& kin, const Vector6d& V0, PlantMeasurement* out);
 
 /// The wrench [force [N]; torque about C0 [N m]] in N of the pulses acting at `t` [s].
 Vector6d DisturbanceWrenchAt(const std::vector<Disturbance>& disturbances, double t);
