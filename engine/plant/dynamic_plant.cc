@@ -170,12 +170,7 @@ void DynamicPlant::Step(const Eigen::VectorXd& theta_dot_a, const Eigen::VectorX
     const double t1 = k + 1 == n ? t_end : t_start + (t_end - t_start) * (k + 1) / n;
     double t = t_start + (t_end - t_start) * k / n;
     while (t < t1 && ok) {
-      double t_next = t1;  // split the step where a pulse starts or ends
-      for (const Disturbance& p : options_.disturbances) {
-        for (double edge : {p.start, p.start + p.duration}) {
-          if (edge > t + 1e-12 && edge < t_next - 1e-12) t_next = edge;
-        }
-      }
+      const double t_next = NextPulseEdge(options_.disturbances, t, t1);  // split the step at a pulse's edges
       ok = Substep(t, t_next - t);
       t = t_next;
     }

@@ -132,12 +132,7 @@ void KinematicPlant::Step(const Eigen::VectorXd& theta_dot_a, const Eigen::Vecto
   period_length_ = t_end - t_start;
   double t = t_start;
   while (t < t_end) {
-    double t_next = t_end;  // split the period where a pulse starts or ends
-    for (const Disturbance& d : options_.disturbances) {
-      for (double edge : {d.start, d.start + d.duration}) {
-        if (edge > t + 1e-12 && edge < t_next - 1e-12) t_next = edge;
-      }
-    }
+    const double t_next = NextPulseEdge(options_.disturbances, t, t_end);  // split the period at a pulse's edges
     Integrate(t, t_next, t_start);
     t = t_next;
   }

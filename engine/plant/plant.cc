@@ -128,6 +128,16 @@ void Measure(const PlantOptions& options, const CounterRng& noise, std::int64_t 
   if (options.ee_attitude_noise > 0.0) out->q_NE = turn(noise3(c + 9, options.ee_attitude_noise), out->q_NE);
 }
 
+double NextPulseEdge(const std::vector<Disturbance>& disturbances, double t, double t_end) {
+  double t_next = t_end;
+  for (const Disturbance& d : disturbances) {
+    for (double edge : {d.start, d.start + d.duration}) {
+      if (edge > t + 1e-12 && edge < t_next - 1e-12) t_next = edge;
+    }
+  }
+  return t_next;
+}
+
 Vector6d DisturbanceWrenchAt(const std::vector<Disturbance>& disturbances, double t) {
   Vector6d w = Vector6d::Zero();  // [force; torque about C0], in N
   for (const Disturbance& d : disturbances) {

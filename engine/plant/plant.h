@@ -133,6 +133,10 @@ ShapedRates ShapeRates(const PlantOptions& options, const Eigen::VectorXd& theta
 void Measure(const PlantOptions& options, const CounterRng& noise, std::int64_t steps, const RobotState& state,
              const Kinematics& kin, const Vector6d& V0, PlantMeasurement* out);
 
+/// The first time in (t, t_end) [s] where a pulse starts or ends (more than 1e-12 s inside), else
+/// t_end: where both plants split an integration step.
+double NextPulseEdge(const std::vector<Disturbance>& disturbances, double t, double t_end);
+
 /// The wrench [force [N]; torque about C0 [N m]] in N of the pulses acting at `t` [s].
 Vector6d DisturbanceWrenchAt(const std::vector<Disturbance>& disturbances, double t);
 
