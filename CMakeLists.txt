@@ -32,6 +32,7 @@ find_package(Ceres REQUIRED)
 find_package(MPI REQUIRED COMPONENTS CXX)
 find_package(Pagmo CONFIG REQUIRED)  # the falsification optimisers (CMA-ES, differential evolution)
 find_package(mujoco REQUIRED)  # the dynamic plant (engine/plant/dynamic_plant.h)
+find_package(urdfdom REQUIRED)  # robots from URDF (engine/robot/urdf_file.h)
 
 # Warnings for dasr's own code only: third-party headers come in through imported targets, whose
 # include directories are -isystem.

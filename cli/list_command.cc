@@ -14,12 +14,13 @@ namespace {
 
 constexpr const char* kLine = "  {:<20} {}\n";
 
-// The shipped files directly in `folder` ("campaigns", "campaigns/scenarios"), in build order.
-std::vector<embedded::EmbeddedFile> ShippedIn(const std::string& folder) {
+// The shipped files directly in `folder` ("campaigns", "campaigns/scenarios") ending in `extension`,
+// in build order; a URDF robot's sidecar (NAME.dasr.toml) is not a file of its own.
+std::vector<embedded::EmbeddedFile> ShippedIn(const std::string& folder, const char* extension = ".toml") {
   std::vector<embedded::EmbeddedFile> files;
   for (const embedded::EmbeddedFile& file : embedded::Files()) {
     const std::filesystem::path path(file.path);
-    if (path.parent_path() == folder && path.extension() == ".toml") files.push_back(file);
+    if (path.parent_path() == folder && path.extension() == extension && !file.path.ends_with(".dasr.toml")) files.push_back(file);
   }
   return files;
 }
@@ -44,10 +45,12 @@ std::string FormatShippedList() {
     out += fmt::format(kLine, Stem(file), fmt::format("{} ({:g} s, control period {:g} s, planner {})", description, s.horizon,
                                                       s.control_period, s.planner.name));
   }
-  out += "robots (dasr robot builtin:campaigns/robots/NAME.toml; the paper robot is the default of dasr robot and of the scenarios)\n";
-  for (const embedded::EmbeddedFile& file : ShippedIn("campaigns/robots")) {
+  out += "robots (dasr robot builtin:campaigns/robots/FILE; paper.toml is the default of dasr robot and of the scenarios)\n";
+  std::vector<embedded::EmbeddedFile> robots = ShippedIn("campaigns/robots");
+  for (const embedded::EmbeddedFile& file : ShippedIn("campaigns/robots", ".urdf")) robots.push_back(file);
+  for (const embedded::EmbeddedFile& file : robots) {
     const Robot r = LoadRobotFile(SourceOf(file));
-    out += fmt::format(kLine, Stem(file), fmt::format("{:.1f} kg: {}-joint mission arm, {}-joint balance arm, {} reaction wheels",
+    out += fmt::format(kLine, std::filesystem::path(file.path).filename().string(), fmt::format("{:.1f} kg: {}-joint mission arm, {}-joint balance arm, {} reaction wheels",
                                                       r.total_mass(), r.num_joints(ArmId::kMission), r.num_joints(ArmId::kBalance),
                                                       r.num_wheels()));
   }

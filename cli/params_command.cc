@@ -34,6 +34,15 @@ std::string FormatParameters(const Scenario& scenario) {
   TrialEdit edit(scenario);
   for (const ParameterSpec& spec : ParameterTable()) {
     if (one_robot && spec.model == ParameterModel::kPlantRobot) continue;
+    if (spec.pattern == kPlannerOptionPattern) {  // one row per option the scenario's planner declares
+      const PlannerDefinition& planner = FindPlanner(scenario.planner.name);
+      if (planner.options.empty()) out += fmt::format("{:<46} {:<7} none: planner '{}' has no options\n", spec.pattern, "", scenario.planner.name);
+      for (std::size_t i = 0; i < planner.options.size(); ++i) {
+        out += fmt::format("{:<46} {:<7} {}\n", kPlannerOptionPrefix + planner.options[i].name, planner.options[i].unit,
+                           scenario.planner.options[i].second);
+      }
+      continue;
+    }
     const bool indexed = spec.pattern.find("[i]") != std::string::npos;
     for (std::int64_t i = 0;; ++i) {
       std::string why;

@@ -2,6 +2,8 @@
 # runner. The bottom layer: it links no other dasr target (tests/layers checks its includes).
 set(DASR_BUILTIN_FILES
   campaigns/robots/paper.toml
+  campaigns/robots/paper.urdf
+  campaigns/robots/paper.dasr.toml
   campaigns/scenarios/S1.toml
   campaigns/scenarios/S2.toml
   campaigns/default.toml
@@ -37,6 +39,7 @@ add_library(dasr_engine STATIC
   common/builtin_files.cc
   common/counter_rng.cc
   common/toml_reader.cc
+  common/write_file.cc
   math/damped_inverse.cc
   math/mrp.cc
   math/smallest_singular_value.cc
@@ -47,6 +50,7 @@ add_library(dasr_engine STATIC
   rare/importance_sampling.cc
   rare/subset_simulation.cc
   planner/planner.cc
+  planner/registry.cc
   planner/sdls.cc
   plant/dynamic_plant.cc
   plant/kinematic_plant.cc
@@ -58,6 +62,8 @@ add_library(dasr_engine STATIC
   robot/robot_file.cc
   robot/state.cc
   robot/summary.cc
+  robot/urdf_export.cc
+  robot/urdf_file.cc
   scenario/metrics.cc
   scenario/run_scenario.cc
   scenario/scenario.cc
@@ -79,4 +85,5 @@ target_include_directories(dasr_engine PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_
                                               $<INSTALL_INTERFACE:include/dasr> $<INSTALL_INTERFACE:include>)
 target_compile_features(dasr_engine PUBLIC cxx_std_20)
 target_link_libraries(dasr_engine PUBLIC Eigen3::Eigen
-                      PRIVATE tomlplusplus::tomlplusplus fmt::fmt TBB::tbb SQLiteCpp nlohmann_json::nlohmann_json Boost::headers Pagmo::pagmo mujoco::mujoco)
+                      PRIVATE tomlplusplus::tomlplusplus fmt::fmt TBB::tbb SQLiteCpp nlohmann_json::nlohmann_json Boost::headers Pagmo::pagmo mujoco::mujoco
+                              urdfdom::urdfdom_model)

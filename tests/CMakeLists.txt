@@ -10,6 +10,7 @@ target_link_libraries(dasr_test_support PUBLIC dasr::engine mujoco::mujoco ${oro
 
 dasr_add_test(kinematics_test SOURCES engine/kinematics_test.cc DEPS dasr_test_support)
 dasr_add_test(robot_file_test SOURCES engine/robot_file_test.cc DEPS dasr_test_support)
+dasr_add_test(urdf_file_test SOURCES engine/urdf_file_test.cc DEPS dasr_test_support fmt::fmt)
 dasr_add_test(mujoco_oracle_test SOURCES engine/mujoco_oracle_test.cc DEPS dasr_test_support mujoco::mujoco)
 dasr_add_test(kdl_oracle_test SOURCES engine/kdl_oracle_test.cc DEPS dasr_test_support)
 dasr_add_test(allocation_test SOURCES engine/allocation_test.cc DEPS dasr::engine)
@@ -32,6 +33,7 @@ dasr_add_test(margin_test SOURCES campaign/margin_test.cc DEPS dasr_test_support
 dasr_add_test(requirement_over_time_test SOURCES campaign/requirement_over_time_test.cc DEPS dasr_test_support dasr::analysis dasr::reports SQLiteCpp nlohmann_json::nlohmann_json)
 dasr_add_test(falsify_campaign_test SOURCES campaign/falsify_campaign_test.cc DEPS dasr::engine SQLiteCpp PROGRAM)
 dasr_add_test(verdict_file_test SOURCES campaign/verdict_file_test.cc DEPS dasr_test_support dasr::analysis)
+dasr_add_test(plugin_planner_test SOURCES campaign/plugin_planner_test.cc DEPS dasr::analysis dasr::engine nlohmann_json::nlohmann_json)
 dasr_add_test(properties_test SOURCES properties/properties_test.cc DEPS dasr::properties rapidcheck_gtest LABEL properties)
 dasr_add_test(stl_test SOURCES stl/stl_test.cc DEPS dasr::engine rapidcheck_gtest)
 dasr_add_test(falsification_test SOURCES search/falsification_test.cc DEPS dasr::engine Pagmo::pagmo)
@@ -52,7 +54,7 @@ dasr_add_test(cli_test SOURCES cli/cli_test.cc DEPS nlohmann_json::nlohmann_json
 dasr_add_test(misuse_test SOURCES cli/misuse_test.cc DEPS SQLiteCpp SLOW PROGRAM)
 dasr_add_test(verdict_test SOURCES cli/verdict_test.cc DEPS nlohmann_json::nlohmann_json fmt::fmt SLOW PROGRAM)
 # dasr list, params, stats/fit --json, export --output - and --wide; Python's json and csv read the output.
-dasr_add_test(commands_test SOURCES cli/commands_test.cc SLOW PROGRAM)
+dasr_add_test(commands_test SOURCES cli/commands_test.cc DEPS fmt::fmt SLOW PROGRAM)
 
 dasr_add_test(report_data_test SOURCES reports/report_data_test.cc DEPS dasr::reports)
 target_include_directories(report_data_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -84,13 +86,14 @@ add_test(NAME layers.check_rejects_an_upward_include
 set_tests_properties(layers.check_rejects_an_upward_include
                      PROPERTIES PASS_REGULAR_EXPRESSION "reaches_up[.]h: #include .analysis/statistics[.]h.")
 
-# The install (README "Using dasr as a library"): into a fresh prefix, `dasr --version`, and an
-# outside project that finds the package, links dasr::engine and dasr::analysis, builds and runs.
+# The install (README "Using dasr as a library", "Testing your own controller"): into a fresh
+# prefix, `dasr --version`, an outside project that finds the package, links dasr::engine and
+# dasr::analysis, builds and runs, and examples/custom_planner built on dasr::cli and run.
 add_test(NAME install.consumer
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test
-                 -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install/consumer -DVERSION=${PROJECT_VERSION}
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run_install_test.cmake)
-set_tests_properties(install.consumer PROPERTIES TIMEOUT 300)
+                 -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install/consumer -DEXAMPLE_DIR=${PROJECT_SOURCE_DIR}/examples/custom_planner
+                 -DVERSION=${PROJECT_VERSION} -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run_install_test.cmake)
+set_tests_properties(install.consumer PROPERTIES TIMEOUT 900)
 # dasr's own shared state between std::threads, where ThreadSanitizer sees it (tests/sanitize/tsan.supp).
 dasr_add_test(shared_state_test SOURCES sanitize/shared_state_test.cc DEPS dasr::analysis dasr::engine TBB::tbb LABEL tsan)
 target_include_directories(shared_state_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

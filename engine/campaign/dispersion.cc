@@ -244,7 +244,9 @@ Dispersion ReadDispersion(TomlReader& t, const std::string& dimension, int size)
     if (unit == "percent") factor = 0.01;
     else if (unit != "1") t.Fail("unit", "a scale is written in \"percent\" or \"1\"");
   } else {
-    const auto& allowed = Units().at(dimension);
+    const std::string own = dimension.starts_with(kDeclaredUnit) ? dimension.substr(kDeclaredUnit.size()) : "";
+    const std::map<std::string, double> declared = {{own.empty() ? "1" : own, 1.0}};
+    const auto& allowed = dimension.starts_with(kDeclaredUnit) ? declared : Units().at(dimension);
     if (unit.empty()) t.Fail("unit", "missing: say the unit of the " + dimension + " values (one of: " +
                                          [&] { std::string s; for (auto& [k, v] : allowed) s += (s.empty() ? "" : ", ") + k; return s; }() + ")");
     const auto it = allowed.find(unit);

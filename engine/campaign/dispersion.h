@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -47,6 +48,10 @@ struct Dispersion {
   /// "normal(mean 0, sd 0.05) as a fraction: nominal x (1 + x)".
   std::string Describe() const;
 };
+
+/// `dimension` of a parameter in a unit of its own (a planner's option): kDeclaredUnit + the unit,
+/// the one unit its values may be written in ("1" when it declares none).
+inline constexpr std::string_view kDeclaredUnit = "declared:";
 
 /// Reads one [[dispersions]] table; `dimension` is the bound parameter's (parameters.h), `size` its
 /// flat size (1 scalar, 3 vector, 6 gains, 9 inertia). Throws InputError naming the key and value.

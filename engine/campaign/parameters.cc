@@ -1,6 +1,7 @@
 #include "campaign/parameters.h"
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 #include <stdexcept>
@@ -127,6 +128,11 @@ std::vector<ParameterSpec> BuildTable() {
   add("planner.k_0_per_s", "rate", 6, M::kPlanner, "base gains, per axis", Plain([](Scenario& s) { return &s.planner.k_0; }));
   add("planner.xi", "1", 1, M::kPlanner, "singular threshold", Plain([](Scenario& s) { return &s.planner.xi; }));
   add("planner.lambda_m", "1", 1, M::kPlanner, "largest damping", Plain([](Scenario& s) { return &s.planner.lambda_m; }));
+  add(kPlannerOptionPattern, "1", 1, M::kPlanner, "one of the scenario's planner's own options ([planner.options]; dasr params lists them)",
+      [](Scenario& s, std::int64_t i, std::string* error) -> Found {
+        if (i < 0 || i >= static_cast<std::int64_t>(s.planner.options.size())) return *error = "no such planner option", std::nullopt;
+        return &s.planner.options[static_cast<std::size_t>(i)].second;
+      });
   add("plant.joint_rate_limit_rad_s", "angular_rate", 1, M::kPlant, "joint rate bound (0: none)",
       Plain([](Scenario& s) { return &s.plant.joint_rate_limit; }));
   add("plant.wheel_speed_limit_rad_s", "angular_rate", 1, M::kPlant, "wheel speed bound (0: none)",
@@ -284,6 +290,7 @@ const ParameterSpec* SpecOfPattern(const std::string& pattern) {
 }  // namespace
 
 const ParameterSpec* FindParameterSpec(const std::string& name) {
+  if (name.starts_with(kPlannerOptionPrefix)) return SpecOfPattern(kPlannerOptionPattern);
   std::string pattern, error;
   std::int64_t index = -1;
   return Normalise(name, &pattern, &index, &error) ? SpecOfPattern(pattern) : nullptr;
@@ -309,7 +316,22 @@ std::optional<BoundParameter> BindParameter(const Scenario& base, const std::str
   error->clear();
   BoundParameter bound;
   std::string pattern;
-  if (!Normalise(name, &pattern, &bound.index, error)) return std::nullopt;
+  if (name.starts_with(kPlannerOptionPrefix)) {  // "planner.options.<key>": its index among the planner's options
+    const std::string key = name.substr(std::string_view(kPlannerOptionPrefix).size());
+    const std::vector<std::pair<std::string, double>>& options = base.planner.options;
+    const auto found = std::find_if(options.begin(), options.end(), [&key](const auto& option) { return option.first == key; });
+    if (found == options.end()) {
+      std::string known;
+      for (const auto& [option, value] : options) known += (known.empty() ? "" : ", ") + option;
+      *error = fmt::format("planner '{}' has no option '{}' ({})", base.planner.name, key,
+                           known.empty() ? "it has none" : "its options: " + known);
+      return std::nullopt;
+    }
+    bound.index = found - options.begin();
+    pattern = kPlannerOptionPattern;
+  } else if (!Normalise(name, &pattern, &bound.index, error)) {
+    return std::nullopt;
+  }
   bound.spec = SpecOfPattern(pattern);
   if (bound.spec == nullptr) return *error = "no such parameter (dasr run --list-parameters lists them)", std::nullopt;
   bound.name = name;

@@ -43,6 +43,10 @@ struct ParameterSpec {
   std::function<std::optional<ParameterTarget>(Scenario&, std::int64_t, std::string*)> in_scenario;
 };
 
+/// A planner's own options are dispersed as "planner.options.<key>", one table entry for all.
+inline constexpr const char* kPlannerOptionPrefix = "planner.options.";
+inline constexpr const char* kPlannerOptionPattern = "planner.options.<key>";
+
 /// The table, in the order `dasr run --list-parameters` prints it.
 const std::vector<ParameterSpec>& ParameterTable();
 /// The table as text (pattern, SI unit, size, what it changes, meaning): `dasr run --list-parameters`

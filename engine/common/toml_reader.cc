@@ -92,6 +92,12 @@ std::string TomlReader::PathOf(const std::string& key) const { return path_.empt
 
 bool TomlReader::Has(const std::string& key) const { return table_->contains(key); }
 
+std::vector<std::string> TomlReader::Keys() const {
+  std::vector<std::string> keys;
+  for (const auto& [key, node] : *table_) keys.emplace_back(key.str());
+  return keys;
+}
+
 void TomlReader::FailAt(const toml::node* node, const std::string& key, const std::string& problem) const {
   std::string where = *source_;
   const toml::source_region& region = node != nullptr ? node->source() : table_->source();

@@ -34,6 +34,8 @@ class TomlReader {
   ~TomlReader();
 
   bool Has(const std::string& key) const;
+  /// The table's keys (in the parser's order), read or not.
+  std::vector<std::string> Keys() const;
   std::string String(const std::string& key);
   /// A finite number (integers accepted).
   double Number(const std::string& key);

@@ -1,6 +1,7 @@
 #include "math/smallest_singular_value.h"
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
@@ -49,6 +50,21 @@ double SmallestSingularValue3(const Eigen::Matrix3d& A) {
     lambda -= step;
   }
   return std::sqrt(lambda);
+}
+
+double SmallestSingularValueOrBound(const Eigen::MatrixXd& A, double bound_above, bool* exact) {
+  *exact = true;
+  if (A.size() == 0) return 0.0;
+  if (A.rows() == 3 && A.cols() == 3) return SmallestSingularValue3(Eigen::Matrix3d(A));
+  if (A.rows() == 6 && A.cols() == 6) {  // 1 / |A^-1|_F <= sigma_min: sigma_min^-2 is one term of |A^-1|_F^2
+    const double bound = 1.0 / Eigen::Matrix<double, 6, 6>(A).inverse().norm();
+    if (std::isfinite(bound) && bound > bound_above) {
+      *exact = false;
+      return bound;
+    }
+  }
+  const Eigen::VectorXd sigma = Eigen::JacobiSVD<Eigen::MatrixXd>(A).singularValues();  // descending
+  return sigma[sigma.size() - 1];
 }
 
 }  // namespace dasr

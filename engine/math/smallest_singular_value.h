@@ -14,4 +14,10 @@ namespace dasr {
 /// and thread-safe.
 double SmallestSingularValue3(const Eigen::Matrix3d& A);
 
+/// The smallest of the min(rows, cols) singular values of any A, as the shipped planners report it
+/// (planner/controller.h, DampedInverseInfo): exact for a 3x3 A (SmallestSingularValue3); for a
+/// 6x6 A the lower bound 1 / |A^-1|_F (*exact false) where that bound exceeds `bound_above`, else
+/// exact; any other shape by a Jacobi SVD. For the harness, for a controller that reports none.
+double SmallestSingularValueOrBound(const Eigen::MatrixXd& A, double bound_above, bool* exact);
+
 }  // namespace dasr

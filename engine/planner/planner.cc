@@ -8,15 +8,9 @@
 #include "math/smallest_singular_value.h"
 #include "planner/sdls.h"
 
+// The shipped planners behind the Controller interface: ShippedPlanners() at the end.
+
 namespace dasr {
-namespace {
-
-InputError UnknownPlanner(const std::string& name) {
-  return InputError(fmt::format("unknown planner '{}' (known: {})", name, fmt::join(PlannerOptions::Names(), ", ")));
-}
-
-}  // namespace
-
 bool PlannerOptions::IsValid(std::string* why) const {
   auto fail = [why](const std::string& message) {
     if (why != nullptr) *why = message;
@@ -27,42 +21,24 @@ bool PlannerOptions::IsValid(std::string* why) const {
   if (!(xi > 0.0) || !std::isfinite(xi)) return fail("xi must be > 0");
   if (!(lambda_m >= 0.0) || !std::isfinite(lambda_m)) return fail("lambda_m must be >= 0");
   if (!(sdls_gamma_max > 0.0) || !std::isfinite(sdls_gamma_max)) return fail("sdls_gamma_max must be > 0");
-  return true;
-}
-
-const std::vector<std::string>& PlannerOptions::Names() {
-  static const std::vector<std::string> names = {"pose_feedback", "open_loop", "dls", "chiaverini", "sdls"};
-  return names;
-}
-
-const char* PlannerOptions::Describe(const std::string& name) {
-  if (name == "pose_feedback") return "the paper's planner, eqs. (19)-(29) with ERRATA E1-E5: pose feedback on the end effector and the base";
-  if (name == "open_loop") return "pose_feedback with k_e = k_0 = 0: the comparison planner, a stand-in for Xu et al. (ERRATA P3)";
-  if (name == "dls") return "mission arm with constant damping lambda_m (Wampler 1986)";
-  if (name == "chiaverini") return "mission arm damped on its smallest singular value only, below xi (Chiaverini 1997)";
-  if (name == "sdls") return "mission arm by selectively damped least squares (Buss & Kim 2005), clamped per period";
-  throw UnknownPlanner(name);
-}
-
-PlannerOptions PlannerOptions::ForName(const std::string& name, const PlannerOptions& base) {
-  PlannerOptions out = base;
-  out.name = name;
-  if (name == "pose_feedback") {
-    out.mission_inverse = MissionInverse::kPaperCosine;
-  } else if (name == "open_loop") {  // the stand-in for Xu et al. (ERRATA P3)
-    out.mission_inverse = MissionInverse::kPaperCosine;
-    out.k_e.setZero();
-    out.k_0.setZero();
-  } else if (name == "dls") {
-    out.mission_inverse = MissionInverse::kConstantDamping;
-  } else if (name == "chiaverini") {
-    out.mission_inverse = MissionInverse::kSmallestOnly;
-  } else if (name == "sdls") {
-    out.mission_inverse = MissionInverse::kSdls;
-  } else {
-    throw UnknownPlanner(name);
+  const PlannerDefinition* definition = nullptr;
+  try {
+    definition = &FindPlanner(name);
+  } catch (const InputError& e) {
+    return fail(e.what());
   }
-  return out;
+  if (options.size() != definition->options.size()) {
+    return fail(fmt::format("planner '{}' has {} options, not {}", name, definition->options.size(), options.size()));
+  }
+  for (std::size_t i = 0; i < options.size(); ++i) {
+    const PlannerOptionSpec& spec = definition->options[i];
+    const auto& [key, value] = options[i];
+    if (key != spec.name) return fail(fmt::format("option {} of planner '{}' is '{}', not '{}'", i, name, spec.name, key));
+    if (!std::isfinite(value) || value < spec.min || value > spec.max) {
+      return fail(fmt::format("options.{} must be finite and in [{}, {}] (got {})", key, spec.min, spec.max, value));
+    }
+  }
+  return true;
 }
 
 PlannerWorkspace::PlannerWorkspace(const Robot& robot) : kin(robot) {
@@ -98,11 +74,11 @@ const Kinematics& Planner::Observe(const RobotState& measured, const Kinematics&
   return kin;
 }
 
-const PlannerCommand& Planner::Plan(const PlannerInput& in, PlannerWorkspace* ws) const {
+const PlannerCommand& Planner::Plan(const PlannerInput& in, PlannerWorkspace* ws, PlannerCommand* out) const {
   assert(ws->observed != nullptr);  // Observe() came first
   const Kinematics& kin = *ws->observed;
   assert(kin.p_NC0 == in.measured->p_NC0 || !in.measured->p_NC0.allFinite());  // Observe() came first
-  PlannerCommand& cmd = ws->command;
+  PlannerCommand& cmd = *out;
   const DampingOptions paper{DampingSchedule::kPaperCosine, options_.xi, options_.lambda_m};
 
   // Base: e_0 -> 0 at k_0 (eq. 24); V0_cmd = V0_d - J_e^-1 k_0 e_0 (E1, E5).
@@ -151,6 +127,56 @@ const PlannerCommand& Planner::Plan(const PlannerInput& in, PlannerWorkspace* ws
     cmd.wheel_speeds.noalias() = wheel_inverse_B_ * (kin.R_NB.transpose() * rhs_w);
   }
   return cmd;
+}
+
+namespace {
+
+// A Planner and its workspace as one run's Controller. The input's kinematics are the planner's
+// model's at the measured state (what Observe would compute), so Plan reads them in place.
+class PoseFeedbackController final : public Controller {
+ public:
+  PoseFeedbackController(const Robot& robot, const PlannerOptions& options) : planner_(robot, options), ws_(robot) {}
+  void Plan(const PlannerInput& in, PlannerCommand* out) override {
+    planner_.Observe(*in.measured, *in.kinematics, &ws_);
+    ws_.exact_balance_sigma_below = in.exact_balance_sigma_below;
+    planner_.Plan(in, &ws_, out);
+  }
+
+ private:
+  const Planner planner_;
+  PlannerWorkspace ws_;
+};
+
+// The shipped planner with mission-arm inverse `inverse`; `open_loop`: with k_e = k_0 = 0.
+PlannerDefinition Shipped(const char* description, MissionInverse inverse, bool open_loop = false) {
+  PlannerDefinition d;
+  d.description = description;
+  d.make = [inverse, open_loop](const Robot& robot, const PlannerOptions& options) -> std::unique_ptr<Controller> {
+    PlannerOptions o = options;
+    o.mission_inverse = inverse;
+    if (open_loop) {  // the stand-in for Xu et al. (ERRATA P3)
+      o.k_e.setZero();
+      o.k_0.setZero();
+    }
+    return std::make_unique<PoseFeedbackController>(robot, o);
+  };
+  return d;
+}
+
+}  // namespace
+
+std::vector<std::pair<std::string, PlannerDefinition>> ShippedPlanners() {
+  using M = MissionInverse;
+  std::vector<std::pair<std::string, PlannerDefinition>> shipped;
+  shipped.emplace_back("pose_feedback", Shipped("the paper's planner, eqs. (19)-(29) with ERRATA E1-E5: pose feedback on the end effector and the base",
+                                                M::kPaperCosine));
+  shipped.emplace_back("open_loop", Shipped("pose_feedback with k_e = k_0 = 0: the comparison planner, a stand-in for Xu et al. (ERRATA P3)",
+                                            M::kPaperCosine, /*open_loop=*/true));
+  shipped.emplace_back("dls", Shipped("mission arm with constant damping lambda_m (Wampler 1986)", M::kConstantDamping));
+  shipped.emplace_back("chiaverini", Shipped("mission arm damped on its smallest singular value only, below xi (Chiaverini 1997)",
+                                             M::kSmallestOnly));
+  shipped.emplace_back("sdls", Shipped("mission arm by selectively damped least squares (Buss & Kim 2005), clamped per period", M::kSdls));
+  return shipped;
 }
 
 }  // namespace dasr

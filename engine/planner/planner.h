@@ -2,73 +2,22 @@
 
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "math/damped_inverse.h"
 #include "path/pose.h"
+#include "planner/controller.h"
 #include "robot/kinematics.h"
 #include "robot/robot.h"
 #include "robot/state.h"
 
 namespace dasr {
 
-/// How the mission arm's rates are solved from the commanded end-effector twist. The balance arm
-/// and the wheels always use the paper's schedule (eq. 23 on J_Tw^b).
-enum class MissionInverse {
-  kPaperCosine,     ///< eqs. (22)-(23), ERRATA E3
-  kConstantDamping, ///< Wampler (1986) DLS, lambda = lambda_m always
-  kSmallestOnly,    ///< Chiaverini (1997): damping scheduled on, and applied to, the smallest sigma only
-  kSdls,            ///< Buss & Kim (2005) selectively damped least squares (planner/sdls.h)
-};
-
-/// The pose-feedback planner of paper eqs. (19)-(29) with ERRATA E1-E5, and the comparison planners
-/// that differ from it only in their gains or mission-arm inverse. Names: pose_feedback, open_loop
-/// (k_e = k_0 = 0, ERRATA P3), dls, chiaverini, sdls.
-struct PlannerOptions {
-  std::string name = "pose_feedback";
-  Vector6d k_e = Vector6d::Constant(2.0);  ///< end-effector gains [1/s], per axis [x y z, sigma_x..z]
-  Vector6d k_0 = Vector6d::Constant(2.0);  ///< base gains [1/s]
-  double xi = 0.05;                        ///< singular threshold, in J's units (REFERENCE.md)
-  double lambda_m = 0.05;                  ///< largest damping
-  MissionInverse mission_inverse = MissionInverse::kPaperCosine;
-  double sdls_gamma_max = 0.7853981633974483;  ///< SDLS clamp on one period's joint step [rad] (pi/4)
-  /// Test switches that restore the paper's printed (wrong) signs of eqs. (28) / (29), ERRATA E1 / E2.
-  bool printed_sign_eq28 = false;
-  bool printed_sign_eq29 = false;
-
-  bool IsValid(std::string* why) const;
-  /// `base` with the gains and inverse of the planner called `name`; throws InputError if unknown.
-  static PlannerOptions ForName(const std::string& name, const PlannerOptions& base);
-  static const std::vector<std::string>& Names();
-  /// One line for people about the planner called `name` (`dasr list`); throws InputError if unknown.
-  static const char* Describe(const std::string& name);
-};
-
-/// What the planner sees at the start of a control period.
-struct PlannerInput {
-  const RobotState* measured = nullptr;                 ///< measured base pose and joint angles
-  Eigen::Vector3d p_NE = Eigen::Vector3d::Zero();       ///< measured end-effector position [m]
-  Eigen::Quaterniond q_NE = Eigen::Quaterniond::Identity();  ///< measured end-effector attitude
-  Vector6d F = Vector6d::Zero();                        ///< momentum [P; L about N's origin] it uses
-  PoseAndTwist desired_ee;                              ///< read at the start of the period
-  PoseAndTwist desired_base;
-  double period = 1e-3;                                 ///< control period [s] (SDLS's step)
-};
-
-/// The planner's output: rates to hold over the period, and what it found on the way.
-struct PlannerCommand {
-  Eigen::VectorXd theta_dot_a, theta_dot_b, wheel_speeds;  ///< [rad/s]
-  Vector6d V0_cmd = Vector6d::Zero();   ///< commanded base twist -J_e^-1 k_0 e_0 (+ desired), in N
-  Vector6d e_ee = Vector6d::Zero();     ///< end-effector pose error [m; MRP]
-  Vector6d e_base = Vector6d::Zero();   ///< base pose error [m; MRP]
-  /// sigma_min of J_m and whether it was damped. sigma_min is exact where an SVD ran (always below xi)
-  /// and otherwise the lower bound 1/|J_m^-1|_F, above xi (sigma_min_exact false; SDLS: always exact).
-  DampedInverseInfo mission;
-  /// sigma_min of J_Tw^b [kg m]: exact (the SVD's below xi, SmallestSingularValue3 where the
-  /// Gauss-Jordan inverse served), except where PlannerWorkspace::exact_balance_sigma_below says the
-  /// lower bound will do.
-  DampedInverseInfo balance;
-};
+/// The controllers dasr ships: the pose-feedback planner and the comparison planners that differ
+/// from it only in their gains or mission-arm inverse (pose_feedback, open_loop, dls, chiaverini,
+/// sdls), as the registry (planner/controller.h) registers them.
+std::vector<std::pair<std::string, PlannerDefinition>> ShippedPlanners();
 
 /// Per-thread scratch of one planner.
 struct PlannerWorkspace {
@@ -90,7 +39,9 @@ struct PlannerWorkspace {
   double exact_balance_sigma_below = std::numeric_limits<double>::infinity();
 };
 
-/// Immutable; Plan() is thread-safe with one workspace per thread and does not allocate.
+/// The pose-feedback planner of paper eqs. (19)-(29) with ERRATA E1-E5, with the mission-arm
+/// inverse and gains its options say (the shipped planners set them by name). Immutable; Plan() is
+/// thread-safe with one workspace per thread and does not allocate.
 class Planner {
  public:
   /// Throws InputError if options are invalid. `robot` is the planner's model and must outlive it.
@@ -103,8 +54,10 @@ class Planner {
   /// own robot at `measured`: Plan() reads `kin` itself (bit-identical, and cheaper), so `kin` must
   /// stay unchanged until Plan() has returned.
   const Kinematics& Observe(const RobotState& measured, const Kinematics& kin, PlannerWorkspace* ws) const;
-  /// The rates for one period, eqs. (19)-(29) with ERRATA E1-E5.
-  const PlannerCommand& Plan(const PlannerInput& input, PlannerWorkspace* ws) const;
+  /// The rates for one period, eqs. (19)-(29) with ERRATA E1-E5, into `ws->command`.
+  const PlannerCommand& Plan(const PlannerInput& input, PlannerWorkspace* ws) const { return Plan(input, ws, &ws->command); }
+  /// The same into `*out`, whose rate vectors must be sized for the robot (then nothing allocates).
+  const PlannerCommand& Plan(const PlannerInput& input, PlannerWorkspace* ws, PlannerCommand* out) const;
 
  private:
   const Robot& robot_;

@@ -8,17 +8,16 @@
 #include "math/small_matrix.h"
 #include "common/toml_reader.h"
 #include "math/so3.h"
+#include "robot/urdf_file.h"
 
 namespace dasr {
 namespace {
 
 constexpr double kDegToRad = std::numbers::pi / 180.0;
 
-// Bounds that catch a slip of units or digits (1e308 kg, millimetres written as metres) long before a
-// product of them overflows; the International Space Station is 4.2e5 kg and 110 m across.
-constexpr double kMaxMass = 1e9;                                    // [kg]
-constexpr double kMaxLength = 1e3;                                  // [m]
-constexpr double kMaxInertia = kMaxMass * kMaxLength * kMaxLength;  // [kg m^2]
+constexpr double kMaxMass = kMaxRobotMass;
+constexpr double kMaxLength = kMaxRobotLength;
+constexpr double kMaxInertia = kMaxRobotInertia;
 
 double Mass(TomlReader& t, const std::string& key) {
   const double m = t.PositiveNumber(key);
@@ -112,7 +111,30 @@ Robot ParseRobot(std::string_view text, const std::string& source) {
   return Robot(std::move(p));
 }
 
-Robot LoadRobotFile(const std::string& source) { return ParseRobot(ReadSource(source), source); }
+Robot LoadRobotSource(const std::string& source, std::vector<std::string>* texts) {
+  if (source.ends_with(".urdf")) {
+    const std::string& urdf_source = source;
+    const std::string sidecar_source = SidecarPathOf(urdf_source);
+    const std::string urdf_text = ReadSource(urdf_source);
+    std::string sidecar_text;
+    try {
+      sidecar_text = ReadSource(sidecar_source);
+    } catch (const InputError& e) {
+      throw InputError(urdf_source + ": a URDF robot needs its sidecar " + sidecar_source +
+                       " (base_link, the arms' end_link, wheels, initial_state; README \"Robots from URDF\"): " + e.what());
+    }
+    if (texts != nullptr) {
+      texts->push_back(urdf_text);
+      texts->push_back(sidecar_text);
+    }
+    return ParseUrdfRobot(urdf_text, sidecar_text, urdf_source, sidecar_source);
+  }
+  const std::string text = ReadSource(source);
+  if (texts != nullptr) texts->push_back(text);
+  return ParseRobot(text, source);
+}
+
+Robot LoadRobotFile(const std::string& source) { return LoadRobotSource(source, nullptr); }
 
 std::string DefaultRobotText() { return ReadSource(kDefaultRobotSource); }
 

@@ -22,8 +22,7 @@ std::shared_ptr<const Robot> ReadRobot(TomlReader& root, const std::string& key,
                                        std::vector<std::string>* texts) {
   const std::string robot_source = ResolveSource(source, root.String(key));
   try {
-    texts->push_back(ReadSource(robot_source));
-    return std::make_shared<const Robot>(ParseRobot(texts->back(), robot_source));
+    return std::make_shared<const Robot>(LoadRobotSource(robot_source, texts));  // TOML, or URDF and its sidecar
   } catch (const InputError& e) {
     throw InputError(std::string(e.what()) + " (the robot file named by " + root.PathOf(key) + " in " + source + ")");
   }
@@ -52,6 +51,28 @@ void ReadGoal(TomlReader& t, PathGoal* goal) {
   t.Finish();
 }
 
+// [planner.options]: numbers for the options the planner declares (planner/controller.h).
+void ReadPlannerOptions(TomlReader t, PlannerOptions* planner) {
+  const PlannerDefinition& definition = FindPlanner(planner->name);
+  for (const std::string& key : t.Keys()) {
+    std::size_t i = 0;
+    while (i < definition.options.size() && definition.options[i].name != key) ++i;
+    if (i == definition.options.size()) {
+      std::string known;
+      for (const PlannerOptionSpec& o : definition.options) known += (known.empty() ? "" : ", ") + o.name;
+      t.Fail(key, fmt::format("planner '{}' has no such option ({})", planner->name,
+                              known.empty() ? "it has none" : "its options: " + known));
+    }
+    const PlannerOptionSpec& spec = definition.options[i];
+    const double value = t.Number(key);
+    if (value < spec.min || value > spec.max) {
+      t.Fail(key, fmt::format("must be in [{}, {}]{}", spec.min, spec.max, spec.unit.empty() ? "" : " " + spec.unit));
+    }
+    planner->options[i].second = value;
+  }
+  t.Finish();
+}
+
 void ReadPlanner(TomlReader& t, Scenario* s) {
   const std::string name = t.Choice("name", PlannerOptions::Names());
   PlannerOptions base;
@@ -65,6 +86,7 @@ void ReadPlanner(TomlReader& t, Scenario* s) {
   if (t.Has("printed_sign_eq28")) base.printed_sign_eq28 = t.Boolean("printed_sign_eq28");
   if (t.Has("printed_sign_eq29")) base.printed_sign_eq29 = t.Boolean("printed_sign_eq29");
   s->planner = PlannerOptions::ForName(name, base);
+  if (t.Has("options")) ReadPlannerOptions(t.Table("options"), &s->planner);
   if (t.Has("momentum")) {
     s->momentum = t.Choice("momentum", {"exact", "estimated"}) == "exact" ? MomentumKnowledge::kExact
                                                                           : MomentumKnowledge::kEstimated;
@@ -198,6 +220,11 @@ Scenario ParseScenario(std::string_view text, const std::string& source) {
   root.Finish();
   std::string why;
   if (!s.IsValid(&why)) throw InputError(source + ": " + why);
+  try {  // a plug-in's factory may refuse its options: an input error at load, not a failure per trial
+    MakeController(*s.robot, s.planner);
+  } catch (const std::exception& e) {
+    throw InputError(fmt::format("{}: [planner]: planner '{}' refused this scenario: {}", source, s.planner.name, e.what()));
+  }
   return s;
 }
 

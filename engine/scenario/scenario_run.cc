@@ -5,8 +5,10 @@
 #include <fmt/format.h>
 #include <limits>
 #include <numbers>
+#include <tuple>
 
 #include "math/mrp.h"
+#include "math/smallest_singular_value.h"
 #include "robot/momentum.h"
 
 namespace dasr {
@@ -68,8 +70,7 @@ ScenarioRun::ScenarioRun(const Scenario& scenario, const RunOptions& options)
       shared_kinematics_(scenario.robot == scenario.plant_robot && scenario.plant.base_position_noise == 0.0 &&
                          scenario.plant.base_attitude_noise == 0.0),
       plant_(MakePlant(*scenario.plant_robot, scenario.plant, scenario.initial, scenario.initial_momentum)),
-      planner_(*scenario.robot, scenario.planner),
-      ws_(*scenario.robot),
+      kin_(*scenario.robot),
       filter_gain_(scenario.momentum_filter_time_constant > 0.0 ? 1.0 - std::exp(-h_ / scenario.momentum_filter_time_constant)
                                                                 : 1.0),  // tau = 0: no filter
       commanded_(RobotVelocity::Zero(*scenario.robot)),
@@ -85,6 +86,15 @@ ScenarioRun::ScenarioRun(const Scenario& scenario, const RunOptions& options)
   desired_base_.q_NX = scenario.initial.q_NB.normalized();
   input_.desired_base = desired_base_;
   input_.period = h_;
+  input_.robot = scenario.robot.get();
+  command_.theta_dot_a = Eigen::VectorXd::Zero(scenario.robot->num_joints(ArmId::kMission));
+  command_.theta_dot_b = Eigen::VectorXd::Zero(scenario.robot->num_joints(ArmId::kBalance));
+  command_.wheel_speeds = Eigen::VectorXd::Zero(scenario.robot->num_wheels());
+  try {
+    controller_ = MakeController(*scenario.robot, scenario.planner);
+  } catch (const std::exception& e) {
+    controller_error_ = fmt::format("planner '{}' could not be made: {}", scenario.planner.name, e.what());
+  }
   hold_.start = LastPulseEnd(scenario);
   result_.planner = scenario.planner.name;
   result_.disturbances = static_cast<int>(scenario.plant.disturbances.size());
@@ -104,8 +114,7 @@ void ScenarioRun::Fail(RunOutcome outcome, std::string message) {
 bool ScenarioRun::PlanPeriod(long long k) {
   const double t = static_cast<double>(k) * h_;
   plant_->Measure(&measured_);
-  const Kinematics& kin = shared_kinematics_ ? planner_.Observe(measured_.state, plant_->kinematics(), &ws_)
-                                             : planner_.Observe(measured_.state, &ws_);
+  const Kinematics& kin = shared_kinematics_ ? plant_->kinematics() : ComputeKinematics(*scenario_.robot, measured_.state, &kin_);
   if (scenario_.momentum == MomentumKnowledge::kExact) {
     input_.F = plant_->momentum();
   } else {
@@ -118,12 +127,15 @@ bool ScenarioRun::PlanPeriod(long long k) {
   input_.measured = &measured_.state;
   input_.p_NE = measured_.p_NE;
   input_.q_NE = measured_.q_NE;
+  input_.kinematics = &kin;
   input_.desired_ee = path_.At(t);
+  input_.t = t;
   // The metric is the smallest sigma_min(J_Tw^b) met, so its exact value is needed only where the
   // planner's lower bound could lower it; the series and a monitor reading it take every period's.
-  ws_.exact_balance_sigma_below = exact_balance_sigma_ ? std::numeric_limits<double>::infinity()
-                                                       : result_.metrics.min_sigma_JTwb;
-  const PlannerCommand& cmd = planner_.Plan(input_, &ws_);
+  input_.exact_balance_sigma_below = exact_balance_sigma_ ? std::numeric_limits<double>::infinity()
+                                                          : result_.metrics.min_sigma_JTwb;
+  if (!CallController(t)) return false;
+  const PlannerCommand& cmd = command_;
   cmd_ = &cmd;
   commanded_.theta_dot_a = cmd.theta_dot_a;
   commanded_.theta_dot_b = cmd.theta_dot_b;
@@ -140,6 +152,40 @@ bool ScenarioRun::PlanPeriod(long long k) {
     Fail(RunOutcome::kNumericalFailure, fmt::format("non-finite planner rates at t = {:.3f} s", t));
     return false;
   }
+  return true;
+}
+
+bool ScenarioRun::CallController(double t) {
+  const std::string& name = scenario_.planner.name;
+  command_.mission.sigma_min = command_.balance.sigma_min = std::numeric_limits<double>::quiet_NaN();
+  try {
+    controller_->Plan(input_, &command_);
+  } catch (const std::exception& e) {
+    Fail(RunOutcome::kNumericalFailure, fmt::format("planner '{}' threw at t = {:.3f} s: {}", name, t, e.what()));
+    return false;
+  } catch (...) {
+    Fail(RunOutcome::kNumericalFailure, fmt::format("planner '{}' threw a non-standard exception at t = {:.3f} s", name, t));
+    return false;
+  }
+  const Robot& robot = *scenario_.robot;
+  for (const auto& [rates, size, what] : {std::tuple{&command_.theta_dot_a, robot.num_joints(ArmId::kMission), "mission-arm rates"},
+                                          std::tuple{&command_.theta_dot_b, robot.num_joints(ArmId::kBalance), "balance-arm rates"},
+                                          std::tuple{&command_.wheel_speeds, robot.num_wheels(), "wheel speeds"}}) {
+    if (rates->size() != size) {
+      Fail(RunOutcome::kNumericalFailure,
+           fmt::format("planner '{}' returned {} {} at t = {:.3f} s, the robot has {}", name, rates->size(), what, t, size));
+      return false;
+    }
+  }
+  // What a controller does not report, the harness computes exactly from the kinematics.
+  const Kinematics& kin = *input_.kinematics;
+  const auto fill = [this](const Eigen::MatrixXd& J, DampedInverseInfo* info) {  // allocates: plug-ins only
+    if (!J.allFinite()) return;
+    info->sigma_min = SmallestSingularValueOrBound(J, scenario_.planner.xi, &info->sigma_min_exact);
+    info->damped = false;
+  };
+  if (std::isnan(command_.mission.sigma_min)) fill(kin.Jm, &command_.mission);
+  if (std::isnan(command_.balance.sigma_min)) fill(kin.Hb.topRows<3>(), &command_.balance);
   return true;
 }
 
@@ -277,6 +323,11 @@ void ScenarioRun::Finish() {
 }
 
 ScenarioResult ScenarioRun::Run() {
+  if (controller_ == nullptr) {
+    Fail(RunOutcome::kNumericalFailure, controller_error_);
+    Finish();
+    return std::move(result_);
+  }
   const long long steps = std::llround(scenario_.horizon / h_);
   if (options_.record_series) result_.series.reserve(static_cast<std::size_t>(std::min(steps, Scenario::kMaxSeriesSteps)));
   for (long long k = 0; k < steps; ++k) {

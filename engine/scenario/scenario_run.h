@@ -50,11 +50,15 @@ class ScenarioRun {
 
  private:
   /// Measures the plant, updates the momentum the planner uses (REFERENCE.md S2) and plans period k;
-  /// accumulates the planned metrics. False, with the outcome set, if the planned rates are not finite.
+  /// accumulates the planned metrics. False, with the outcome set, if the controller throws or its
+  /// rates are of the wrong size or not finite.
   bool PlanPeriod(long long k);
   /// Holds the planned rates over the period and samples the errors at its end (t1) against the
   /// desired poses then. False, with the outcome set, on a non-finite state, a singular H_0 or divergence.
   bool StepAndMeasure(double t1);
+  /// Calls the controller for period k (at t) into command_; false, with the outcome set, if it throws
+  /// or returns rates of the wrong size. Fills sigma_min where the controller left it NaN.
+  bool CallController(double t);
   /// The events of the period that starts at t which excite the error channels (a pulse, the mission
   /// or balance arm in its singular region, the path moving): they restart the decay windows.
   void MarkEvents(double t, const PlannerCommand& cmd);
@@ -78,8 +82,10 @@ class ScenarioRun {
   // kinematics are the plant's: reused rather than computed twice.
   const bool shared_kinematics_;
   std::unique_ptr<Plant> plant_;
-  const Planner planner_;
-  PlannerWorkspace ws_;
+  std::unique_ptr<Controller> controller_;  // null if its factory threw: controller_error_ says why
+  std::string controller_error_;
+  Kinematics kin_;            // the planner's model at the measured state, unless shared_kinematics_
+  PlannerCommand command_;    // the controller's output, sized for the planner's robot
   PlantMeasurement measured_;
   PlannerInput input_;
   const PlannerCommand* cmd_ = nullptr;

@@ -3,6 +3,8 @@
 #include <string>
 #include <vector>
 
+#include "common/write_file.h"  // WriteFileAtomically, which the series and the reports use
+
 #include "scenario/run_scenario.h"
 
 namespace dasr {
@@ -26,7 +28,5 @@ struct SeriesTable {
 };
 SeriesTable ParseSeriesCsv(const std::string& text);
 
-/// Writes `text` to `path` atomically (temporary file + rename). Throws InputError if it cannot.
-void WriteFileAtomically(const std::string& path, const std::string& text);
 
 }  // namespace dasr

@@ -22,6 +22,11 @@ TEST(Parameters, EveryTableEntryBindsOnTheReferenceScenariosWithItsSize) {
   s2.plant.model = PlantModel::kDynamic;  // the servo entries exist only on the dynamic plant
   for (const ParameterSpec& spec : ParameterTable()) {
     std::string why;
+    if (spec.pattern == kPlannerOptionPattern) {  // the shipped planners have no options of their own
+      EXPECT_FALSE(BindParameter(s2, "planner.options.gain", &why).has_value());
+      EXPECT_EQ(why, "planner 'pose_feedback' has no option 'gain' (it has none)");
+      continue;  // a planner with options: tests/campaign/plugin_planner_test.cc
+    }
     const std::optional<BoundParameter> p = BindParameter(s2, WithIndex(spec.pattern, 1), &why);
     ASSERT_TRUE(p.has_value() || spec.pattern.rfind("disturbances", 0) == 0) << spec.pattern << ": " << why;
     if (!p) {  // S2 has one pulse: disturbances[0]

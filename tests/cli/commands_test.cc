@@ -3,6 +3,8 @@
 // csv modules (tests/cli/commands_check.py), which also compute what they hold independently.
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -78,7 +80,12 @@ TEST(Commands, ListNamesEveryShippedCampaignScenarioAndRobotWithItsDescription) 
                                   robots = Section(r.output, "robots");
   EXPECT_EQ(Sorted(Names(campaigns)), TomlStems("campaigns")) << r.output;
   EXPECT_EQ(Sorted(Names(scenarios)), TomlStems("campaigns/scenarios")) << r.output;
-  EXPECT_EQ(Sorted(Names(robots)), TomlStems("campaigns/robots")) << r.output;
+  std::vector<std::string> robot_files;  // TOML robots and URDF robots (not their .dasr.toml sidecars)
+  for (const auto& entry : std::filesystem::directory_iterator(kSource + "/campaigns/robots")) {
+    const std::string file = entry.path().filename().string();
+    if ((file.ends_with(".toml") && !file.ends_with(".dasr.toml")) || file.ends_with(".urdf")) robot_files.push_back(file);
+  }
+  EXPECT_EQ(Sorted(Names(robots)), Sorted(robot_files)) << r.output;
   for (const auto& [folder, lines] : {std::pair{"campaigns", campaigns}, std::pair{"campaigns/scenarios", scenarios}}) {
     for (const std::string& line : lines) {
       const std::string stem = Names({line})[0];
@@ -91,8 +98,10 @@ TEST(Commands, ListNamesEveryShippedCampaignScenarioAndRobotWithItsDescription) 
   const std::string trials = std::regex_replace(ReadAll(kSource + "/campaigns/paper_disturbance.toml"),
                                                 std::regex("[\\s\\S]*\ntrials = (\\d+)[\\s\\S]*"), "$1");
   EXPECT_NE(r.output.find("  paper_disturbance    " + trials + " trials of S2: "), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("  paper                438.0 kg: 6-joint mission arm, 3-joint balance arm, 3 reaction wheels"),
-            std::string::npos) << r.output;
+  for (const char* file : {"paper.toml", "paper.urdf"}) {  // the same robot, as TOML and as URDF with its sidecar
+    EXPECT_NE(r.output.find(fmt::format("  {:<20} 438.0 kg: 6-joint mission arm, 3-joint balance arm, 3 reaction wheels", file)),
+              std::string::npos) << r.output;
+  }
   // What the headings tell a reader to type works.
   EXPECT_EQ(Dasr("robot builtin:campaigns/robots/paper.toml").exit_code, 0);
 }

@@ -62,8 +62,12 @@ TEST(Allocation, KinematicsMomentumAndBaseVelocityAllocateNothing) {
 TEST(Allocation, AControlStepPlanAndPlantAllocatesNothing) {
   const Robot robot = DefaultRobot();
   const RobotState initial = RobotState::Initial(robot);
-  const Planner planner(robot, PlannerOptions{});
-  PlannerWorkspace ws(robot);
+  // The shipped planner as the scenario runner calls it: through the Controller interface.
+  const std::unique_ptr<Controller> controller = MakeController(robot, PlannerOptions{});
+  PlannerCommand cmd;
+  cmd.theta_dot_a = Eigen::VectorXd::Zero(robot.num_joints(ArmId::kMission));
+  cmd.theta_dot_b = Eigen::VectorXd::Zero(robot.num_joints(ArmId::kBalance));
+  cmd.wheel_speeds = Eigen::VectorXd::Zero(robot.num_wheels());
   PlantOptions options;
   options.disturbances.push_back(Disturbance{0.01, 0.02, Eigen::Vector3d(0.5, 0, 0), Eigen::Vector3d(0, 0, 0.1)});
   KinematicPlant plant(robot, options, initial, Vector6d::Zero());
@@ -78,12 +82,13 @@ TEST(Allocation, AControlStepPlanAndPlantAllocatesNothing) {
   const long before = g_allocations.load();
   for (int k = 0; k < 50; ++k) {
     plant.Measure(&measured);
-    planner.Observe(measured.state, &ws);
+    input.robot = &robot;
     input.measured = &measured.state;
+    input.kinematics = &plant.kinematics();
     input.p_NE = measured.p_NE;
     input.q_NE = measured.q_NE;
     input.F = plant.momentum();
-    const PlannerCommand& cmd = planner.Plan(input, &ws);
+    controller->Plan(input, &cmd);
     plant.Step(cmd.theta_dot_a, cmd.theta_dot_b, cmd.wheel_speeds, 1e-3);
   }
   EXPECT_EQ(g_allocations.load() - before, 0);

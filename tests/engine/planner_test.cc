@@ -19,7 +19,8 @@ struct StepResult {
   Vector6d e_ee, e_ee_dot, e_base, e_base_dot;
 };
 
-// Plans once at the initial state against offset targets, then moves the plant by `dt`.
+// Plans once at the initial state against offset targets (the planner made by name through the
+// registry), then moves the plant by `dt`.
 StepResult StepOnce(const PlannerOptions& options, double dt) {
   const Robot robot = DefaultRobot();
   const RobotState state = RobotState::Initial(robot);
@@ -38,10 +39,11 @@ StepResult StepOnce(const PlannerOptions& options, double dt) {
   in.desired_base.q_NX = state.q_NB * Eigen::Quaterniond(Eigen::AngleAxisd(0.01, Eigen::Vector3d(0, 1, 1).normalized()));
   in.F = Vector6d::Zero();
 
-  const Planner planner(robot, options);
-  PlannerWorkspace ws(robot);
-  planner.Observe(state, &ws);
-  const PlannerCommand cmd = planner.Plan(in, &ws);
+  in.robot = &robot;
+  in.kinematics = &kin;
+  const std::unique_ptr<Controller> controller = MakeController(robot, options);  // by name, as a scenario does
+  PlannerCommand cmd;
+  controller->Plan(in, &cmd);
   EXPECT_FALSE(cmd.mission.damped) << "the initial state is outside the singular region";
 
   KinematicPlant plant(robot, PlantOptions{}, state, Vector6d::Zero());

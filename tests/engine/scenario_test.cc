@@ -12,6 +12,7 @@
 #include <cstring>
 
 #include "campaign/metrics.h"
+#include "common/builtin_files.h"
 #include "planner/planner.h"
 #include "robot/kinematics.h"
 #include "scenario/scenario_file.h"
@@ -345,6 +346,38 @@ TEST(Scenario, WallTimeBudgetEndsTheRun) {
   const ScenarioResult result = RunScenario(scenario, options);
   EXPECT_EQ(result.outcome, RunOutcome::kTimedOut);
   EXPECT_LT(result.metrics.steps, 20000);
+}
+
+}  // namespace
+}  // namespace dasr
+
+namespace dasr {
+namespace {
+
+// S1 on the shipped URDF of the paper robot (campaigns/robots/paper.urdf and its sidecar) gives
+// S1's numbers on paper.toml, every metric bit for bit: the URDF reads back to the same robot.
+TEST(Scenario, S1OnThePaperRobotsUrdfGivesTheSameNumbers) {
+  const std::string source = "builtin:campaigns/scenarios/S1.toml";
+  std::string text = ReadSource(source);
+  const std::string toml_robot = "robot = \"../robots/paper.toml\"";
+  ASSERT_NE(text.find(toml_robot), std::string::npos);
+  text.replace(text.find(toml_robot), toml_robot.size(), "robot = \"../robots/paper.urdf\"");
+  const Scenario on_toml = LoadScenario("S1"), on_urdf = ParseScenario(text, source);
+  ASSERT_EQ(on_urdf.robot_texts.size(), 2u);  // the URDF and its sidecar, both in a campaign's hash
+  const ScenarioResult a = RunScenario(on_toml, RunOptions{}), b = RunScenario(on_urdf, RunOptions{});
+  ASSERT_EQ(b.outcome, RunOutcome::kCompleted) << b.message;
+  int compared = 0;
+  for (const MetricDef& m : NumericMetrics()) {
+    const double x = m.get(a.metrics), y = m.get(b.metrics);
+    if (std::isnan(x)) {
+      EXPECT_TRUE(std::isnan(y)) << m.name;
+    } else {
+      EXPECT_EQ(x, y) << m.name;
+    }
+    ++compared;
+  }
+  EXPECT_GT(compared, 30);
+  EXPECT_EQ(a.Brief(), b.Brief());
 }
 
 }  // namespace
