@@ -78,7 +78,10 @@ int ExportUrdf(const std::string& source, const std::string& output) {
 int RunOneScenario(const std::string& path_or_name, const std::string& planner, const std::string& plant, bool json,
                    const std::string& series_path) {
   dasr::Scenario scenario = dasr::LoadScenario(path_or_name);
-  if (!planner.empty()) scenario.planner = dasr::PlannerOptions::ForName(planner, scenario.planner);
+  if (!planner.empty() && planner != scenario.planner.name) {  // another planner: its own options at their defaults
+    scenario.planner = dasr::PlannerOptions::ForName(planner, scenario.planner);
+    dasr::CheckPlannerAccepts(scenario);
+  }
   if (!plant.empty()) scenario.plant.model = plant == "dynamic" ? dasr::PlantModel::kDynamic : dasr::PlantModel::kKinematic;
   dasr::RunOptions options;
   options.record_series = !series_path.empty();

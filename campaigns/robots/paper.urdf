@@ -3,15 +3,16 @@
      (this file's name with .dasr.toml for .urdf: base link, end links, wheels, initial state).
      Frames: the base link's origin is the base centre of mass C0; each arm hangs on a massless
      fixed mount link turned by the arm's mount angle about z; link frames are dasr's L_i with their
-     origins at the joints; a_ee is the end-effector frame E. Wheels (ERRATA G6) are massless links
-     with inertia spin_inertia u u^T; the base link has the locked-wheel base inertia minus those.
+     origins at the joints; a_ee is the end-effector frame E. Wheels (ERRATA G6) are massless thin
+     discs (spin inertia about the axis, half of it across); the base link has the locked-wheel
+     base inertia minus those.
      SI units: m, kg, kg m^2, rad. -->
 <robot name="paper">
   <link name="base">
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="400"/>
-      <inertia ixx="28.5" ixy="0.26000000000000001" ixz="0.37" iyy="26.5" iyz="-0.28999999999999998" izz="30.5"/>
+      <inertia ixx="27" ixy="0.26000000000000001" ixz="0.37" iyy="25" iyz="-0.28999999999999998" izz="29"/>
     </inertial>
   </link>
   <joint name="a_mount" type="fixed">
@@ -165,7 +166,7 @@
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="0"/>
-      <inertia ixx="1.5" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
+      <inertia ixx="1.5" ixy="0" ixz="0" iyy="0.75" iyz="0" izz="0.75"/>
     </inertial>
   </link>
   <joint name="w2" type="continuous">
@@ -178,7 +179,7 @@
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="0"/>
-      <inertia ixx="0" ixy="0" ixz="0" iyy="1.5" iyz="0" izz="0"/>
+      <inertia ixx="0.75" ixy="0" ixz="0" iyy="1.5" iyz="0" izz="0.75"/>
     </inertial>
   </link>
   <joint name="w3" type="continuous">
@@ -191,7 +192,7 @@
     <inertial>
       <origin xyz="0 0 0" rpy="0 0 0"/>
       <mass value="0"/>
-      <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="1.5"/>
+      <inertia ixx="0.75" ixy="0" ixz="0" iyy="0.75" iyz="0" izz="1.5"/>
     </inertial>
   </link>
 </robot>

@@ -250,6 +250,9 @@ Dispersion ReadDispersion(TomlReader& t, const std::string& dimension, int size)
     if (unit.empty()) t.Fail("unit", "missing: say the unit of the " + dimension + " values (one of: " +
                                          [&] { std::string s; for (auto& [k, v] : allowed) s += (s.empty() ? "" : ", ") + k; return s; }() + ")");
     const auto it = allowed.find(unit);
+    if (it == allowed.end() && dimension.starts_with(kDeclaredUnit)) {
+      t.Fail("unit", "parameter " + d.parameter + " is in " + allowed.begin()->first + ", the unit its planner declares");
+    }
     if (it == allowed.end()) t.Fail("unit", "not a unit of " + dimension + " (parameter " + d.parameter + ")");
     factor = it->second;
   }

@@ -24,11 +24,6 @@ std::string FullInertia(const Eigen::Matrix3d& I) {
                      I(1, 2));
 }
 
-Eigen::Matrix3d RotorInertia(const WheelParams& wheel) {
-  const Eigen::Matrix3d aa = wheel.axis * wheel.axis.transpose();
-  return wheel.spin_inertia * aa + 0.5 * wheel.spin_inertia * (Eigen::Matrix3d::Identity() - aa);
-}
-
 // One arm as nested bodies: body i's frame is L_i with its origin at joint J_i.
 std::string Arm(const ArmParams& arm, char letter, double armature) {
   std::string open, close;
@@ -63,11 +58,11 @@ std::string ModelXml(const Robot& robot, const ServoOptions* servo, double times
   std::string wheels;
   for (std::size_t k = 0; k < p.wheels.size(); ++k) {
     base_mass -= kRotorMass;
-    base_inertia -= RotorInertia(p.wheels[k]);
+    base_inertia -= p.wheels[k].DiscInertia();
     wheels += fmt::format(
         "<body name=\"w{}\" pos=\"0 0 0\">\n  <joint name=\"w{}\" type=\"hinge\" axis=\"{}\" pos=\"0 0 0\"/>\n"
         "  <inertial pos=\"0 0 0\" mass=\"{:.17g}\" fullinertia=\"{}\"/>\n</body>\n",
-        k + 1, k + 1, V3(p.wheels[k].axis), kRotorMass, FullInertia(RotorInertia(p.wheels[k])));
+        k + 1, k + 1, V3(p.wheels[k].axis), kRotorMass, FullInertia(p.wheels[k].DiscInertia()));
   }
   std::string option = "<option gravity=\"0 0 0\"/>\n", actuators, name = robot.name();
   for (char& c : name) {

@@ -30,6 +30,14 @@ struct ArmParams {
 struct WheelParams {
   Eigen::Vector3d axis = Eigen::Vector3d::UnitX();
   double spin_inertia = 0.0;
+
+  /// The inertia of a thin disc with this spin inertia, in B [kg m^2]: spin_inertia about the
+  /// axis, half of it about every transverse axis (where a body for the wheel is needed: MuJoCo,
+  /// URDF).
+  Eigen::Matrix3d DiscInertia() const {
+    const Eigen::Matrix3d aa = axis * axis.transpose();
+    return spin_inertia * aa + 0.5 * spin_inertia * (Eigen::Matrix3d::Identity() - aa);
+  }
 };
 
 /// The robot's default configuration (paper eqs. 30-31, REFERENCE.md).

@@ -1,5 +1,6 @@
 // RobotUrdf and its sidecar (robot/urdf_file.h): any dasr robot written as URDF that
 // ParseUrdfRobot reads back.
+#include <Eigen/Eigenvalues>
 #include <filesystem>
 #include <fmt/format.h>
 #include <numbers>
@@ -92,17 +93,25 @@ std::string TomlArray(const Eigen::VectorXd& v) {
 
 std::string RobotUrdf(const Robot& robot) {
   const RobotParams& p = robot.params();
-  // The wheels' links carry spin_inertia u u^T; the base link the rest of the locked-wheel inertia.
+  // The wheels' links are massless thin discs; the base link has the rest of the locked-wheel inertia,
+  // which must itself be physical for other URDF tools.
   Eigen::Matrix3d base_inertia = p.base_inertia;
-  for (const WheelParams& wheel : p.wheels) base_inertia -= wheel.spin_inertia * wheel.axis * wheel.axis.transpose();
+  for (const WheelParams& wheel : p.wheels) base_inertia -= wheel.DiscInertia();
+  const Eigen::Vector3d moments = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(base_inertia).eigenvalues();  // ascending
+  if (!(moments[0] > 0.0) || moments[0] + moments[1] < moments[2] * (1.0 - 1e-12)) {
+    throw InputError(fmt::format("robot {}: cannot be written as URDF: its base inertia less its wheels' (thin discs) has principal "
+                                 "moments {:g}, {:g}, {:g}, not a body's",
+                                 robot.name(), moments[0], moments[1], moments[2]));
+  }
   std::string text =
       "<?xml version=\"1.0\"?>\n"
       "<!-- A dasr robot, written by RobotUrdf (engine/robot/urdf_file.h); dasr reads it with its sidecar\n"
       "     (this file's name with .dasr.toml for .urdf: base link, end links, wheels, initial state).\n"
       "     Frames: the base link's origin is the base centre of mass C0; each arm hangs on a massless\n"
       "     fixed mount link turned by the arm's mount angle about z; link frames are dasr's L_i with their\n"
-      "     origins at the joints; a_ee is the end-effector frame E. Wheels (ERRATA G6) are massless links\n"
-      "     with inertia spin_inertia u u^T; the base link has the locked-wheel base inertia minus those.\n"
+      "     origins at the joints; a_ee is the end-effector frame E. Wheels (ERRATA G6) are massless thin\n"
+      "     discs (spin inertia about the axis, half of it across); the base link has the locked-wheel\n"
+      "     base inertia minus those.\n"
       "     SI units: m, kg, kg m^2, rad. -->\n";
   text += fmt::format("<robot name=\"{}\">\n", XmlEscaped(robot.name()));
   text += fmt::format("  <link name=\"base\">\n{}  </link>\n", Inertial(p.base_mass, Eigen::Vector3d::Zero(), base_inertia));
@@ -113,7 +122,7 @@ std::string RobotUrdf(const Robot& robot) {
     const std::string name = fmt::format("w{}", k + 1);
     text += Joint(name, "continuous", "base", name, Eigen::Vector3d::Zero(), "0 0 0", &wheel.axis);
     text += fmt::format("  <link name=\"{}\">\n{}  </link>\n", name,
-                        Inertial(0.0, Eigen::Vector3d::Zero(), wheel.spin_inertia * wheel.axis * wheel.axis.transpose()));
+                        Inertial(0.0, Eigen::Vector3d::Zero(), wheel.DiscInertia()));
   }
   return text + "</robot>\n";
 }

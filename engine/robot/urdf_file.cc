@@ -10,6 +10,7 @@
 #include <map>
 #include <mutex>
 #include <numbers>
+#include <set>
 #include <vector>
 
 #include "common/input_error.h"
@@ -24,6 +25,7 @@ namespace {
 
 constexpr double kDegToRad = std::numbers::pi / 180.0;
 constexpr double kMaxEndLinkTurn = 1e-12;  // [rad]: how far the mission end link may be turned from L_n
+constexpr double kMaxWheelOffAxis = 1e-9;  // [m]: how far a wheel's centre of mass may be from its axis
 
 // ---------------------------------------------------------------------------------------------------
 // Frames. A rotation remembers whether it is exactly the identity (a URDF rpy of 0 0 0), so that
@@ -195,6 +197,7 @@ class Converter {
   Converter(const urdf::ModelInterface& model, const std::string& urdf_source) : model_(model), source_(urdf_source) {}
 
   RobotParams Convert(TomlReader& sidecar) {
+    CheckTree();
     TomlReader mission = sidecar.Table("mission_arm");
     TomlReader balance = sidecar.Table("balance_arm");
     RobotParams p;
@@ -235,8 +238,14 @@ class Converter {
       const Pose in_base = members_.at(joint.parent_link_name).in_body.Then(FromUrdf(joint.parent_to_joint_origin_transform));
       const MassProperties wheel = Lump(parts_[1 + na + nb + k]);
       const MassProperties wheel_B{wheel.mass, in_base.ToParent(wheel.com), in_base.R.Of(wheel.inertia)};
+      const Eigen::Vector3d axis_J = Axis(source_, joint);
+      const double off_axis = (wheel.com - wheel.com.dot(axis_J) * axis_J).norm();  // [m], in the joint frame
+      if (wheel.mass > 0.0 && off_axis > kMaxWheelOffAxis) {
+        Fail(source_, JointElement(joint.name), "the wheel's centre of mass (link " + Quoted(joint.child_link_name) + ") is " +
+                                                    Show(off_axis) + " m off its axis; dasr's wheels are balanced (ERRATA G6)");
+      }
       WheelParams w;
-      w.axis = in_base.R * Axis(source_, joint);
+      w.axis = in_base.R * axis_J;
       w.spin_inertia = w.axis.dot(wheel_B.inertia * w.axis);
       const std::string what = "the wheel's spin inertia u^T I u (link " + Quoted(joint.child_link_name) + LumpedNote(1 + na + nb + k) + ")";
       if (!(w.spin_inertia > 0.0)) Fail(source_, JointElement(joint.name), what + " must be > 0 (got " + Show(w.spin_inertia) + ")");
@@ -263,6 +272,33 @@ class Converter {
     const urdf::LinkConstSharedPtr link = model_.getLink(name);
     if (!link) table.Fail(key, "no link of that name in " + source_);
     return *link;
+  }
+
+  // urdfdom 3.0.1 accepts a link with two parent joints (the last one wins) and a loop that does not
+  // reach the root: each link must be the child of exactly one joint, and every link reachable
+  // from the root, before any walk up or down the tree.
+  void CheckTree() const {
+    for (const auto& [name, joint] : model_.joints_) {
+      const urdf::LinkConstSharedPtr child = model_.getLink(joint->child_link_name);
+      if (child && child->parent_joint.get() != joint.get()) {
+        Fail(source_, JointElement(name), "its child " + LinkElement(child->name) + " is also the child of joint " +
+                                              Quoted(child->parent_joint ? child->parent_joint->name : "") + "; a URDF is a tree");
+      }
+    }
+    std::set<const urdf::Link*> reached;  // a set: the walk ends even on a tree the check above missed
+    std::vector<const urdf::Link*> stack = {model_.getRoot().get()};
+    while (!stack.empty()) {
+      const urdf::Link* link = stack.back();
+      stack.pop_back();
+      if (!reached.insert(link).second) continue;
+      for (const urdf::LinkSharedPtr& child : link->child_links) stack.push_back(child.get());
+    }
+    for (const auto& [name, link] : model_.links_) {
+      if (reached.count(link.get()) == 0) {
+        Fail(source_, LinkElement(name), "is not reached from the root link " + Quoted(model_.getRoot()->name) +
+                                             " (a loop of joints?); a URDF is a tree");
+      }
+    }
   }
 
   // The moving joints from the base link out to `end`, checked: revolute or continuous, 1 to

@@ -26,9 +26,10 @@ Robot ParseUrdfRobot(std::string_view urdf_text, std::string_view sidecar_text, 
 
 /// `robot` as URDF text (numbers {:.17g}): link frames are the L_i (origin J_i), the base link's
 /// origin is C0, each arm hangs on a massless fixed "mount" link turned by mount_angle about z_B,
-/// the end links "a_ee" and "b_ee" sit at the points after the last b; wheels are massless links with
-/// inertia spin_inertia u u^T, and the base link carries base_inertia minus those, so that
-/// ParseUrdfRobot of the pair gives `robot` back (exactly for the paper robot).
+/// the end links "a_ee" and "b_ee" sit at the points after the last b; wheels are massless thin
+/// discs (WheelParams::DiscInertia), and the base link carries base_inertia minus those, so that
+/// ParseUrdfRobot of the pair gives `robot` back (exactly for the paper robot). Throws InputError if
+/// that base link's inertia would not be a body's (a wheel heavier than the base can hold).
 std::string RobotUrdf(const Robot& robot);
 
 /// The sidecar for RobotUrdf(robot) saved as `urdf_file_name` (named in its header comment).

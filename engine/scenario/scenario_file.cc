@@ -220,12 +220,21 @@ Scenario ParseScenario(std::string_view text, const std::string& source) {
   root.Finish();
   std::string why;
   if (!s.IsValid(&why)) throw InputError(source + ": " + why);
+  CheckPlannerAccepts(s);
+  return s;
+}
+
+void CheckPlannerAccepts(const Scenario& s) {
+  const auto refused = [&s](const std::string& why) {
+    return InputError(fmt::format("{}: [planner]: planner '{}' refused this scenario: {}", s.source, s.planner.name, why));
+  };
   try {  // a plug-in's factory may refuse its options: an input error at load, not a failure per trial
     MakeController(*s.robot, s.planner);
   } catch (const std::exception& e) {
-    throw InputError(fmt::format("{}: [planner]: planner '{}' refused this scenario: {}", source, s.planner.name, e.what()));
+    throw refused(e.what());
+  } catch (...) {
+    throw refused("its factory threw a non-standard exception");
   }
-  return s;
 }
 
 Scenario LoadScenario(const std::string& path_or_name) {

@@ -19,6 +19,10 @@ Scenario ParseScenario(std::string_view text, const std::string& source);
 /// scenario's. Throws InputError naming the file, the key and the value.
 void ReadPlantTable(TomlReader& table, PlantOptions* plant);
 
+/// InputError (naming the scenario's source and its planner) unless the scenario's planner makes a
+/// controller for it: a plug-in's factory may refuse its options. ParseScenario checks it.
+void CheckPlannerAccepts(const Scenario& scenario);
+
 /// Loads a scenario by file path, or by the name of a shipped one ("S1", "S2").
 Scenario LoadScenario(const std::string& path_or_name);
 

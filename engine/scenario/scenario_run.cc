@@ -94,6 +94,8 @@ ScenarioRun::ScenarioRun(const Scenario& scenario, const RunOptions& options)
     controller_ = MakeController(*scenario.robot, scenario.planner);
   } catch (const std::exception& e) {
     controller_error_ = fmt::format("planner '{}' could not be made: {}", scenario.planner.name, e.what());
+  } catch (...) {
+    controller_error_ = fmt::format("planner '{}' could not be made: its factory threw a non-standard exception", scenario.planner.name);
   }
   hold_.start = LastPulseEnd(scenario);
   result_.planner = scenario.planner.name;
@@ -149,7 +151,7 @@ bool ScenarioRun::PlanPeriod(long long k) {
   AccumulateMetrics<MetricPhase::kPlanned>(samples_, &result_.metrics);
   MarkEvents(t, cmd);
   if (!cmd.theta_dot_a.allFinite() || !cmd.theta_dot_b.allFinite() || !cmd.wheel_speeds.allFinite()) {
-    Fail(RunOutcome::kNumericalFailure, fmt::format("non-finite planner rates at t = {:.3f} s", t));
+    Fail(RunOutcome::kNumericalFailure, fmt::format("planner '{}' returned non-finite rates at t = {:.3f} s", scenario_.planner.name, t));
     return false;
   }
   return true;
@@ -157,7 +159,7 @@ bool ScenarioRun::PlanPeriod(long long k) {
 
 bool ScenarioRun::CallController(double t) {
   const std::string& name = scenario_.planner.name;
-  command_.mission.sigma_min = command_.balance.sigma_min = std::numeric_limits<double>::quiet_NaN();
+  command_.mission = command_.balance = DampedInverseInfo{std::numeric_limits<double>::quiet_NaN(), false, false};
   try {
     controller_->Plan(input_, &command_);
   } catch (const std::exception& e) {

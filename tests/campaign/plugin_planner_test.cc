@@ -25,7 +25,7 @@ namespace dasr {
 namespace {
 
 // What "test_faulty" does wrong, by its option "fault".
-enum Fault { kNone = 0, kThrows = 1, kNan = 2, kWrongSize = 3, kFactoryThrows = 4, kHidesSigma = 5 };
+enum Fault { kNone = 0, kThrows = 1, kNan = 2, kWrongSize = 3, kFactoryThrows = 4, kHidesSigma = 5, kFactoryThrowsInt = 6 };
 
 // The shipped pose_feedback planner behind the interface, with a fault injected from t = at_s.
 class Faulty final : public Controller {
@@ -54,10 +54,11 @@ void RegisterTestPlanners() {
   std::call_once(once, [] {
     PlannerDefinition d;
     d.description = "pose_feedback with a fault injected (tests)";
-    d.options = {{"fault", 0.0, "", "0 none, 1 throws, 2 NaN, 3 wrong size, 4 factory throws, 5 hides sigma", 0.0, 5.0},
+    d.options = {{"fault", 0.0, "", "0 none, 1 throws, 2 NaN, 3 wrong size, 4 factory throws, 5 hides sigma, 6 factory throws an int", 0.0, 6.0},
                  {"at_s", 0.25, "s", "when the fault starts", 0.0, 100.0}};
     d.make = [](const Robot& robot, const PlannerOptions& options) -> std::unique_ptr<Controller> {
       if (static_cast<int>(options.Option("fault")) == kFactoryThrows) throw std::invalid_argument("fault 4 refuses to be made");
+      if (static_cast<int>(options.Option("fault")) == kFactoryThrowsInt) throw 6;
       return std::make_unique<Faulty>(robot, options);
     };
     RegisterPlanner("test_faulty", d);
@@ -143,6 +144,24 @@ TEST(PluginPlanner, ItsOptionsAreReadAndChecked) {
   EXPECT_NE(name.find("test_faulty"), std::string::npos) << name;  // the known names include the plug-in
 }
 
+TEST(PluginPlanner, AFactoryThrowingAnythingFailsTheLoadOrTheRunNotTheProgram) {
+  RegisterTestPlanners();
+  try {
+    ParseScenario(ScenarioText("test_faulty", "fault = 6"), "s.toml");
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("s.toml: [planner]: planner 'test_faulty' refused this scenario: its factory threw a "
+                                         "non-standard exception"),
+              std::string::npos) << e.what();
+  }
+  Scenario s = ParseScenario(ScenarioText("test_faulty", ""), "s.toml");
+  s.planner.options[0].second = kFactoryThrowsInt;  // as a campaign's dispersion would set it
+  const ScenarioResult r = RunScenario(s, RunOptions{});
+  EXPECT_EQ(r.outcome, RunOutcome::kNumericalFailure);
+  EXPECT_EQ(r.message, "planner 'test_faulty' could not be made: its factory threw a non-standard exception");
+  EXPECT_EQ(r.metrics.steps, 0);
+}
+
 TEST(PluginPlanner, RegistrationRefusesTakenAndMalformedNames) {
   RegisterTestPlanners();
   PlannerDefinition d;
@@ -201,7 +220,7 @@ unit = "s"
       continue;
     }
     EXPECT_EQ(row.outcome, "numerical_failure");
-    const char* expected[] = {"", "planner 'test_faulty' threw at t = ", "non-finite planner rates at t = ",
+    const char* expected[] = {"", "planner 'test_faulty' threw at t = ", "planner 'test_faulty' returned non-finite rates at t = ",
                               "planner 'test_faulty' returned 5 mission-arm rates at t = ",
                               "planner 'test_faulty' could not be made: fault 4 refuses to be made"};
     EXPECT_NE(row.detail.find(expected[fault]), std::string::npos) << row.detail;

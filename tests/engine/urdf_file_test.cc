@@ -585,6 +585,14 @@ INSTANTIATE_TEST_SUITE_P(
                     "  <link name=\"debris\"/>\n  <joint name=\"tether\" type=\"floating\">\n    <parent link=\"a_mount\"/>\n"
                     "    <child link=\"debris\"/>\n  </joint>\n</robot>",
                     false, {"joint 'tether'", "floating", "neither arm"}},
+        BadUrdfCase{"link_with_two_parents", false, "</robot>",
+                    "  <joint name=\"brace\" type=\"fixed\">\n    <parent link=\"base\"/>\n    <child link=\"a2\"/>\n  </joint>\n</robot>",
+                    false, {"joint '", "also the child of joint", "a URDF is a tree"}},
+        BadUrdfCase{"loop_of_links", false, "</robot>",
+                    "  <link name=\"x\"/>\n  <link name=\"y\"/>\n  <joint name=\"xy\" type=\"fixed\">\n    <parent link=\"x\"/>\n"
+                    "    <child link=\"y\"/>\n  </joint>\n  <joint name=\"yx\" type=\"fixed\">\n    <parent link=\"y\"/>\n"
+                    "    <child link=\"x\"/>\n  </joint>\n</robot>",
+                    false, {"link '", "not reached from the root link 'base'", "a URDF is a tree"}},
         BadUrdfCase{"prismatic_joint_in_an_arm", false, "<joint name=\"a3\" type=\"continuous\">",
                     "<joint name=\"a3\" type=\"prismatic\">\n    <limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/>", false,
                     {"joint 'a3'", "prismatic", "mission arm", "revolute or continuous"}},
@@ -614,6 +622,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadUrdfCase{"zero_length_axis", false, kA2Joint,
                     "<child link=\"a2\"/>\n    <origin xyz=\"0 0 0\" rpy=\"0 0 0\"/>\n    <axis xyz=\"0 0 0\"/>", false,
                     {"joint 'a2'", "<axis>", "non-zero length"}},
+        BadUrdfCase{"unbalanced_wheel", false, "<link name=\"w2\">\n    <inertial>\n      <origin xyz=\"0 0 0\" rpy=\"0 0 0\"/>\n      <mass value=\"0\"/>",
+                    "<link name=\"w2\">\n    <inertial>\n      <origin xyz=\"0.01 0 0\" rpy=\"0 0 0\"/>\n      <mass value=\"5\"/>", false,
+                    {"joint 'w2'", "0.01 m off its axis", "balanced"}},
         BadUrdfCase{"wheel_without_spin_inertia", false, "<inertia ixx=\"1.5\"", "<inertia ixx=\"0\"", false,
                     {"joint 'w1'", "spin inertia", "must be > 0"}},
         BadUrdfCase{"length_in_millimetres", false, "<origin xyz=\"0.40000000000000002 0 0.40000000000000002\" rpy=\"0 0 0\"/>\n    <axis xyz=\"0 0 1\"/>\n  </joint>\n  <link name=\"a1\">",
