@@ -499,6 +499,19 @@ std::string SidecarPathOf(const std::string& urdf_source) {
 Robot ParseUrdfRobot(std::string_view urdf_text, std::string_view sidecar_text, const std::string& urdf_source,
                      const std::string& sidecar_source) {
   urdf::ModelInterfaceSharedPtr model;
+  // urdfdom's links hold their children (and their parent joints) by shared_ptr, so a URDF with a
+  // loop of links is a cycle that would never be freed: the references are cut when it is done with.
+  struct CutLinks {
+    const urdf::ModelInterfaceSharedPtr& model;
+    ~CutLinks() {
+      if (model == nullptr) return;
+      for (const auto& [name, link] : model->links_) {
+        link->child_links.clear();
+        link->child_joints.clear();
+        link->parent_joint.reset();
+      }
+    }
+  } cut{model};
   std::string errors;
   try {
     const std::lock_guard<std::mutex> lock(urdfdom_mutex);
