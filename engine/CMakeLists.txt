@@ -38,9 +38,11 @@ add_library(dasr_engine STATIC
   campaign/trial_queue.cc
   common/builtin_files.cc
   common/counter_rng.cc
+  common/markup_escape.cc
   common/toml_reader.cc
   common/write_file.cc
   math/damped_inverse.cc
+  math/inertia.cc
   math/mrp.cc
   math/smallest_singular_value.cc
   math/so3.cc

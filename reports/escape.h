@@ -2,10 +2,9 @@
 
 #include <string>
 
-namespace dasr {
+#include "common/markup_escape.h"  // HtmlEscape, shared with the engine
 
-/// `text` safe as HTML element content or a quoted attribute value: & < > " ' escaped.
-std::string HtmlEscape(const std::string& text);
+namespace dasr {
 
 /// `text` as one POSIX shell word: unchanged if it is made only of safe characters, else in single
 /// quotes (a quote inside written '\''), so a printed command can be pasted as it is.

@@ -149,11 +149,11 @@ void BindInputs(TomlReader& root, Campaign* c) {
     std::string why;
     const std::optional<BoundParameter> parameter = BindParameter(c->base, d.String("parameter"), &why);
     if (!parameter) d.Fail("parameter", "binds to nothing in scenario " + c->base.name + ": " + why);
-    std::string dimension = parameter->spec->dimension;
-    if (parameter->spec->pattern == kPlannerOptionPattern) {  // in the unit its planner declares
-      dimension = std::string(kDeclaredUnit) + FindPlanner(c->base.planner.name).options[static_cast<std::size_t>(parameter->index)].unit;
+    std::optional<std::string> declared_unit;  // a planner's option is in the unit its planner declares
+    if (parameter->spec->pattern == kPlannerOptionPattern) {
+      declared_unit = FindPlanner(c->base.planner.name).options[static_cast<std::size_t>(parameter->index)].unit;
     }
-    Dispersion law = ReadDispersion(d, dimension, parameter->size);
+    Dispersion law = ReadDispersion(d, parameter->spec->dimension, parameter->size, declared_unit);
     if (std::find(names.begin(), names.end(), law.name) != names.end()) {
       d.Fail(d.Has("name") ? "name" : "parameter", "another dispersion has the input name '" + law.name +
                                                        "' (its random stream): give this one its own 'name'");

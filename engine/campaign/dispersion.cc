@@ -198,7 +198,7 @@ std::string Dispersion::Describe() const {
   return law + how + (per_component ? ", one draw per component" : "");
 }
 
-Dispersion ReadDispersion(TomlReader& t, const std::string& dimension, int size) {
+Dispersion ReadDispersion(TomlReader& t, const std::string& dimension, int size, const std::optional<std::string>& declared_unit) {
   Dispersion d;
   d.size = size;
   d.parameter = t.String("parameter");
@@ -244,13 +244,12 @@ Dispersion ReadDispersion(TomlReader& t, const std::string& dimension, int size)
     if (unit == "percent") factor = 0.01;
     else if (unit != "1") t.Fail("unit", "a scale is written in \"percent\" or \"1\"");
   } else {
-    const std::string own = dimension.starts_with(kDeclaredUnit) ? dimension.substr(kDeclaredUnit.size()) : "";
-    const std::map<std::string, double> declared = {{own.empty() ? "1" : own, 1.0}};
-    const auto& allowed = dimension.starts_with(kDeclaredUnit) ? declared : Units().at(dimension);
+    const std::map<std::string, double> declared = {{declared_unit && !declared_unit->empty() ? *declared_unit : "1", 1.0}};
+    const auto& allowed = declared_unit ? declared : Units().at(dimension);
     if (unit.empty()) t.Fail("unit", "missing: say the unit of the " + dimension + " values (one of: " +
                                          [&] { std::string s; for (auto& [k, v] : allowed) s += (s.empty() ? "" : ", ") + k; return s; }() + ")");
     const auto it = allowed.find(unit);
-    if (it == allowed.end() && dimension.starts_with(kDeclaredUnit)) {
+    if (it == allowed.end() && declared_unit) {
       t.Fail("unit", "parameter " + d.parameter + " is in " + allowed.begin()->first + ", the unit its planner declares");
     }
     if (it == allowed.end()) t.Fail("unit", "not a unit of " + dimension + " (parameter " + d.parameter + ")");

@@ -3,7 +3,6 @@
 #include <Eigen/Core>
 #include <optional>
 #include <string>
-#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -49,12 +48,11 @@ struct Dispersion {
   std::string Describe() const;
 };
 
-/// `dimension` of a parameter in a unit of its own (a planner's option): kDeclaredUnit + the unit,
-/// the one unit its values may be written in ("1" when it declares none).
-inline constexpr std::string_view kDeclaredUnit = "declared:";
-
 /// Reads one [[dispersions]] table; `dimension` is the bound parameter's (parameters.h), `size` its
-/// flat size (1 scalar, 3 vector, 6 gains, 9 inertia). Throws InputError naming the key and value.
-Dispersion ReadDispersion(TomlReader& table, const std::string& dimension, int size);
+/// flat size (1 scalar, 3 vector, 6 gains, 9 inertia). A parameter in a unit of its own (a planner's
+/// option) gives it as `declared_unit`, the one unit its values may be written in ("" for "1").
+/// Throws InputError naming the key and value.
+Dispersion ReadDispersion(TomlReader& table, const std::string& dimension, int size,
+                          const std::optional<std::string>& declared_unit = std::nullopt);
 
 }  // namespace dasr

@@ -1,10 +1,11 @@
 #include "campaign/parameters.h"
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 #include <stdexcept>
+
+#include "math/inertia.h"
 
 namespace dasr {
 namespace {
@@ -210,11 +211,7 @@ bool Normalise(const std::string& name, std::string* pattern, std::int64_t* inde
 }
 
 bool ValidRobot(const RobotParams& p, const char* which, std::string* why) {
-  auto inertia_ok = [](const Eigen::Matrix3d& I) {
-    if (!I.allFinite()) return false;
-    const Eigen::Vector3d l = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(I).eigenvalues();
-    return l[0] > 0 && l[0] + l[1] >= l[2] * (1 - 1e-12);
-  };
+  auto inertia_ok = [](const Eigen::Matrix3d& I) { return I.allFinite() && CheckInertia(I) == InertiaProblem::kNone; };
   if (!(p.base_mass > 0) || !std::isfinite(p.base_mass) || !inertia_ok(p.base_inertia)) {
     *why = std::string(which) + ": base mass or inertia not physical";
     return false;

@@ -1,6 +1,5 @@
 #include "common/toml_reader.h"
 
-#include <Eigen/Eigenvalues>
 #include <array>
 #include <charconv>
 #include <algorithm>
@@ -12,6 +11,7 @@
 #include <toml++/toml.h>
 
 #include "common/input_error.h"
+#include "math/inertia.h"
 
 namespace dasr {
 namespace {
@@ -252,10 +252,11 @@ Eigen::Matrix3d TomlReader::Inertia(const std::string& key) {
                            Show(I(r, c)) + " but row " + std::to_string(c + 1) + " column " + std::to_string(r + 1) +
                            " is " + Show(I(c, r)));
   }
-  const Eigen::Vector3d l = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(I).eigenvalues();  // ascending
+  Eigen::Vector3d l;
+  const InertiaProblem problem = CheckInertia(I, &l);
   const std::string moments = "principal moments " + Show(l[0]) + ", " + Show(l[1]) + ", " + Show(l[2]);
-  if (!(l[0] > 0.0)) FailAt(&node, key, "not positive definite (" + moments + ")");
-  if (l[0] + l[1] < l[2] * (1.0 - 1e-12)) {
+  if (problem == InertiaProblem::kNotPositiveDefinite) FailAt(&node, key, "not positive definite (" + moments + ")");
+  if (problem == InertiaProblem::kTriangleInequality) {
     FailAt(&node, key, "breaks the triangle inequality (" + moments + ": " + Show(l[0]) + " + " + Show(l[1]) +
                            " < " + Show(l[2]) + ")");
   }

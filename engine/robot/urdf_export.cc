@@ -1,12 +1,13 @@
 // RobotUrdf and its sidecar (robot/urdf_file.h): any dasr robot written as URDF that
 // ParseUrdfRobot reads back.
-#include <Eigen/Eigenvalues>
 #include <filesystem>
 #include <fmt/format.h>
 #include <numbers>
 
 #include "common/input_error.h"
+#include "common/markup_escape.h"
 #include "common/write_file.h"
+#include "math/inertia.h"
 #include "math/so3.h"
 #include "robot/urdf_file.h"
 
@@ -17,21 +18,6 @@ constexpr double kDegToRad = std::numbers::pi / 180.0;
 
 std::string N(double x) { return fmt::format("{:.17g}", x); }
 std::string V3(const Eigen::Vector3d& v) { return N(v.x()) + " " + N(v.y()) + " " + N(v.z()); }
-
-std::string XmlEscaped(const std::string& s) {
-  std::string out;
-  for (const char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 std::string Inertial(double mass, const Eigen::Vector3d& com, const Eigen::Matrix3d& I) {
   return fmt::format(
@@ -97,8 +83,8 @@ std::string RobotUrdf(const Robot& robot) {
   // which must itself be physical for other URDF tools.
   Eigen::Matrix3d base_inertia = p.base_inertia;
   for (const WheelParams& wheel : p.wheels) base_inertia -= wheel.DiscInertia();
-  const Eigen::Vector3d moments = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(base_inertia).eigenvalues();  // ascending
-  if (!(moments[0] > 0.0) || moments[0] + moments[1] < moments[2] * (1.0 - 1e-12)) {
+  Eigen::Vector3d moments;
+  if (CheckInertia(base_inertia, &moments) != InertiaProblem::kNone) {
     throw InputError(fmt::format("robot {}: cannot be written as URDF: its base inertia less its wheels' (thin discs) has principal "
                                  "moments {:g}, {:g}, {:g}, not a body's",
                                  robot.name(), moments[0], moments[1], moments[2]));
@@ -113,7 +99,7 @@ std::string RobotUrdf(const Robot& robot) {
       "     discs (spin inertia about the axis, half of it across); the base link has the locked-wheel\n"
       "     base inertia minus those.\n"
       "     SI units: m, kg, kg m^2, rad. -->\n";
-  text += fmt::format("<robot name=\"{}\">\n", XmlEscaped(robot.name()));
+  text += fmt::format("<robot name=\"{}\">\n", HtmlEscape(robot.name()));
   text += fmt::format("  <link name=\"base\">\n{}  </link>\n", Inertial(p.base_mass, Eigen::Vector3d::Zero(), base_inertia));
   text += ArmUrdf(p.mission_arm, 'a');
   text += ArmUrdf(p.balance_arm, 'b');

@@ -3,7 +3,6 @@
 #include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
-#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <exception>
 #include <fmt/format.h>
@@ -17,6 +16,7 @@
 #include "common/write_file.h"
 #include "common/toml_reader.h"
 #include "math/small_matrix.h"
+#include "math/inertia.h"
 #include "math/so3.h"
 #include "robot/robot_file.h"
 
@@ -122,17 +122,18 @@ void CheckLength(const std::string& source, const std::string& element, const st
   }
 }
 
-// The checks of TomlReader::Inertia and robot_file.cc on a body's inertia: bounded, positive
-// definite, within the triangle inequality of its principal moments. `what` names it in messages.
-void CheckInertia(const std::string& source, const std::string& element, const std::string& what, const Eigen::Matrix3d& I) {
+// The checks of TomlReader::Inertia and robot_file.cc on a body's inertia: bounded, then
+// math/inertia.h's CheckInertia. `what` names it in messages.
+void CheckBodyInertia(const std::string& source, const std::string& element, const std::string& what, const Eigen::Matrix3d& I) {
   if (!I.allFinite()) Fail(source, element, what + " must be finite");
   if (!(I.cwiseAbs().maxCoeff() <= kMaxRobotInertia)) {
     Fail(source, element, what + " must be at most " + Show(kMaxRobotInertia) + " kg m^2 in every entry");
   }
-  const Eigen::Vector3d l = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(I).eigenvalues();  // ascending
+  Eigen::Vector3d l;
+  const InertiaProblem problem = CheckInertia(I, &l);
   const std::string moments = "principal moments " + Show(l[0]) + ", " + Show(l[1]) + ", " + Show(l[2]);
-  if (!(l[0] > 0.0)) Fail(source, element, what + " not positive definite (" + moments + ")");
-  if (l[0] + l[1] < l[2] * (1.0 - 1e-12)) {
+  if (problem == InertiaProblem::kNotPositiveDefinite) Fail(source, element, what + " not positive definite (" + moments + ")");
+  if (problem == InertiaProblem::kTriangleInequality) {
     Fail(source, element,
          what + " breaks the triangle inequality (" + moments + ": " + Show(l[0]) + " + " + Show(l[1]) + " < " + Show(l[2]) + ")");
   }
@@ -258,7 +259,7 @@ class Converter {
     const MassProperties base = Lump(base_parts);
     const std::string base_note = wheel_joints.empty() ? LumpedNote(0) : LumpedNote(0) + " and the wheels locked";
     CheckBodyMass(source_, InertialElement(base_->name), "the base's mass" + base_note, base.mass);
-    CheckInertia(source_, InertialElement(base_->name), "the base's inertia" + base_note, base.inertia);
+    CheckBodyInertia(source_, InertialElement(base_->name), "the base's inertia" + base_note, base.inertia);
     p.base_mass = base.mass;
     p.base_inertia = base.inertia;  // about C0, in B (the base link's orientation)
     p.mission_arm = Arm(mission_joints, 1, base.com, &mission_end, /*mission=*/true);
@@ -430,7 +431,7 @@ class Converter {
       const std::string& link_name = joint.child_link_name;
       const MassProperties m = Lump(parts_[body]);
       CheckBodyMass(source_, InertialElement(link_name), "the arm link's mass" + LumpedNote(body), m.mass);
-      CheckInertia(source_, InertialElement(link_name), "inertia" + LumpedNote(body), m.inertia);
+      CheckBodyInertia(source_, InertialElement(link_name), "inertia" + LumpedNote(body), m.inertia);
       LinkParams link;
       link.mass = m.mass;
       link.axis = C * Axis(source_, joint);
